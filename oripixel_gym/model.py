@@ -1,0 +1,225 @@
+"""The MuJoCo model of the Ori-Pixel surface, built with ``mujoco.MjSpec``.
+
+One Canfield module is built once (:func:`canfield_module_spec`) and attached ``rows x cols``
+times. Each module is the full closed-chain linkage: a fixed base with three leg seats; per leg an
+active hinge B (servo), a lower link, a ball joint M (three hinges), an upper link, a hinge R and
+a short link welded to the free-floating top plate. Only top plates, the object and the floor
+collide.
+
+The linkage is laid out in its assembled rest pose (every leg angle 45 deg, plate level), with
+each hinge's ``ref`` set so that joint values read as geometric angles: the B and R hinges give the
+leg angle theta of :mod:`oripixel_gym.kinematics`, the M fold hinge the angle between the links.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from . import constants as C
+from .objects import BoxObject, CylinderObject, SurfaceObject
+
+_HINGE = mujoco.mjtJoint.mjJNT_HINGE
+_BOX = mujoco.mjtGeom.mjGEOM_BOX
+_CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
+_TRUE = mujoco.mjtLimited.mjLIMITED_TRUE
+
+PLATE_BITS = dict(contype=1, conaffinity=2)  # plates touch the object and floor, not each other
+OBJECT_BITS = dict(contype=2, conaffinity=1)
+NO_COLLISION = dict(contype=0, conaffinity=0)
+# Weld data: anchor at body2's origin, relative pose taken from the assembled rest pose (zero
+# quaternion), torque scale 1.
+WELD_AT_REST_POSE = np.array([0.0] * 10 + [1.0, 0.0])
+
+
+@dataclass(frozen=True)
+class SurfaceConfig:
+    """Physical and numerical settings of the simulated surface (defaults: the paper's values)."""
+
+    rows: int = C.GRID_ROWS
+    cols: int = C.GRID_COLS
+    pitch: float = C.GRID_PITCH  # m
+    servo_kp: float = C.SERVO_KP  # N m / rad
+    joint_stiffness: float = C.JOINT_STIFFNESS  # N m / rad, every linkage hinge
+    joint_damping: float = C.JOINT_DAMPING  # N m s / rad
+    friction: float = C.FRICTION  # sliding friction plate / object
+    timestep: float = C.TIMESTEP  # s
+
+    def __post_init__(self):
+        checks = {
+            "rows": (self.rows, 1, 50), "cols": (self.cols, 1, 50), "pitch": (self.pitch, C.TOP_PLATE_SIZE[0], 1.0),
+            "servo_kp": (self.servo_kp, 1e-6, 1e4), "joint_stiffness": (self.joint_stiffness, 0.0, 1e3),
+            "joint_damping": (self.joint_damping, 0.0, 1e3), "friction": (self.friction, 0.0, 10.0),
+            "timestep": (self.timestep, 1e-5, 5e-3),
+        }
+        for name, (value, lo, hi) in checks.items():
+            if not (np.isfinite(value) and lo <= value <= hi):
+                raise ValueError(f"{name} = {value!r} is outside its valid range [{lo}, {hi}]")
+
+    @property
+    def n_modules(self) -> int:
+        return self.rows * self.cols
+
+
+@dataclass(frozen=True)
+class LegGeometry:
+    """Rest-pose positions [m] of one leg's joints, relative to the module centre on the floor."""
+
+    azimuth: float  # world azimuth of the leg seat, rad
+    b: np.ndarray = field(repr=False)
+    m: np.ndarray = field(repr=False)
+    r: np.ndarray = field(repr=False)
+
+    @property
+    def radial(self) -> np.ndarray:
+        return np.array([math.cos(self.azimuth), math.sin(self.azimuth), 0.0])
+
+    @property
+    def lift_axis(self) -> np.ndarray:
+        """Hinge axis whose positive rotation raises a link pointing outwards (radial x z)."""
+        return np.cross(self.radial, [0.0, 0.0, 1.0])
+
+
+B_JOINT_HEIGHT = C.SEAT_SIZE[2]  # B joints sit on top of the 40 mm seats
+REST_HEIGHT = 2.0 * C.LINK_LENGTH * math.sin(C.SETTLE_LEG_ANGLE)  # H at the assembled rest pose
+
+
+def leg_geometry(k: int) -> LegGeometry:
+    """Leg ``k`` of Eq. 1 (kinematic azimuth 120k deg) in the assembled rest pose."""
+    azimuth = C.IK_LEG_AZIMUTHS[k] + C.IK_FRAME_YAW
+    radial = np.array([math.cos(azimuth), math.sin(azimuth), 0.0])
+    up = np.array([0.0, 0.0, 1.0])
+    theta = C.SETTLE_LEG_ANGLE
+    b = C.JOINT_RADIUS * radial + B_JOINT_HEIGHT * up
+    m = b + C.LINK_LENGTH * (math.cos(theta) * radial + math.sin(theta) * up)
+    r = b + REST_HEIGHT * up
+    return LegGeometry(azimuth, b, m, r)
+
+
+def top_plate_rest_z() -> float:
+    """Height [m] of the top-plate's upper face above the floor at the rest pose."""
+    return B_JOINT_HEIGHT + REST_HEIGHT + C.TOP_PLATE_SIZE[2]
+
+
+def _hinge(body, name: str, axis: np.ndarray, ref: float, rng, config: SurfaceConfig):
+    joint = body.add_joint(type=_HINGE, name=name, axis=axis, ref=ref)
+    joint.springref = ref
+    joint.stiffness = [config.joint_stiffness, 0.0, 0.0]  # linear term of MuJoCo 4 polynomial spring
+    joint.damping = [config.joint_damping, 0.0, 0.0]
+    if rng is not None:
+        joint.limited = _TRUE
+        joint.range = rng
+    return joint
+
+
+def _link(body, start: np.ndarray, end: np.ndarray):
+    body.add_geom(type=_CAPSULE, fromto=np.concatenate([start, end]), size=[C.LINK_RADIUS, 0, 0],
+                  mass=C.LINK_MASS, rgba=[0.8, 0.8, 0.8, 1.0], **NO_COLLISION)
+
+
+def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
+    """One Canfield module as a spec, centred at the origin, ready to be attached."""
+    spec = mujoco.MjSpec()
+    spec.compiler.degree = False
+    world = spec.worldbody
+    base = world.add_body(name="base")
+    base.add_geom(type=_BOX, size=np.array(C.BASE_SIZE) / 2, pos=[0, 0, C.BASE_SIZE[2] / 2],
+                  mass=C.BASE_MASS, rgba=[0.3, 0.3, 0.35, 1.0], **NO_COLLISION)
+    plate_pos = np.array([0.0, 0.0, B_JOINT_HEIGHT + REST_HEIGHT])
+    plate = world.add_body(name="plate", pos=plate_pos)
+    plate.add_freejoint(name="plate_free")
+    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
+                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
+                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+    for k in range(3):
+        g = leg_geometry(k)
+        seat_centre = g.b - np.array([0.0, 0.0, C.SEAT_SIZE[2] / 2])
+        base.add_geom(type=_BOX, size=np.array(C.SEAT_SIZE) / 2, pos=seat_centre,
+                      rgba=[0.3, 0.3, 0.35, 1.0], mass=0.0, **NO_COLLISION)
+        axis = g.lift_axis
+        lower = base.add_body(name=f"lower{k}", pos=g.b)
+        _hinge(lower, f"B{k}", axis, C.SETTLE_LEG_ANGLE, (C.LEG_ANGLE_MIN, C.LEG_ANGLE_MAX), config)
+        _link(lower, np.zeros(3), g.m - g.b)
+        upper = lower.add_body(name=f"upper{k}", pos=g.m - g.b)
+        _hinge(upper, f"Mx{k}", -axis, 2.0 * C.SETTLE_LEG_ANGLE, C.ELBOW_ANGLE_RANGE, config)
+        _hinge(upper, f"My{k}", g.radial, 0.0, C.BALL_SIDE_RANGE, config)
+        _hinge(upper, f"Mz{k}", np.array([0.0, 0.0, 1.0]), 0.0, None, config)
+        _link(upper, np.zeros(3), g.r - g.m)
+        short = upper.add_body(name=f"short{k}", pos=g.r - g.m)
+        _hinge(short, f"R{k}", axis, C.SETTLE_LEG_ANGLE, (C.LEG_ANGLE_MIN, C.LEG_ANGLE_MAX), config)
+        _link(short, np.zeros(3), plate_pos - g.r)
+        spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name=f"weld{k}", name1=f"short{k}", name2="plate",
+                          objtype=mujoco.mjtObj.mjOBJ_BODY, solref=C.WELD_SOLREF, solimp=C.WELD_SOLIMP,
+                          data=WELD_AT_REST_POSE)
+        servo = spec.add_actuator(name=f"servo{k}", target=f"B{k}", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        servo.set_to_position(kp=config.servo_kp)
+        servo.ctrllimited = _TRUE
+        servo.ctrlrange = C.SERVO_CTRL_RANGE
+    return spec
+
+
+def module_grid(config: SurfaceConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Grid index (M, 2) as (ix, iy) and centre (M, 2) [m] of every module, k = rows * ix + iy."""
+    ix, iy = np.meshgrid(np.arange(config.cols), np.arange(config.rows), indexing="ij")
+    index = np.stack([ix.ravel(), iy.ravel()], axis=1)
+    return index, index * config.pitch
+
+
+def object_spawn_z(obj: SurfaceObject) -> float:
+    """Height [m] of the object's centre when released DROP_HEIGHT above the rest-pose plates."""
+    return top_plate_rest_z() + C.DROP_HEIGHT + obj.height / 2.0
+
+
+def _add_object(spec: mujoco.MjSpec, obj: SurfaceObject, config: SurfaceConfig) -> None:
+    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
+    body.add_freejoint(name="object_free")
+    common = dict(name="object", mass=obj.mass, rgba=[0.3, 0.6, 0.9, 0.9], condim=3,
+                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
+    if isinstance(obj, BoxObject):
+        body.add_geom(type=_BOX, size=np.array(obj.size) / 2, **common)
+    elif isinstance(obj, CylinderObject):
+        quat = [1.0, 0.0, 0.0, 0.0] if obj.upright else [math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0]
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[obj.radius, obj.length / 2, 0], quat=quat, **common)
+    else:
+        raise TypeError(f"unsupported object type {type(obj).__name__}")
+    body.add_site(name="object_centre")
+    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
+        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
+
+
+def surface_spec(config: SurfaceConfig, obj: SurfaceObject) -> mujoco.MjSpec:
+    """The whole surface with ``config.rows x config.cols`` modules and the object."""
+    spec = mujoco.MjSpec()
+    spec.modelname = "oripixel"
+    opt = spec.option
+    opt.timestep = config.timestep
+    opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    opt.tolerance = C.SOLVER_TOLERANCE
+    opt.ls_iterations = C.LS_ITERATIONS
+    opt.gravity = [0.0, 0.0, C.GRAVITY]
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 720
+    world = spec.worldbody
+    extent = np.array([(config.cols - 1) * config.pitch, (config.rows - 1) * config.pitch])
+    world.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[extent[0] + 1.0, extent[1] + 1.0, 0.05],
+                   pos=[extent[0] / 2, extent[1] / 2, 0.0], rgba=[0.2, 0.22, 0.25, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], contype=1, conaffinity=2)
+    world.add_light(pos=[extent[0] / 2, extent[1] / 2, 1.5], dir=[0, 0, -1], diffuse=[0.8, 0.8, 0.8])
+    world.add_camera(name="overview", pos=[extent[0] / 2, -0.55, 0.75], xyaxes=[1, 0, 0, 0, 0.8, 0.6])
+    module = canfield_module_spec(config)
+    index, centres = module_grid(config)
+    for (ix, iy), (x, y) in zip(index, centres):
+        frame = world.add_frame(pos=[x, y, 0.0])
+        spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
+    _add_object(spec, obj, config)
+    return spec
+
+
+def build_model(config: SurfaceConfig, obj: SurfaceObject) -> mujoco.MjModel:
+    """Compile the surface and object into an ``MjModel``."""
+    return surface_spec(config, obj).compile()
