@@ -1,0 +1,22 @@
+"""oripixel-gym: the Ori-Pixel origami robot surface as Gymnasium environments.
+
+``import oripixel_gym`` registers ``OriPixel-v0`` (simulation).
+"""
+
+from gymnasium.envs.registration import register, registry
+
+from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS
+from .evaluation import BatchEvaluator, evaluate_trial
+from .objects import OBJECTS, BoxObject, CylinderObject
+from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
+from .tasks import TASK_NAMES
+
+__version__ = "0.1.0"
+
+if "OriPixel-v0" not in registry:
+    register(id="OriPixel-v0", entry_point="oripixel_gym.envs.oripixel_v0:OriPixelEnv")
+
+__all__ = [
+    "BatchEvaluator", "BoxObject", "CylinderObject", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES", "PARAM_UNITS",
+    "PUBLISHED_PARAMS", "PUBLISHED_TASK", "TASK_NAMES", "evaluate_trial",
+]

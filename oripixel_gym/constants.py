@@ -45,7 +45,7 @@ SERVO_KP = 1.0  # N m / rad, the authors' optimisation script; reproduces the pr
 SETTLE_LEG_ANGLE = math.radians(45.0)  # every servo during the settle phase
 # Inactive modules retract fully. The authors command 85 deg on a servo measured from the
 # vertical, which is 5 deg above the horizontal in our B-joint angle (Eq. 1's theta).
-RETRACTED_LEG_ANGLE = math.radians(5.0)
+RETRACTED_LEG_ANGLE = SERVO_CTRL_RANGE[0]  # 5 deg, bounded by the servo range (5.7 deg)
 
 # Servo calibration of the prototype: the IK angle over [0, 90] deg is sent to the XL-320 as
 # [6, 60] deg (kinematic model to servo zero).

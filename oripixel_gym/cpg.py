@@ -38,8 +38,10 @@ SIGMA_INTERVALS = {+1: (0.0, math.pi), -1: (math.pi, 2.0 * math.pi)}
 # Tilt azimuth in the kinematic frame that drives along each world axis (authors' convention).
 AXIS_AZIMUTH = {"x": math.radians(150.0), "y": math.radians(60.0)}
 # World direction (+1 / -1 along the axis) that sigma in [0, pi] drives in our model, measured with
-# the published fast sets (see oripixel_gym.published).
-POSITIVE_SIGMA_DRIVES = {"x": -1, "y": +1}
+# the published fast sets (see oripixel_gym.published): near the top of the height cycle the tilt
+# swings back, and the plate centre, which leans with the tilt, carries the object against the
+# tilt azimuth (world +Y for the Y azimuth, world -X for the X azimuth).
+POSITIVE_SIGMA_DRIVES = {"x": +1, "y": -1}
 
 
 def parameter_bounds(sigma_sign: int | None) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,157 @@
+"""``OriPixel-v0``: one episode is one CPG trial on the simulated Ori-Pixel surface."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from .. import constants as C
+from ..evaluation import evaluate_trial, make_trial_setup, validate_start_xy
+from ..simulation import SurfaceSimulator
+
+OBSERVATION_NAMES = (
+    "object_size_x", "object_size_y", "object_size_z", "object_mass", "start_x", "start_y", "start_yaw",
+    "friction", "direction_x", "direction_y", "rotation_sense",
+)
+
+
+def default_config() -> dict[str, Any]:
+    """Keyword arguments of ``OriPixel-v0`` and their defaults (the paper's values)."""
+    return {
+        "task": "y+", "mode": None, "weights": None, "duration": C.TRIAL_DURATION, "settle": C.SETTLE_DURATION,
+        "obj": "i", "start_xy": None, "start_yaw": 0.0, "start_noise": 0.0, "control_rate": C.CONTROL_RATE,
+        "record_trajectory": False, "rows": C.GRID_ROWS, "cols": C.GRID_COLS, "pitch": C.GRID_PITCH,
+        "servo_kp": C.SERVO_KP, "joint_stiffness": C.JOINT_STIFFNESS, "joint_damping": C.JOINT_DAMPING,
+        "friction": C.FRICTION, "timestep": C.TIMESTEP, "render_mode": None, "width": 640, "height": 480,
+    }
+
+
+def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float) -> tuple[float, float]:
+    """Domain randomisation of the start pose: Gaussian offset of std ``noise`` [m] per axis."""
+    if noise <= 0.0:
+        return nominal_xy
+    offset = rng.normal(0.0, noise, size=2)
+    return float(nominal_xy[0] + offset[0]), float(nominal_xy[1] + offset[1])
+
+
+class OriPixelEnv(gym.Env):
+    """The Ori-Pixel surface carrying an object, driven by the paper's 8-parameter CPG.
+
+    One episode is one trial: ``reset`` places the object (the settled state of a start pose is
+    simulated once and cached), ``step(action)`` runs ``duration`` seconds of the CPG given by
+    ``action`` and returns ``terminated=True``.
+
+    ## Action space
+    ``Box(8,)`` float64, Table I of the paper:
+
+    | index | name      | unit | range                                        |
+    |-------|-----------|------|----------------------------------------------|
+    | 0     | h_amp     | m    | [0.005, 0.04]                                |
+    | 1     | psi_amp   | rad  | [0.35, 0.79]                                 |
+    | 2     | f         | Hz   | [0.1, 0.8]                                   |
+    | 3     | h_0       | m    | [0.02, 0.04]                                 |
+    | 4     | psi_0     | rad  | [-0.26, 0.26]                                |
+    | 5     | sigma     | rad  | [0, pi] or [pi, 2 pi], set by the task       |
+    | 6     | phi       | rad  | [0, 2 pi]                                    |
+    | 7     | epsilon   | -    | [0.1, 0.5] (contact ratio that activates)   |
+
+    A NaN, infinite or out-of-range action raises ``ValueError`` naming the parameter and range.
+    An action whose CPG leaves the IK workspace is not simulated: ``J = 1.0`` (reward -1) and
+    ``info["feasible"] = False``, metrics 0 (nothing moved).
+
+    ## Observation space
+    ``Box(11,)`` float64, the context of the trial (constant within an episode):
+    object size x, y, z [m], mass [kg], start x, y [m], start yaw [rad], friction [-],
+    task direction x, y (unit vector, 0 for rotation) and rotation sense (+1 ccw, -1 cw, 0).
+
+    ## Reward
+    ``reward = -J``, Eq. 4: ``J = alpha v + beta omega + gamma (max|roll| + max|pitch|) + varsigma max|dz|``
+    with v [m/s] the net displacement along the task direction per second (net planar distance per
+    second for rotation tasks), omega [rad/s] the yaw change in the commanded sense per second
+    (its magnitude for translation tasks), roll / pitch [rad] and dz [m] relative to the start.
+    Weights: ``fast`` (-1, 0, 0, 0), ``smooth`` (-0.2, 0.3, 0.3, 0.3), ``rotation`` (1, -1, 0, 0), or
+    ``weights=(alpha, beta, gamma, varsigma)``. ``info["reward_terms"]`` holds each term of -J.
+
+    ## Info
+    ``v, speed, omega, max_roll, max_pitch, max_z, z_std, displacement_x, displacement_y, yaw_change,
+    J, reward_terms, weights, feasible, object_left_surface, params, task`` and, with
+    ``record_trajectory=True``, ``trajectory`` (object pose every physics step, activation log).
+
+    ## Arguments
+    ``task`` ({x+, x-, y+, y-, cw, ccw}, world directions), ``mode``, ``weights``, ``duration`` [s],
+    ``settle`` [s], ``obj`` (Table II index "i".."iv" or a BoxObject / CylinderObject),
+    ``start_xy`` [m] (default: the middle of the side opposite the travel direction; between the
+    centre modules for rotation), ``start_yaw`` [rad], ``start_noise`` [m] (std of a random start
+    offset drawn from the reset seed), ``control_rate`` [Hz] (activation updates), ``record_trajectory``,
+    physics: ``rows``, ``cols``, ``pitch`` [m], ``servo_kp`` [N m/rad] (default 1, the paper states 5),
+    ``joint_stiffness`` [N m/rad], ``joint_damping`` [N m s/rad], ``friction``, ``timestep`` [s];
+    rendering: ``render_mode`` ("rgb_array"), ``width``, ``height`` [px].
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
+
+    def __init__(self, render_mode: str | None = None, width: int = 640, height: int = 480,
+                 start_noise: float = 0.0, **kwargs):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        if not (np.isfinite(start_noise) and 0.0 <= start_noise <= 0.1):
+            raise ValueError(f"start_noise = {start_noise!r} m is outside its valid range [0, 0.1]")
+        self.config, self.obj, self.settings, self.mode = make_trial_setup(**kwargs)
+        self.simulator = SurfaceSimulator(self.config, self.obj)
+        self.render_mode, self.width, self.height = render_mode, int(width), int(height)
+        self.start_noise = float(start_noise)
+        self._nominal_start = self.settings.start_xy
+        self._renderer = None
+        low, high = self.settings.action_bounds
+        self.action_space = spaces.Box(low=low, high=high, dtype=np.float64)
+        extent = max(self.config.rows, self.config.cols) * self.config.pitch
+        obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
+        obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
+        self.observation_space = spaces.Box(low=obs_low, high=obs_high, dtype=np.float64)
+
+    @property
+    def task(self):
+        return self.settings.task
+
+    def _observation(self) -> np.ndarray:
+        size = (*self.obj.footprint_xy, self.obj.height)
+        task = self.settings.task
+        direction = task.direction if task.direction is not None else np.zeros(2)
+        return np.array([*size, self.obj.mass, *self.settings.start_xy, self.settings.start_yaw,
+                         self.config.friction, *direction, float(task.rotation_sense)], dtype=np.float64)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        options = options or {}
+        nominal = validate_start_xy(options.get("start_xy", self._nominal_start), self.config)
+        start_xy = validate_start_xy(randomize_start(self.np_random, nominal, self.start_noise), self.config)
+        start_yaw = float(options.get("start_yaw", self.settings.start_yaw))
+        if not (np.isfinite(start_yaw) and -math.pi <= start_yaw <= math.pi):
+            raise ValueError(f"start_yaw = {start_yaw!r} rad is outside its valid range [-pi, pi]")
+        self.settings = replace(self.settings, start_xy=start_xy, start_yaw=start_yaw)
+        self.simulator.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
+        return self._observation(), {"start_xy": self.settings.start_xy, "start_yaw": self.settings.start_yaw}
+
+    def step(self, action):
+        result = evaluate_trial(self.simulator, self.settings, action)
+        return self._observation(), result.reward, True, False, result.info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None:
+            import mujoco
+
+            self._renderer = mujoco.Renderer(self.simulator.model, height=self.height, width=self.width)
+        self._renderer.update_scene(self.simulator.data, camera="overview")
+        return self._renderer.render()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

@@ -1,0 +1,169 @@
+"""One CPG trial on the simulated surface, at the cost of the physics engine.
+
+The CPG is open loop in time, so every servo target of a trial is computed up front in one
+vectorised IK pass over all roles and instants. Module activation is closed loop: at each control
+tick (``control_rate`` Hz) the object's pose gives every module's contact ratio, and the chunk of
+physics steps up to the next tick is driven with the precomputed targets of the active modules.
+The settled state of an object start pose is computed once per simulator and reused.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from . import constants as C
+from .cpg import role_leg_angles
+from .metrics import Trajectory, quat_to_rpy
+from .model import SurfaceConfig, build_model, module_grid, object_spawn_z
+from .coverage import module_plate_boxes
+from .objects import SurfaceObject
+from .tasks import Task
+
+STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
+
+
+def yaw_quat(yaw: float) -> np.ndarray:
+    """Unit quaternion (w, x, y, z) of a rotation by ``yaw`` [rad] about z."""
+    return np.array([np.cos(yaw / 2.0), 0.0, 0.0, np.sin(yaw / 2.0)])
+
+
+@dataclass
+class TrialRecord:
+    """What one trial produced: the object trajectory, its start pose and the activation log."""
+
+    trajectory: Trajectory
+    start_pos: np.ndarray  # (3,) m, object centre when the CPG starts
+    start_quat: np.ndarray  # (4,)
+    active: np.ndarray  # (n_ticks, n_modules) bool, module activation at each control tick
+
+
+class SettleCache:
+    """Settled simulator states keyed by object start pose; shared by simulators of one model."""
+
+    def __init__(self):
+        self._states: dict[tuple, np.ndarray] = {}
+        self._lock = threading.Lock()
+
+    def get_or_compute(self, key: tuple, compute: Callable[[], np.ndarray]) -> np.ndarray:
+        """The state stored under ``key``; computed (once, other threads wait) on first use."""
+        with self._lock:
+            if key not in self._states:
+                self._states[key] = compute()
+            return self._states[key]
+
+    def __len__(self) -> int:
+        return len(self._states)
+
+
+class SurfaceSimulator:
+    """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model."""
+
+    def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,
+                 _settle_cache: SettleCache | None = None):
+        self.config, self.obj = config, obj
+        self.model = _model if _model is not None else build_model(config, obj)
+        self.data = mujoco.MjData(self.model)
+        self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
+        self.grid_index, self.module_xy = module_grid(config)
+        self.plate_min, self.plate_max = module_plate_boxes(self.module_xy)
+        self.plate_area = float(np.prod(self.plate_max[0] - self.plate_min[0]))
+        self._object_qpos = self.model.jnt_qposadr[self.model.joint("object_free").id]
+        self._object_dof = self.model.jnt_dofadr[self.model.joint("object_free").id]
+        self._state = np.empty(mujoco.mj_stateSize(self.model, STATE_SPEC))
+
+    @property
+    def n_modules(self) -> int:
+        return self.config.n_modules
+
+    def clone(self) -> "SurfaceSimulator":
+        """A simulator sharing this one's model and settle cache, with its own ``MjData``."""
+        return SurfaceSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
+
+    # --- object pose and activation --------------------------------------------------------------
+    def object_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Object centre (3,) [m] and orientation quaternion (4,) from the pose sensors."""
+        return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
+
+    def contact_ratio(self, centre_xy: np.ndarray, yaw: float) -> np.ndarray:
+        """Fraction (M,) of every module's top-plate square covered by the object's footprint."""
+        return self.obj.covered_area(centre_xy, yaw, self.plate_min, self.plate_max) / self.plate_area
+
+    # --- settling --------------------------------------------------------------------------------
+    def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> np.ndarray:
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        d.qpos[self._object_qpos:self._object_qpos + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
+        d.qpos[self._object_qpos + 3:self._object_qpos + 7] = yaw_quat(start_yaw)
+        d.ctrl[:] = C.SETTLE_LEG_ANGLE
+        n_steps = int(round(settle_duration / m.opt.timestep))
+        if n_steps:
+            mujoco.mj_step(m, d, nstep=n_steps)
+        else:
+            mujoco.mj_forward(m, d)
+        state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
+        mujoco.mj_getState(m, d, state, STATE_SPEC)
+        return state
+
+    def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> None:
+        """Put the simulator in the settled state of this start pose (computed on first use)."""
+        key = (float(start_xy[0]), float(start_xy[1]), float(start_yaw), float(settle_duration))
+        state = self.settle_cache.get_or_compute(key, lambda: self._settle(start_xy, start_yaw, settle_duration))
+        mujoco.mj_setState(self.model, self.data, state, STATE_SPEC)
+        mujoco.mj_forward(self.model, self.data)
+
+    # --- one trial -------------------------------------------------------------------------------
+    def run_trial(
+        self,
+        params: np.ndarray,
+        task: Task,
+        start_xy,
+        start_yaw: float = 0.0,
+        duration: float = C.TRIAL_DURATION,
+        settle_duration: float = C.SETTLE_DURATION,
+        control_rate: float = C.CONTROL_RATE,
+        frame_callback: Callable[[mujoco.MjData], None] | None = None,
+        frame_rate: float = 30.0,
+    ) -> TrialRecord:
+        """Settle (cached), then run ``duration`` s of the CPG ``params`` under ``task``'s motion plan.
+
+        ``frame_callback(data)`` is called at ``frame_rate`` Hz (for video) if given.
+        """
+        m, d = self.model, self.data
+        self.reset_to_settled(start_xy, start_yaw, settle_duration)
+        dt = m.opt.timestep
+        n_steps = int(round(duration / dt))
+        steps_per_tick = max(1, int(round(1.0 / (control_rate * dt))))
+        steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
+        t = np.arange(n_steps) * dt
+        role_targets, _ = role_leg_angles(params, task.plan.roles, t)  # (n_steps, n_roles, 3)
+        retracted = np.full(3, C.RETRACTED_LEG_ANGLE)
+        epsilon = params[7]
+
+        start_pos, start_quat = self.object_pose()
+        pos = np.empty((n_steps, 3))
+        quat = np.empty((n_steps, 4))
+        active_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.n_modules), bool)
+        for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
+            last = min(first + steps_per_tick, n_steps)
+            centre, q = self.object_pose()
+            yaw = quat_to_rpy(q)[2]
+            active = self.contact_ratio(centre[:2], yaw) >= epsilon
+            role = task.plan.assign_roles(self.grid_index, self.module_xy, centre[:2])
+            source = np.where(active, role, -1)
+            active_log[tick] = source >= 0
+            chunk = role_targets[first:last][:, np.maximum(source, 0), :]
+            chunk[:, source < 0, :] = retracted
+            controls = chunk.reshape(last - first, -1)
+            for i, k in enumerate(range(first, last)):
+                d.ctrl[:] = controls[i]
+                mujoco.mj_step(m, d)
+                pos[k] = d.sensordata[:3]
+                quat[k] = d.sensordata[3:7]
+                if frame_callback is not None and k % steps_per_frame == 0:
+                    frame_callback(d)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, active_log)
