@@ -17,10 +17,9 @@ import mujoco
 import numpy as np
 
 from . import constants as C
-from .cpg import role_leg_angles
+from .controller import REST, CPGController, SurfaceLayout, module_targets
 from .metrics import Trajectory, quat_to_rpy
-from .model import SurfaceConfig, build_model, module_grid, object_spawn_z
-from .coverage import module_plate_boxes
+from .model import SurfaceConfig, build_model, object_spawn_z
 from .objects import SurfaceObject
 from .tasks import Task
 
@@ -69,9 +68,7 @@ class SurfaceSimulator:
         self.model = _model if _model is not None else build_model(config, obj)
         self.data = mujoco.MjData(self.model)
         self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
-        self.grid_index, self.module_xy = module_grid(config)
-        self.plate_min, self.plate_max = module_plate_boxes(self.module_xy)
-        self.plate_area = float(np.prod(self.plate_max[0] - self.plate_min[0]))
+        self.layout = SurfaceLayout.from_config(config)
         self._object_qpos = self.model.jnt_qposadr[self.model.joint("object_free").id]
         self._object_dof = self.model.jnt_dofadr[self.model.joint("object_free").id]
         self._state = np.empty(mujoco.mj_stateSize(self.model, STATE_SPEC))
@@ -88,10 +85,6 @@ class SurfaceSimulator:
     def object_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Object centre (3,) [m] and orientation quaternion (4,) from the pose sensors."""
         return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
-
-    def contact_ratio(self, centre_xy: np.ndarray, yaw: float) -> np.ndarray:
-        """Fraction (M,) of every module's top-plate square covered by the object's footprint."""
-        return self.obj.covered_area(centre_xy, yaw, self.plate_min, self.plate_max) / self.plate_area
 
     # --- settling --------------------------------------------------------------------------------
     def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> np.ndarray:
@@ -140,9 +133,8 @@ class SurfaceSimulator:
         steps_per_tick = max(1, int(round(1.0 / (control_rate * dt))))
         steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
         t = np.arange(n_steps) * dt
-        role_targets, _ = role_leg_angles(params, task.plan.roles, t)  # (n_steps, n_roles, 3)
-        retracted = np.full(3, C.RETRACTED_LEG_ANGLE)
-        epsilon = params[7]
+        controller = CPGController(params, task, self.layout, self.obj)
+        role_targets = controller.role_targets(t)  # (n_steps, n_roles, 3)
 
         start_pos, start_quat = self.object_pose()
         pos = np.empty((n_steps, 3))
@@ -151,14 +143,9 @@ class SurfaceSimulator:
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
-            yaw = quat_to_rpy(q)[2]
-            active = self.contact_ratio(centre[:2], yaw) >= epsilon
-            role = task.plan.assign_roles(self.grid_index, self.module_xy, centre[:2])
-            source = np.where(active, role, -1)
-            active_log[tick] = source >= 0
-            chunk = role_targets[first:last][:, np.maximum(source, 0), :]
-            chunk[:, source < 0, :] = retracted
-            controls = chunk.reshape(last - first, -1)
+            sources = controller.module_sources(centre[:2], quat_to_rpy(q)[2])
+            active_log[tick] = sources != REST
+            controls = module_targets(role_targets[first:last], sources).reshape(last - first, -1)
             for i, k in enumerate(range(first, last)):
                 d.ctrl[:] = controls[i]
                 mujoco.mj_step(m, d)
