@@ -133,7 +133,7 @@ def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.nd
         metrics = {name: 0.0 for name in METRIC_NAMES}  # not simulated: the object stays put
         terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
         cost = C.INFEASIBLE_COST
-        info.update(metrics, feasible=False, object_left_surface=False)
+        info.update(metrics, feasible=False, object_left_surface=False, mean_active_modules=0.0)
     else:
         record = sim.run_trial(params, task, settings.start_xy, settings.start_yaw, settings.duration,
                                settings.settle, settings.control_rate)

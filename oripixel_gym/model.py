@@ -191,8 +191,8 @@ def _add_object(spec: mujoco.MjSpec, obj: SurfaceObject, config: SurfaceConfig) 
         spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
 
 
-def surface_spec(config: SurfaceConfig, obj: SurfaceObject) -> mujoco.MjSpec:
-    """The whole surface with ``config.rows x config.cols`` modules and the object."""
+def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjSpec:
+    """The whole surface with ``config.rows x config.cols`` modules and the object (if any)."""
     spec = mujoco.MjSpec()
     spec.modelname = "oripixel"
     opt = spec.option
@@ -216,10 +216,11 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject) -> mujoco.MjSpec:
     for (ix, iy), (x, y) in zip(index, centres):
         frame = world.add_frame(pos=[x, y, 0.0])
         spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
-    _add_object(spec, obj, config)
+    if obj is not None:
+        _add_object(spec, obj, config)
     return spec
 
 
-def build_model(config: SurfaceConfig, obj: SurfaceObject) -> mujoco.MjModel:
-    """Compile the surface and object into an ``MjModel``."""
+def build_model(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjModel:
+    """Compile the surface and object (None: the bare surface) into an ``MjModel``."""
     return surface_spec(config, obj).compile()

@@ -1,0 +1,221 @@
+"""Calibration of the prototype: which servo drives which leg, and how its angle maps to raw units.
+
+Angles
+------
+* ``theta`` [rad]: the IK / simulator leg angle (B joint elevation above the horizontal).
+* servo map angle ``s`` [deg]: the prototype's calibration of the kinematic model onto the servo,
+  :func:`~oripixel_gym.kinematics.servo_calibration_deg` ([0, 90] deg of theta -> [6, 60] deg).
+* raw position ``p`` [0 .. 1023, 300/1023 deg per unit]: what the XL-320 is sent and reports,
+  ``p = zero + direction * s / (300/1023)``. ``zero`` is the raw position at map angle 0 deg and
+  ``direction`` (+1 / -1) the sense in which the horn turns as the leg rises.
+
+File format (JSON; :data:`DEFAULT_CALIBRATION_PATH` is the documented default)::
+
+    {"format": "oripixel-calibration/1", "rows": 5, "cols": 5, "baudrate": 1000000,
+     "pose_transform": {"translation": [0, 0, 0], "yaw": 0.0},
+     "servos": [{"module": [ix, iy], "leg": k, "id": 1, "zero": 512.0, "direction": 1}, ...]}
+
+Servos are listed per module (ix, iy) and leg k (0..2, Eq. 1's leg order); the controller's
+servo order is ``3 * (rows * ix + iy) + k``, the actuator order of the MuJoCo model.
+``pose_transform`` maps motion-capture coordinates into the surface frame (module (0, 0) at the
+origin, x along columns): ``p_surface = Rz(yaw) p_mocap + translation`` [m, rad].
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import constants as C
+from ..kinematics import servo_calibration_deg, servo_calibration_inverse
+from . import xl320
+
+FORMAT = "oripixel-calibration/1"
+DEFAULT_CALIBRATION_PATH = Path(__file__).resolve().parents[2] / "envs_assets" / "default_calibration.json"
+DEFAULT_ZERO = 512.0  # raw position at map angle 0 deg in the default calibration (servo centre)
+LEGS_PER_MODULE = 3
+
+
+@dataclass(frozen=True)
+class PoseTransform:
+    """Rigid transform from the motion-capture frame to the surface frame: yaw [rad], translation [m]."""
+
+    translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    yaw: float = 0.0
+
+    def apply(self, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Position (3,) [m] and quaternion (4,) (w, x, y, z) in the surface frame."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        x, y, z = np.asarray(pos, float)
+        out_pos = np.array([c * x - s * y, s * x + c * y, z]) + np.asarray(self.translation)
+        hw, hz = math.cos(self.yaw / 2.0), math.sin(self.yaw / 2.0)
+        w, qx, qy, qz = np.asarray(quat, float)
+        out_quat = np.array([hw * w - hz * qz, hw * qx - hz * qy, hw * qy + hz * qx, hw * qz + hz * w])
+        return out_pos, out_quat
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """Servo map of a ``rows x cols`` surface; arrays are in controller order (3 k + leg)."""
+
+    rows: int
+    cols: int
+    ids: np.ndarray  # (n,) int, Dynamixel IDs
+    zero: np.ndarray  # (n,) raw position at map angle 0 deg
+    direction: np.ndarray  # (n,) +1 / -1
+    baudrate: int = xl320.DEFAULT_BAUDRATE
+    pose_transform: PoseTransform = PoseTransform()
+
+    def __post_init__(self):
+        n = LEGS_PER_MODULE * self.rows * self.cols
+        for name in ("ids", "zero", "direction"):
+            if np.shape(getattr(self, name)) != (n,):
+                raise ValueError(f"calibration {name} must have {n} entries ({self.rows} x {self.cols} modules x 3 legs)")
+        for i, sid in enumerate(self.ids):
+            if not 0 <= sid <= 252:
+                raise ValueError(f"{self.describe_index(i, with_id=False)}: id {sid} is outside [0, 252]")
+        ids, counts = np.unique(self.ids, return_counts=True)
+        if (counts > 1).any():
+            dup = int(ids[counts > 1][0])
+            where = ", ".join(self.describe_index(int(i), with_id=False) for i in np.flatnonzero(self.ids == dup))
+            raise ValueError(f"servo id {dup} is assigned twice: {where}")
+        for i in range(n):
+            if self.direction[i] not in (-1, 1):
+                raise ValueError(f"{self.describe_index(i)}: direction must be +1 or -1, got {self.direction[i]}")
+            if not np.isfinite(self.zero[i]):
+                raise ValueError(f"{self.describe_index(i)}: zero must be a finite raw position")
+        lo, hi = np.sort(self.theta_to_raw(np.array(C.SERVO_CTRL_RANGE)[:, None]), axis=0)
+        bad = np.flatnonzero((lo < 0) | (hi > xl320.POSITION_MAX))
+        if bad.size:
+            i = int(bad[0])
+            raise ValueError(f"{self.describe_index(i)}: the leg range {C.SERVO_CTRL_RANGE} rad maps to raw "
+                             f"[{lo[i]:.1f}, {hi[i]:.1f}], outside the servo's [0, {xl320.POSITION_MAX}]; check its zero")
+        if self.baudrate not in xl320.BAUD_CODES.values():
+            raise ValueError(f"baudrate must be one of the XL-320's {sorted(xl320.BAUD_CODES.values())}, got {self.baudrate}")
+
+    # --- naming -----------------------------------------------------------------------------------
+    @property
+    def n_servos(self) -> int:
+        return len(self.ids)
+
+    def module_leg(self, index: int) -> tuple[tuple[int, int], int]:
+        """Module (ix, iy) and leg k of controller index ``index``."""
+        k, leg = divmod(int(index), LEGS_PER_MODULE)
+        return divmod(k, self.rows), leg
+
+    def describe_index(self, index: int, with_id: bool = True) -> str:
+        """E.g. ``"servo id 14 (module (1, 1), leg 1)"``."""
+        (ix, iy), leg = self.module_leg(index)
+        where = f"module ({ix}, {iy}), leg {leg}"
+        return f"servo id {int(self.ids[index])} ({where})" if with_id else where
+
+    def describe_id(self, servo_id: int) -> str:
+        """Description of a Dynamixel ID; IDs not in the map are named as such."""
+        index = np.flatnonzero(self.ids == servo_id)
+        return self.describe_index(int(index[0])) if index.size else f"servo id {servo_id} (not in the calibration)"
+
+    # --- angle conversions ------------------------------------------------------------------------
+    def theta_to_raw(self, theta: np.ndarray) -> np.ndarray:
+        """Raw position (float, ..., n) of leg angles ``theta`` [rad] (..., n), unclamped."""
+        return self.zero + self.direction * servo_calibration_deg(theta) / xl320.DEG_PER_UNIT
+
+    def raw_to_theta(self, raw: np.ndarray) -> np.ndarray:
+        """Leg angle [rad] (..., n) of raw positions (..., n)."""
+        return servo_calibration_inverse(self.direction * (np.asarray(raw, float) - self.zero) * xl320.DEG_PER_UNIT)
+
+    def command(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Goal positions for leg angles ``theta`` [rad] (..., n): clamped to the servo range.
+
+        Returns ``(raw, clamped)``: integer raw positions in [0, 1023] of the angles clamped to
+        :data:`~oripixel_gym.constants.SERVO_CTRL_RANGE`, and where a target had to be clamped.
+        """
+        theta = np.asarray(theta, float)
+        lo, hi = C.SERVO_CTRL_RANGE
+        safe = np.clip(np.nan_to_num(theta, nan=C.RETRACTED_LEG_ANGLE), lo, hi)
+        raw = np.clip(np.rint(self.theta_to_raw(safe)), 0, xl320.POSITION_MAX).astype(np.int64)
+        return raw, (safe != theta)
+
+    # --- files ------------------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        servos = []
+        for i in range(self.n_servos):
+            (ix, iy), leg = self.module_leg(i)
+            servos.append({"module": [ix, iy], "leg": leg, "id": int(self.ids[i]),
+                           "zero": float(self.zero[i]), "direction": int(self.direction[i])})
+        return {"format": FORMAT, "rows": self.rows, "cols": self.cols, "baudrate": self.baudrate,
+                "pose_transform": {"translation": list(self.pose_transform.translation), "yaw": self.pose_transform.yaw},
+                "servos": servos}
+
+    def save(self, path: str | Path) -> Path:
+        """Write the calibration as JSON, one servo per line."""
+        spec = self.to_dict()
+        servos = spec.pop("servos")
+        head = json.dumps(spec, indent=1)[:-2]
+        lines = ",\n  ".join(json.dumps(entry) for entry in servos)
+        path = Path(path)
+        path.write_text(f'{head},\n "servos": [\n  {lines}\n ]\n}}\n')
+        return path
+
+    @classmethod
+    def from_dict(cls, spec: dict, source: str = "calibration") -> "Calibration":
+        if spec.get("format") != FORMAT:
+            raise ValueError(f"{source}: format must be {FORMAT!r}, got {spec.get('format')!r}")
+        rows, cols = int(spec["rows"]), int(spec["cols"])
+        n = LEGS_PER_MODULE * rows * cols
+        ids, zero, direction = np.full(n, -1), np.zeros(n), np.zeros(n, int)
+        seen = np.zeros(n, bool)
+        for entry in spec["servos"]:
+            ix, iy = (int(v) for v in entry["module"])
+            leg = int(entry["leg"])
+            if not (0 <= ix < cols and 0 <= iy < rows and 0 <= leg < LEGS_PER_MODULE):
+                raise ValueError(f"{source}: entry {entry} names a module/leg outside the {rows} x {cols} grid")
+            i = LEGS_PER_MODULE * (rows * ix + iy) + leg
+            if seen[i]:
+                raise ValueError(f"{source}: module ({ix}, {iy}), leg {leg} is listed twice")
+            seen[i] = True
+            ids[i], zero[i], direction[i] = int(entry["id"]), float(entry["zero"]), int(entry["direction"])
+        if not seen.all():
+            i = int(np.flatnonzero(~seen)[0])
+            k, leg = divmod(i, LEGS_PER_MODULE)
+            ix, iy = divmod(k, rows)
+            raise ValueError(f"{source}: no servo for module ({ix}, {iy}), leg {leg} ({int((~seen).sum())} missing)")
+        pt = spec.get("pose_transform", {})
+        transform = PoseTransform(tuple(float(v) for v in pt.get("translation", (0.0, 0.0, 0.0))), float(pt.get("yaw", 0.0)))
+        return cls(rows, cols, ids, zero, direction, int(spec.get("baudrate", xl320.DEFAULT_BAUDRATE)), transform)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Calibration":
+        path = Path(path)
+        try:
+            spec = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise ValueError(f"cannot read calibration file {path}: {exc}") from exc
+        try:
+            return cls.from_dict(spec, str(path))
+        except (KeyError, TypeError) as exc:
+            raise ValueError(f"{path}: malformed calibration entry ({exc!r})") from exc
+
+    @classmethod
+    def default(cls, rows: int = C.GRID_ROWS, cols: int = C.GRID_COLS) -> "Calibration":
+        """The default map: id = 3 k + leg + 1, zero at the servo centre (raw 512), direction +1."""
+        n = LEGS_PER_MODULE * rows * cols
+        return cls(rows, cols, np.arange(1, n + 1), np.full(n, DEFAULT_ZERO), np.ones(n, int))
+
+
+def resolve_calibration(calibration: "str | Path | Calibration | None", rows: int, cols: int) -> Calibration:
+    """The calibration of a ``rows x cols`` surface from a file, an object, or the default (None)."""
+    if calibration is None:
+        calib = Calibration.load(DEFAULT_CALIBRATION_PATH) if (rows, cols) == (C.GRID_ROWS, C.GRID_COLS) \
+            else Calibration.default(rows, cols)
+    elif isinstance(calibration, Calibration):
+        calib = calibration
+    else:
+        calib = Calibration.load(calibration)
+    if (calib.rows, calib.cols) != (rows, cols):
+        raise ValueError(f"calibration is for a {calib.rows} x {calib.cols} surface, the env has {rows} x {cols} "
+                         "(rows x cols)")
+    return calib

@@ -1,0 +1,157 @@
+"""OriPixel-v0: API, inputs, determinism and the published parameter sets."""
+
+import math
+import os
+import subprocess
+import sys
+import textwrap
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import oripixel_gym
+from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK
+from oripixel_gym.metrics import METRIC_NAMES
+
+SMALL = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.2)  # a 200 mm plate on 3 x 3 modules
+Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y in our model
+
+
+def run_with_egl(code: str, timeout: float = 300) -> str:
+    """Run ``code`` in a fresh interpreter with MuJoCo's headless EGL backend."""
+    env = {**os.environ, "MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl"}
+    out = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], env=env, capture_output=True, text=True,
+                         timeout=timeout)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return out.stdout
+
+
+def test_check_env_and_headless_rendering(tmp_path):
+    out = run_with_egl(f"""
+        import gymnasium as gym, numpy as np, oripixel_gym
+        from gymnasium.utils.env_checker import check_env
+        from oripixel_gym.render import record_episode_video
+        env = gym.make("OriPixel-v0", task="y-", rows=3, cols=3, obj="ii", duration=0.05, settle=0.05, render_mode="rgb_array",
+                       width=160, height=120)
+        check_env(env.unwrapped, skip_render_check=False)
+        env.reset(seed=0)
+        frame = env.render()
+        assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8 and frame.std() > 5
+        path = record_episode_video(env, oripixel_gym.PUBLISHED_PARAMS["fast", "Y+"], r"{tmp_path / 'ep.mp4'}", fps=20)
+        print("ok", path.stat().st_size)
+    """)
+    assert out.startswith("ok") and int(out.split()[1]) > 1000
+
+
+def test_step_is_one_terminated_trial_with_every_info_term():
+    env = gym.make("OriPixel-v0", task="y-", **SMALL)
+    obs, info = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    obs, reward, terminated, truncated, info = env.step(Y_SET)
+    assert terminated and not truncated
+    for key in (*METRIC_NAMES, "J", "weights", "feasible", "reward_terms", "object_left_surface"):
+        assert key in info
+    assert info["feasible"] and reward == pytest.approx(-info["J"])
+    assert sum(info["reward_terms"].values()) == pytest.approx(reward)
+    assert info["weights"] == (-1.0, 0.0, 0.0, 0.0)
+
+
+def test_spaces_follow_table_1_and_the_task_direction():
+    for task, sigma in (("x+", (0, math.pi)), ("y+", (math.pi, 2 * math.pi)), ("cw", (0, math.pi))):
+        space = gym.make("OriPixel-v0", task=task, **SMALL).action_space
+        assert space.shape == (8,)
+        assert (space.low[5], space.high[5]) == pytest.approx(sigma)
+        assert (space.low[0], space.high[0]) == (0.005, 0.04) and (space.low[7], space.high[7]) == (0.1, 0.5)
+
+
+def test_bad_inputs_raise_clear_errors():
+    env = gym.make("OriPixel-v0", task="y-", **SMALL)
+    env.reset(seed=0)
+    bad = Y_SET.copy()
+    bad[2] = np.nan
+    with pytest.raises(ValueError, match=r"parameter f = nan Hz is outside its valid range \[0.1, 0.8\]"):
+        env.step(bad)
+    with pytest.raises(ValueError, match="sigma"):
+        gym.make("OriPixel-v0", task="y+", **SMALL).unwrapped.step(Y_SET)  # sigma in [0, pi] is not y+
+    for kwargs, match in ((dict(task="z+"), "task must be one of"), (dict(mode="slow"), "mode must be one of"),
+                          (dict(friction=-0.1), "friction"), (dict(duration=0.0), "duration"),
+                          (dict(start_xy=(2.0, 0.1)), "start_xy"), (dict(weights=(1, 2)), "weights"),
+                          (dict(obj="vii"), "obj must be one of")):
+        with pytest.raises(ValueError, match=match):
+            gym.make("OriPixel-v0", **{**SMALL, **kwargs})
+    with pytest.raises(TypeError, match="unknown argument"):
+        gym.make("OriPixel-v0", **SMALL, gravity=1.0)
+
+
+def test_infeasible_action_is_answered_without_simulating():
+    env = gym.make("OriPixel-v0", task="x+", **SMALL)
+    env.reset(seed=0)
+    time_before = env.unwrapped.simulator.data.time
+    action = np.array([0.04, 0.79, 0.5, 0.04, 0.26, 1.0, math.pi, 0.2])
+    _, reward, terminated, _, info = env.step(action)
+    assert reward == -1.0 and terminated and info["feasible"] is False
+    assert env.unwrapped.simulator.data.time == time_before
+
+
+def test_same_seed_and_action_give_identical_results():
+    results = []
+    for _ in range(2):
+        env = gym.make("OriPixel-v0", task="y-", start_noise=0.01, record_trajectory=True, **SMALL)
+        env.reset(seed=123)
+        results.append(env.step(Y_SET))
+    (_, r1, *_, i1), (_, r2, *_, i2) = results
+    assert r1 == r2
+    np.testing.assert_array_equal(i1["trajectory"]["pos"], i2["trajectory"]["pos"])
+    env.reset(seed=124)
+    assert env.unwrapped.settings.start_xy != results[0][4]["trajectory"]["start_pos"][:2].tolist()
+
+
+def test_settled_state_is_reused_by_later_episodes():
+    env = gym.make("OriPixel-v0", task="y-", **SMALL).unwrapped
+    env.reset(seed=0)
+    cache = env.simulator.settle_cache
+    assert len(cache) == 1
+    _, r1, *_ = env.step(Y_SET)
+    env.reset(seed=1)
+    _, r2, *_ = env.step(Y_SET)
+    assert len(cache) == 1 and r1 == r2
+
+
+@pytest.mark.parametrize("friction", [0.5, 0.4])
+def test_published_fast_sets_move_object_i_steadily_along_one_axis(friction):
+    """Full 5 x 5 surface, object i, 5 s trials: at least 10 mm/s along the set's world axis."""
+    for label in ("X+", "X-", "Y+", "Y-"):
+        task = PUBLISHED_TASK[label]
+        batch = oripixel_gym.BatchEvaluator(workers=1, task=task, mode="fast", friction=friction, record_trajectory=True)
+        info = batch.evaluate([PUBLISHED_PARAMS["fast", label]])[0].info
+        batch.close()
+        axis = "xy".index(task[0])
+        along = info[f"displacement_{'xy'[axis]}"] * (1 if task[1] == "+" else -1)
+        across = info[f"displacement_{'xy'[1 - axis]}"]
+        assert info["v"] >= 0.010, (label, info["v"])
+        assert abs(across) < 0.1 * along
+        pos = info["trajectory"]["pos"]
+        half = len(pos) // 2  # steady: both halves of the trial make progress
+        d1 = (pos[half, axis] - pos[0, axis]) * (1 if task[1] == "+" else -1)
+        d2 = (pos[-1, axis] - pos[half, axis]) * (1 if task[1] == "+" else -1)
+        assert d1 > 0.2 * along and d2 > 0.2 * along
+        assert not info["object_left_surface"]
+
+
+def test_smooth_y_set_shakes_less_than_fast_y_set():
+    with oripixel_gym.BatchEvaluator(task="y-", mode="smooth") as batch:
+        fast, smooth = batch.evaluate([PUBLISHED_PARAMS["fast", "Y+"], PUBLISHED_PARAMS["smooth", "Y+"]])
+    assert smooth.info["z_std"] < fast.info["z_std"]
+    assert smooth.info["v"] > 0.0
+
+
+@pytest.mark.parametrize("task, sense", [("cw", -1), ("ccw", +1)])
+def test_rotation_turns_object_i_in_the_commanded_sense(task, sense):
+    env = gym.make("OriPixel-v0", task=task, duration=3.0)
+    env.reset(seed=0)
+    _, reward, *_, info = env.step(PUBLISHED_PARAMS["fast", "Y+"])  # a hand-picked set: sigma in [0, pi]
+    assert sense * info["yaw_change"] > 0.15  # rad in 3 s
+    displacement = math.hypot(info["displacement_x"], info["displacement_y"])
+    assert displacement < 0.01
+    assert reward == pytest.approx(info["omega"] - info["v"])
