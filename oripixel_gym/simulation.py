@@ -38,7 +38,21 @@ class TrialRecord:
     trajectory: Trajectory
     start_pos: np.ndarray  # (3,) m, object centre when the CPG starts
     start_quat: np.ndarray  # (4,)
-    active: np.ndarray  # (n_ticks, n_modules) bool, module activation at each control tick
+    sources: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
+    steps_per_tick: int
+
+    @property
+    def active(self) -> np.ndarray:
+        return self.sources != REST
+
+    def controls(self, controller: CPGController, dt: float) -> np.ndarray:
+        """The servo targets (n_steps, nu) [rad] applied at every physics step of the trial."""
+        n_steps = len(self.trajectory.t)
+        role_targets = controller.role_targets(np.arange(n_steps) * dt)
+        per_tick = self.steps_per_tick
+        chunks = [module_targets(role_targets[k * per_tick:(k + 1) * per_tick], sources)
+                  for k, sources in enumerate(self.sources)]
+        return np.concatenate(chunks).reshape(n_steps, -1)
 
 
 class SettleCache:
@@ -139,12 +153,12 @@ class SurfaceSimulator:
         start_pos, start_quat = self.object_pose()
         pos = np.empty((n_steps, 3))
         quat = np.empty((n_steps, 4))
-        active_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.n_modules), bool)
+        sources_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.n_modules), np.int8)
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
             sources = controller.module_sources(centre[:2], quat_to_rpy(q)[2])
-            active_log[tick] = sources != REST
+            sources_log[tick] = sources
             controls = module_targets(role_targets[first:last], sources).reshape(last - first, -1)
             for i, k in enumerate(range(first, last)):
                 d.ctrl[:] = controls[i]
@@ -153,4 +167,4 @@ class SurfaceSimulator:
                 quat[k] = d.sensordata[3:7]
                 if frame_callback is not None and k % steps_per_frame == 0:
                     frame_callback(d)
-        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, active_log)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, sources_log, steps_per_tick)
