@@ -1,0 +1,244 @@
+"""``OriPixelReal-v0``: one episode is one CPG trial on the prototype (or the virtual Ori-Pixel).
+
+Same spaces, CPG, activation rule, IK and cost as ``OriPixel-v0``: a parameter set found in
+simulation runs unchanged here and the two rewards are comparable. What differs is where the
+physics happens: 75 XL-320s commanded at 20 Hz in position mode, and the object's pose streamed
+by a motion-capture system.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from contextlib import contextmanager
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from .. import constants as C
+from ..controller import CPGController, SurfaceLayout
+from ..cpg import cpg_feasible, validate_params
+from ..envs.oripixel_v0 import OriPixelEnv
+from ..evaluation import make_trial_setup
+from ..metrics import METRIC_NAMES, Trajectory, cost_terms, quat_to_rpy, trajectory_metrics
+from ..model import B_JOINT_HEIGHT, SurfaceConfig
+from .bus import ServoBus
+from .calibration import Calibration, resolve_calibration
+from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
+from .errors import PoseStreamError
+from .pose import DEFAULT_STALE_AFTER, PoseSource, make_pose_source
+
+logger = logging.getLogger(__name__)
+
+HARDWARE_INFO_KEY = "hardware"  # the one info key the real env adds to OriPixel-v0's
+
+
+def spaces_for(config: SurfaceConfig, action_bounds: tuple[np.ndarray, np.ndarray]) -> tuple[spaces.Box, spaces.Box]:
+    """Action and observation spaces of ``OriPixel-v0`` for ``config`` (same bounds, same dtype)."""
+    low, high = action_bounds
+    extent = max(config.rows, config.cols) * config.pitch
+    obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
+    obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
+    return (spaces.Box(low=low, high=high, dtype=np.float64),
+            spaces.Box(low=obs_low, high=obs_high, dtype=np.float64))
+
+
+def object_left_surface(config: SurfaceConfig, pos: np.ndarray) -> bool:
+    """``OriPixel-v0``'s rule: the object centre dropped to the module bases or left the grid."""
+    margin = C.TOP_PLATE_SIZE[0] / 2.0
+    hi = np.array([config.cols - 1, config.rows - 1]) * config.pitch + margin
+    outside = (pos[:, :2] < -margin).any() or (pos[:, :2] > hi).any()
+    return bool(outside or (pos[:, 2] < B_JOINT_HEIGHT).any())
+
+
+class OriPixelRealEnv(gym.Env):
+    """The Ori-Pixel prototype carrying an object, driven by the paper's 8-parameter CPG.
+
+    ``reset`` enables torque, holds the rest pose (every leg at 45 deg) for ``settle`` seconds
+    and waits until the object is seen; ``step(action)`` runs ``duration`` seconds of the CPG at
+    20 Hz on the hardware and returns ``terminated=True``; ``close`` brings the surface to its rest
+    pose, turns torque off and closes the port. On any exception inside ``reset`` / ``step``
+    (``KeyboardInterrupt`` included) the surface goes to its rest pose and torque is turned off
+    before the exception propagates.
+
+    Action and observation spaces, reward and ``info`` are those of ``OriPixel-v0`` (see
+    :class:`~oripixel_gym.envs.oripixel_v0.OriPixelEnv`), with these differences:
+
+    * the observation's start x, y [m] and yaw [rad] are the object's pose measured at ``reset``;
+    * the trajectory is the streamed poses received during the episode (receive time, monotonic
+      clock, from the first tick), and the CPG is sampled at the 20 Hz ticks;
+    * ``info["hardware"]`` (the one extra key) holds the tick timing summary, the tick log
+      (commanded and read-back positions, poses used, activation), bus retries, pose-stream
+      statistics and the log file written (with ``log_dir``).
+
+    Arguments: ``port`` (serial device of the bus), ``pose_source`` (``udp://HOST:PORT``,
+    ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`), ``calibration`` (JSON
+    file, a :class:`~.calibration.Calibration`, or None for the default), ``stale_after`` [s]
+    (pose age that stops an episode), ``pose_timeout`` [s] (wait for the object at reset),
+    ``rest_time`` [s] (rest pose held before torque off on errors and close), ``bus_retries``,
+    ``log_dir`` (one ``.npz`` per episode), ``control_rate`` [Hz] (default 20), and the
+    task / cost / timing / surface arguments of ``OriPixel-v0`` (``task``, ``mode``, ``weights``,
+    ``duration``, ``settle``, ``obj``, ``start_xy``, ``start_yaw``, ``record_trajectory``, ``rows``,
+    ``cols``, ``pitch``; simulator physics arguments are accepted and have no effect).
+    """
+
+    metadata = {"render_modes": [], "render_fps": int(C.HARDWARE_CONTROL_RATE)}
+
+    def __init__(self, port: str, pose_source: str | PoseSource = "udp://0.0.0.0:51001",
+                 calibration: str | Path | Calibration | None = None, stale_after: float = DEFAULT_STALE_AFTER,
+                 pose_timeout: float = 10.0, rest_time: float = 0.5, bus_retries: int = 2,
+                 log_dir: str | Path | None = None, control_rate: float = C.HARDWARE_CONTROL_RATE, **kwargs):
+        for name, value, lo, hi in (("pose_timeout", pose_timeout, 0.01, 600.0), ("rest_time", rest_time, 0.0, 10.0)):
+            if not (np.isfinite(value) and lo <= value <= hi):
+                raise ValueError(f"{name} = {value!r} s is outside its valid range [{lo}, {hi}]")
+        self.config, self.obj, self.settings, self.mode = make_trial_setup(control_rate=control_rate, **kwargs)
+        self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
+        self.layout = SurfaceLayout.from_config(self.config)
+        self.action_space, self.observation_space = spaces_for(self.config, self.settings.action_bounds)
+        self.pose_timeout, self.rest_time = float(pose_timeout), float(rest_time)
+        self.log_dir = Path(log_dir) if log_dir is not None else None
+        self._episode = 0
+        self._ready = False
+        self.poses = pose_source if isinstance(pose_source, PoseSource) else \
+            make_pose_source(pose_source, stale_after, self.calibration.pose_transform)
+        try:
+            self.bus = ServoBus(port, self.calibration, bus_retries)
+        except BaseException:
+            self.poses.close()
+            raise
+        try:
+            self.bus.verify()
+        except BaseException:
+            self.bus.close()
+            self.poses.close()
+            raise
+        self.loop = ControlLoop(self.bus, self.poses, self.calibration, self.settings.control_rate)
+        self._closed = False
+
+    @property
+    def task(self):
+        return self.settings.task
+
+    _observation = OriPixelEnv._observation  # same layout, from self.obj / self.settings / self.config
+
+    # --- safety -----------------------------------------------------------------------------------
+    def _safe_stop(self) -> None:
+        """Rest pose for ``rest_time`` (sync writes only), then torque off; never raises."""
+        try:
+            self.loop.hold_rest(self.config.n_modules, self.rest_time)
+        except Exception as exc:
+            logger.warning("rest pose not reached before torque off: %s", exc)
+        finally:
+            try:
+                self.bus.torque_off()
+            except Exception as exc:
+                logger.error("torque off failed: %s", exc)
+
+    @contextmanager
+    def _safety(self):
+        try:
+            yield
+        except BaseException:
+            self._ready = False
+            self._safe_stop()
+            raise
+
+    # --- gym API ----------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        if self._closed:
+            raise RuntimeError("the env is closed")
+        n_settle = int(round(self.settings.settle * self.loop.rate))
+        with self._safety():
+            self.bus.torque_on()
+            self.loop.run(rest_command(self.config.n_modules), n_settle, require_pose=False)
+            pose = self.poses.wait_fresh(self.pose_timeout)
+        yaw = float(quat_to_rpy(pose.quat)[2])
+        self.settings = replace(self.settings, start_xy=(float(pose.pos[0]), float(pose.pos[1])), start_yaw=yaw)
+        self._ready = True
+        return self._observation(), {"start_xy": self.settings.start_xy, "start_yaw": self.settings.start_yaw}
+
+    def step(self, action):
+        low, high = self.settings.action_bounds
+        params = validate_params(action, low, high)
+        if not self._ready:
+            raise RuntimeError("call reset() before step(): each episode starts from a reset (the object is measured there)")
+        self._ready = False
+        task, settings = self.settings.task, self.settings
+        info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": task.name}
+        log: TickLog | None = None
+        if not cpg_feasible(params, task.plan.roles):
+            metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
+            terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
+            cost = C.INFEASIBLE_COST
+            info.update(metrics, feasible=False, object_left_surface=False)
+        else:
+            controller = CPGController(params, task, self.layout, self.obj)
+            n_ticks = int(round(settings.duration * self.loop.rate))
+            try:
+                with self._safety():
+                    start = self.poses.latest()
+                    log = self.loop.run(cpg_command(controller, self.loop.rate, settings.duration), n_ticks)
+                    samples = self.poses.between(log.t0, log.t0 + n_ticks / self.loop.rate)
+                    if not samples:
+                        raise PoseStreamError(f"no pose received from {self.poses.name} during the episode")
+            finally:
+                self._episode += 1
+                if self.log_dir is not None and self.loop.log is not None:
+                    self._save_log(self.loop.log, params)
+            traj = Trajectory(np.array([s.t - log.t0 for s in samples]), np.array([s.pos for s in samples]),
+                              np.array([s.quat for s in samples]))
+            metrics = trajectory_metrics(task, traj, start.pos, start.quat, settings.duration)
+            terms = cost_terms(metrics, settings.weights)
+            cost = float(sum(terms.values()))
+            active = np.array(log.active, bool)
+            info.update(metrics, feasible=True, object_left_surface=object_left_surface(self.config, traj.pos),
+                        mean_active_modules=float(active.sum(axis=1).mean()))
+            if settings.record_trajectory:
+                info["trajectory"] = {**traj.as_dict(), "active": active, "start_pos": start.pos,
+                                      "start_quat": start.quat}
+        info["J"] = cost
+        info["reward_terms"] = {name: -value for name, value in terms.items()}
+        info[HARDWARE_INFO_KEY] = self._hardware_info(log)
+        return self._observation(), -cost, True, False, info
+
+    def _hardware_info(self, log: TickLog | None) -> dict[str, Any]:
+        return {
+            "timing": log.summary() if log is not None else {},
+            "log": log.as_arrays(self.calibration) if log is not None else {},
+            "bus_retries": self.bus.stats.retries,
+            "pose_rejected": self.poses.rejected,
+            "pose_source": self.poses.name,
+            "log_file": str(self._log_path()) if (self.log_dir is not None and log is not None) else None,
+        }
+
+    def _log_path(self) -> Path:
+        return self.log_dir / f"episode_{self._episode:04d}.npz"
+
+    def _save_log(self, log: TickLog, params: np.ndarray) -> None:
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        samples = self.poses.between(log.t0, time.monotonic())
+        timing = log.summary()
+        np.savez_compressed(
+            self._log_path(), params=params, task=self.settings.task.name, period=log.period,
+            **log.as_arrays(self.calibration),
+            stream_t=np.array([s.t - log.t0 for s in samples]), stream_pos=np.array([s.pos for s in samples]).reshape(-1, 3),
+            stream_quat=np.array([s.quat for s in samples]).reshape(-1, 4),
+            **{f"timing_{k}": v for k, v in timing.items()})
+
+    def close(self):
+        """Rest pose, torque off, port closed, pose stream closed (idempotent)."""
+        if getattr(self, "_closed", True):
+            return
+        self._closed = True
+        self._ready = False
+        try:
+            self._safe_stop()
+        finally:
+            self.bus.close()
+            self.poses.close()

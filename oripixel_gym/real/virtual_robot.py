@@ -1,0 +1,250 @@
+"""The virtual Ori-Pixel: 75 XL-320s on a pseudo-terminal driving the MuJoCo model in real time.
+
+``oripixel-virtual-robot`` (or ``python -m oripixel_gym.real.virtual_robot``) opens a
+pseudo-terminal, prints ``PTY <path>`` and answers on it as the servos of the calibration
+(protocol 2.0, see :mod:`.virtual_servos`). Goal positions go through the calibration (raw ->
+servo map angle -> IK leg angle) into the position servos of the ``OriPixel-v0`` model, which is
+stepped against the wall clock; present positions come back from the B joints. The object's pose
+is published as JSON over UDP (``--pose-to``, default 127.0.0.1:51001) at ``--pose-rate`` Hz.
+The object starts settled at the start pose ``OriPixel-v0`` uses for ``--task``.
+
+Every ``--report-every`` seconds it prints the real-time factor (simulated / wall time) and the
+stepping load (share of wall time spent in ``mj_step``). When the model cannot keep up, the
+simulation runs slower than real time (the lag beyond 50 ms is dropped and reported); use the
+lighter options: ``--rows 3 --cols 3 --obj ii`` (3 x 3 grid, 200 mm plate) or ``--timestep 1e-3``.
+``--benchmark S`` steps unthrottled for S simulated seconds, prints the achievable real-time
+factor and exits.
+
+Faults (see :func:`.virtual_servos.parse_fault`; T counts from the servo's first torque-on):
+``--silent ID[@T]``, ``--corrupt ID[@T]`` with ``--corrupt-probability P``,
+``--hw-error ID[:BITS][@T]`` (bits of Hardware Error Status: 1 overload, 2 overheating,
+4 input voltage).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import signal
+import socket
+import sys
+import threading
+import time
+
+import mujoco
+import numpy as np
+
+from .. import constants as C
+from ..evaluation import make_trial_setup
+from ..simulation import SurfaceSimulator
+from .calibration import Calibration, resolve_calibration
+from . import xl320
+from .virtual_servos import Faults, PtyServer, ServoArray
+
+CHUNK_TIME = 0.005  # s of simulation per mj_step call between servo updates (200 Hz)
+MAX_LAG = 0.05  # s the simulation may fall behind the wall clock before the lag is dropped
+
+
+class VirtualOriPixel:
+    """The simulated surface behind a :class:`ServoArray`, stepped in real time.
+
+    Args:
+        calibration: servo map (defaults to the default calibration of the grid).
+        faults: injected bus faults.
+        pose_to: (host, port) the object's pose is sent to, or None.
+        pose_rate: poses per second [Hz] (of simulated time).
+        env_kwargs: ``OriPixel-v0`` arguments: ``task``, ``obj``, ``start_xy``, ``start_yaw``,
+            ``settle``, ``rows``, ``cols``, ``timestep`` and the other physics arguments.
+    """
+
+    def __init__(self, calibration: Calibration | None = None, faults: Faults | None = None,
+                 pose_to: tuple[str, int] | None = ("127.0.0.1", 51001), pose_rate: float = 100.0,
+                 seed: int = 0, **env_kwargs):
+        self.config, self.obj, self.settings, _ = make_trial_setup(**env_kwargs)
+        self.calibration = calibration or resolve_calibration(None, self.config.rows, self.config.cols)
+        if (self.calibration.rows, self.calibration.cols) != (self.config.rows, self.config.cols):
+            raise ValueError("calibration grid differs from the simulated grid")
+        self.sim = SurfaceSimulator(self.config, self.obj)
+        self.sim.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
+        m = self.sim.model
+        self.ids = [int(i) for i in self.calibration.ids]
+        self._joint_qpos = m.jnt_qposadr[m.actuator_trnid[:, 0]]
+        self._kp = m.actuator_gainprm[:, 0].copy()
+        self._kv = m.actuator_biasprm[:, 2].copy()
+        self.servos = ServoArray(self.ids, faults, seed=seed)
+        self._update_present()
+        goal, _ = self.calibration.command(self.sim.data.qpos[self._joint_qpos])
+        for sid, value in zip(self.ids, goal):
+            self.servos.servos[sid].set(xl320.GOAL_POSITION, int(value))
+        self._apply_torque(np.zeros(len(self.ids), bool))  # servos power up limp
+        self.pose_to, self.pose_rate = pose_to, float(pose_rate)
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM) if pose_to else None
+        self.server: PtyServer | None = None
+        self.sim_time = 0.0
+        self.poses_sent = 0
+
+    # --- servo <-> model --------------------------------------------------------------------------
+    def _apply_torque(self, torque: np.ndarray) -> None:
+        m = self.sim.model
+        m.actuator_gainprm[:, 0] = np.where(torque, self._kp, 0.0)
+        m.actuator_biasprm[:, 1] = np.where(torque, -self._kp, 0.0)
+        m.actuator_biasprm[:, 2] = np.where(torque, self._kv, 0.0)
+
+    def _apply_goals(self) -> None:
+        goal, torque = self.servos.goals(self.ids)
+        self._apply_torque(torque)
+        self.sim.data.ctrl[:] = np.clip(self.calibration.raw_to_theta(goal), *C.SERVO_CTRL_RANGE)
+
+    def _update_present(self) -> None:
+        theta = self.sim.data.qpos[self._joint_qpos]
+        self.servos.set_present(self.ids, self.calibration.theta_to_raw(theta))
+
+    def _publish_pose(self) -> None:
+        pos, quat = self.sim.object_pose()
+        message = {"t": time.time(), "sim_t": self.sim_time, "seq": self.poses_sent,
+                   "pos": pos.tolist(), "quat": quat.tolist()}
+        try:
+            self._sock.sendto(json.dumps(message).encode(), self.pose_to)
+        except OSError:  # nobody listening yet
+            pass
+        self.poses_sent += 1
+
+    # --- running ----------------------------------------------------------------------------------
+    def open(self) -> str:
+        """Start serving the servos on a new pseudo-terminal; returns its path."""
+        self.server = PtyServer(self.servos)
+        return self.server.path
+
+    def run(self, stop: threading.Event, duration: float | None = None, report_every: float = 2.0,
+            report=print) -> None:
+        """Step in real time until ``stop`` is set (or ``duration`` [s] of wall time)."""
+        m, d = self.sim.model, self.sim.data
+        dt = m.opt.timestep
+        chunk = max(1, int(round(CHUNK_TIME / dt)))
+        pose_every = 1.0 / self.pose_rate if self._sock else math.inf
+        next_pose = self.sim_time
+        wall0 = time.monotonic()
+        sim0 = self.sim_time
+        window = (wall0, self.sim_time, 0.0)  # wall, sim, stepping time at the window start
+        stepping = 0.0
+        dropped = 0.0
+        while not stop.is_set():
+            now = time.monotonic()
+            if duration is not None and now - wall0 >= duration:
+                break
+            behind = (now - wall0) - (self.sim_time - sim0) - dropped
+            if behind > MAX_LAG:
+                dropped += behind - MAX_LAG
+                behind = MAX_LAG
+            if behind < chunk * dt:
+                time.sleep(chunk * dt - behind)
+                continue
+            n = chunk
+            self._apply_goals()
+            t = time.perf_counter()
+            mujoco.mj_step(m, d, nstep=n)
+            stepping += time.perf_counter() - t
+            self.sim_time += n * dt
+            self._update_present()
+            if self.sim_time >= next_pose:
+                self._publish_pose()
+                next_pose += pose_every
+            if now - window[0] >= report_every:
+                wall = now - window[0]
+                report(f"RTF {(self.sim_time - window[1]) / wall:.3f} load {(stepping - window[2]) / wall:.3f} "
+                       f"sim_t {self.sim_time:.2f} s dropped {dropped:.3f} s", flush=True)
+                window = (now, self.sim_time, stepping)
+
+    def benchmark(self, sim_seconds: float) -> float:
+        """Real-time factor of unthrottled stepping (servo updates included) over ``sim_seconds``."""
+        m, d = self.sim.model, self.sim.data
+        with self.servos.lock:  # torque on, holding the settled pose, as after the env's reset
+            for servo in self.servos.servos.values():
+                servo.set(xl320.TORQUE_ENABLE, 1)
+        chunk = max(1, int(round(CHUNK_TIME / m.opt.timestep)))
+        n_chunks = max(1, int(round(sim_seconds / (chunk * m.opt.timestep))))
+        t = time.perf_counter()
+        for _ in range(n_chunks):
+            self._apply_goals()
+            mujoco.mj_step(m, d, nstep=chunk)
+            self._update_present()
+        return n_chunks * chunk * m.opt.timestep / (time.perf_counter() - t)
+
+    def close(self) -> None:
+        if self.server is not None:
+            self.server.close()
+            self.server = None
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None
+
+
+def _host_port(text: str) -> tuple[str, int]:
+    host, _, port = text.rpartition(":")
+    if not host or not port.isdigit():
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    return host, int(port)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="oripixel-virtual-robot", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--rows", type=int, default=C.GRID_ROWS)
+    p.add_argument("--cols", type=int, default=C.GRID_COLS)
+    p.add_argument("--timestep", type=float, default=C.TIMESTEP, help="physics step [s] (1e-3 is lighter)")
+    p.add_argument("--obj", default="i", help="Table II object index (i .. iv)")
+    p.add_argument("--task", default="y+", help="start pose of this task's OriPixel-v0 episodes")
+    p.add_argument("--start-xy", type=float, nargs=2, metavar=("X", "Y"), help="object start [m]")
+    p.add_argument("--start-yaw", type=float, default=0.0, help="object start yaw [rad]")
+    p.add_argument("--settle", type=float, default=C.SETTLE_DURATION, help="settling before serving [s]")
+    p.add_argument("--friction", type=float, default=C.FRICTION)
+    p.add_argument("--calibration", help="calibration JSON (default: the default calibration)")
+    p.add_argument("--pose-to", type=_host_port, default=("127.0.0.1", 51001), metavar="HOST:PORT")
+    p.add_argument("--pose-rate", type=float, default=100.0, help="pose messages per second [Hz]")
+    p.add_argument("--report-every", type=float, default=2.0, help="real-time factor report period [s]")
+    p.add_argument("--duration", type=float, help="exit after this many seconds of wall time")
+    p.add_argument("--benchmark", type=float, metavar="SECONDS", help="print the unthrottled real-time factor and exit")
+    p.add_argument("--silent", action="append", default=[], metavar="ID[@T]", help="servo that stops answering")
+    p.add_argument("--corrupt", action="append", default=[], metavar="ID[@T]", help="servo whose status packets get a bad CRC")
+    p.add_argument("--corrupt-probability", type=float, default=1.0)
+    p.add_argument("--hw-error", action="append", default=[], metavar="ID[:BITS][@T]", help="servo raising a hardware error")
+    p.add_argument("--seed", type=int, default=0)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    faults = Faults.from_specs(args.silent, args.corrupt, args.hw_error, args.corrupt_probability)
+    kwargs = dict(task=args.task, obj=args.obj, start_yaw=args.start_yaw, settle=args.settle, rows=args.rows,
+                  cols=args.cols, timestep=args.timestep, friction=args.friction)
+    if args.start_xy is not None:
+        kwargs["start_xy"] = tuple(args.start_xy)
+    calibration = Calibration.load(args.calibration) if args.calibration else None
+    robot = VirtualOriPixel(calibration, faults, pose_to=args.pose_to, pose_rate=args.pose_rate,
+                            seed=args.seed, **kwargs)
+    grid = f"{args.rows} x {args.cols} grid, object {args.obj}, timestep {args.timestep:g} s"
+    if args.benchmark is not None:
+        rtf = robot.benchmark(args.benchmark)
+        print(f"BENCHMARK {grid}: real-time factor {rtf:.3f} (unthrottled, one core)", flush=True)
+        robot.close()
+        return 0
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    try:
+        path = robot.open()
+        print(f"PTY {path}", flush=True)
+        print(f"POSE udp://{args.pose_to[0]}:{args.pose_to[1]} at {args.pose_rate:g} Hz; {grid}; "
+              f"{len(robot.ids)} servos (ids {min(robot.ids)}..{max(robot.ids)})", flush=True)
+        print("READY", flush=True)
+        robot.run(stop, duration=args.duration, report_every=args.report_every)
+    finally:
+        robot.close()
+    print(f"STOPPED after {robot.sim_time:.2f} s simulated, {robot.servos.packets_in} packets, "
+          f"{robot.servos.corrupted_out} corrupted", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
