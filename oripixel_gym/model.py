@@ -224,3 +224,28 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
 def build_model(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjModel:
     """Compile the surface and object (None: the bare surface) into an ``MjModel``."""
     return surface_spec(config, obj).compile()
+
+
+ASSET_FILES = {"canfield_module.xml": None, "oripixel_5x5_object_i.xml": "i"}
+
+
+def write_mjcf_assets(directory) -> list:
+    """Write the MJCF of one module and of the default surface with object i into ``directory``.
+
+    The package ships these files in ``envs_assets/`` (regenerate with
+    ``python -c "import oripixel_gym.model as m; m.write_mjcf_assets('envs_assets')"``); the env
+    itself builds its model with ``MjSpec`` from the arguments it is given.
+    """
+    from pathlib import Path
+
+    from .objects import OBJECTS
+
+    directory = Path(directory)
+    written = []
+    for name, obj in ASSET_FILES.items():
+        spec = canfield_module_spec(SurfaceConfig()) if obj is None else surface_spec(SurfaceConfig(), OBJECTS[obj])
+        spec.compile()
+        path = directory / name
+        path.write_text(spec.to_xml())
+        written.append(path)
+    return written
