@@ -14,11 +14,15 @@ from typing import Any, Iterator, Sequence
 import numpy as np
 import pandas as pd
 import torch
-from hebo.design_space.design_space import DesignSpace
-from hebo.optimizers.hebo import HEBO
+from pymoo.config import Config as PymooConfig
 
-from .optimizers import Optimizer, derived_seed
-from .space import SearchSpace
+PymooConfig.warnings["not_compiled"] = False  # HEBO's acquisition search runs pymoo's pure-Python NSGA-II
+
+from hebo.design_space.design_space import DesignSpace  # noqa: E402
+from hebo.optimizers.hebo import HEBO  # noqa: E402
+
+from .optimizers import Optimizer, derived_seed  # noqa: E402
+from .space import SearchSpace  # noqa: E402
 
 
 @contextmanager

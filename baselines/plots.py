@@ -1,0 +1,70 @@
+"""Convergence plots: one run's best reward so far, and several optimisers' median curves."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Mapping
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .journal import best_so_far  # noqa: E402
+
+
+def _save(fig, path: Path) -> None:
+    tmp = path.with_name(path.stem + ".tmp" + path.suffix)
+    fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def plot_convergence(records: list[dict[str, Any]], path: Path, title: str,
+                     reference: tuple[str, float] | None = None) -> None:
+    """Best reward so far (line) and every evaluation's reward (dots; crosses: infeasible, not simulated).
+
+    ``records`` in index order; ``reference`` is an optional (label, reward) horizontal line.
+    """
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    n = np.arange(1, len(records) + 1)
+    rewards = np.array([r["reward"] for r in records], dtype=float)
+    feasible = np.array([bool(r["feasible"]) for r in records], dtype=bool)
+    if len(records):
+        ax.plot(n[feasible], rewards[feasible], ".", color="0.55", label="evaluation")
+        ax.plot(n[~feasible], rewards[~feasible], "x", color="0.75", ms=4, label="infeasible (not simulated)")
+        ax.step(n, best_so_far(records), where="post", color="C0", lw=2, label="best so far")
+    if reference is not None:
+        ax.axhline(reference[1], color="C3", ls="--", lw=1, label=reference[0])
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("reward = -J")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+def plot_median_curves(curves: Mapping[str, np.ndarray], path: Path, title: str,
+                       reference: tuple[str, float] | None = None) -> None:
+    """Median (line) and range over seeds (band) of best-so-far curves, one per optimiser.
+
+    ``curves[name]`` has shape (seeds, evaluations).
+    """
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for k, (name, runs) in enumerate(curves.items()):
+        runs = np.asarray(runs, float)
+        n = np.arange(1, runs.shape[1] + 1)
+        ax.plot(n, np.median(runs, axis=0), color=f"C{k}", lw=2, label=f"{name} (median of {runs.shape[0]})")
+        ax.fill_between(n, runs.min(axis=0), runs.max(axis=0), color=f"C{k}", alpha=0.15, lw=0)
+    if reference is not None:
+        ax.axhline(reference[1], color="k", ls="--", lw=1, label=reference[0])
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("best reward so far")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    _save(fig, path)

@@ -1,0 +1,369 @@
+"""Running an optimisation: the Python API behind ``oripixel-optimize``.
+
+:func:`optimize` starts a run in a new folder, :func:`resume` continues one; both return an
+:class:`OptimizationResult`. A run asks its optimiser for a batch, evaluates the batch in
+parallel on a backend, journals each evaluation as it finishes, tells the optimiser the costs
+J = -reward, and repeats until the budget is spent or (optionally) the best reward has not
+improved for a window of evaluations.
+
+Budget: every suggestion counts as one evaluation, including those whose CPG leaves the IK
+workspace. These are not simulated (the env scores them J = 1, reward -1, ``feasible`` False);
+they are journaled and told to the optimiser like any other, so it learns where the feasible
+region is, and the budget bounds the number of suggestions (and so the optimiser's own cost).
+
+Resume guarantees every index 0..budget-1 is evaluated exactly once: the batch being evaluated
+is saved (``pending_batch.json``) before its first evaluation starts, so a resumed run finishes
+that batch with the same parameter sets instead of asking again, after the optimiser has been
+brought back to where it was (:meth:`baselines.optimizers.Optimizer.restore`).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from oripixel_gym.cpg import PARAM_NAMES
+from oripixel_gym.evaluation import make_trial_setup
+from oripixel_gym.model import SurfaceConfig
+
+from .backends import BACKEND_NAMES, make_backend
+from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
+                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_json,
+                      write_csv, write_json_atomic)
+from .optimizers import OPTIMIZER_NAMES, make_optimizer
+from .plots import plot_convergence
+from .space import SearchSpace
+
+RUN_FORMAT = 1
+# OriPixel-v0 arguments a run may set (what BatchEvaluator takes; objects by their Table II name).
+ENV_ARGUMENTS = ("task", "mode", "weights", "duration", "settle", "obj", "start_xy", "start_yaw", "control_rate",
+                 *SurfaceConfig.__dataclass_fields__)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """What defines a run (and so what ``--resume`` must not change).
+
+    ``env``: ``OriPixel-v0`` keyword arguments (task, mode, obj, duration [s], settle [s],
+    friction, servo_kp [N m/rad], rows, cols, control_rate [Hz], ...); ``budget``: evaluations;
+    ``batch``: suggestions evaluated in parallel per optimiser step; ``seed``: the optimiser's;
+    ``early_stop``: stop when the best reward did not improve over this many evaluations (None: never).
+    """
+
+    env: dict[str, Any]
+    optimizer: str = "hebo"
+    budget: int = 200
+    batch: int = 8
+    seed: int = 0
+    early_stop: int | None = None
+
+    def validated(self) -> "RunConfig":
+        """This config checked (``ValueError`` naming the argument and its valid range) and
+        normalised: the env's mode resolved, every value a plain JSON type. Starts no simulation."""
+        unknown = sorted(set(self.env) - set(ENV_ARGUMENTS))
+        if unknown:
+            raise ValueError(f"unknown env argument(s) {unknown}; a run takes {list(ENV_ARGUMENTS)}")
+        if not isinstance(self.env.get("obj", "i"), str):
+            raise ValueError("obj must be an object name from Table II ('i'..'iv') so the run can be journaled")
+        env = {k: v for k, v in self.env.items() if v is not None}
+        for key in ("weights", "start_xy"):
+            if key in env:
+                env[key] = [float(v) for v in np.asarray(env[key], float).reshape(-1)]
+        _, _, _, mode = make_trial_setup(**env)  # raises ValueError / TypeError on a bad env argument
+        if mode != "custom":
+            env["mode"] = mode
+        if self.optimizer not in OPTIMIZER_NAMES:
+            raise ValueError(f"optimizer must be one of {OPTIMIZER_NAMES}, got {self.optimizer!r}")
+        _check_int("budget", self.budget, 1)
+        _check_int("batch", self.batch, 2 if self.optimizer == "cmaes" else 1,
+                   "cmaes: the batch is its population size" if self.optimizer == "cmaes" else "")
+        _check_int("seed", self.seed, 0)
+        if self.early_stop is not None:
+            _check_int("early_stop", self.early_stop, 1)
+        return replace(self, env=env, budget=int(self.budget), batch=int(self.batch), seed=int(self.seed),
+                       early_stop=None if self.early_stop is None else int(self.early_stop))
+
+    def batch_size(self, k: int) -> int:
+        """Number of evaluations in batch ``k`` (the last one is cut by the budget)."""
+        return min(self.batch, self.budget - k * self.batch)
+
+    @property
+    def n_batches(self) -> int:
+        return math.ceil(self.budget / self.batch)
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> "RunConfig":
+        return cls(env=dict(data["env"]), optimizer=data["optimizer"], budget=data["budget"], batch=data["batch"],
+                   seed=data["seed"], early_stop=data["early_stop"])
+
+
+def _check_int(name: str, value: Any, low: int, why: str = "") -> None:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise ValueError(f"{name} must be an integer >= {low}{f' ({why})' if why else ''}, got {value!r}")
+
+
+def validate_execution(workers: int | None, backend: str, address: str | None) -> int:
+    """Check how a run is executed; returns the number of workers (default: this machine's CPUs)."""
+    if workers is None:
+        workers = os.cpu_count() or 1
+    _check_int("workers", workers, 1)
+    if backend not in BACKEND_NAMES:
+        raise ValueError(f"backend must be one of {BACKEND_NAMES}, got {backend!r}")
+    if backend == "local" and address is not None:
+        raise ValueError("address is only used by the ray backend (backend='ray')")
+    if backend == "ray" and importlib.util.find_spec("ray") is None:
+        raise ValueError("backend 'ray' needs Ray installed: pip install 'oripixel-gym[ray]'")
+    return int(workers)
+
+
+def early_stopped(rewards: np.ndarray, window: int | None) -> bool:
+    """True if the best of the last ``window`` rewards is no better than the best before them."""
+    rewards = np.asarray(rewards, float)
+    if window is None or len(rewards) <= window:
+        return False
+    return bool(rewards[-window:].max() <= rewards[:-window].max())
+
+
+@dataclass
+class OptimizationResult:
+    """What a run found. ``records`` are the journal's lines in index order."""
+
+    out: Path
+    config: RunConfig
+    records: list[dict[str, Any]] = field(repr=False)
+    complete: bool  # budget spent or stopped early; False if interrupted
+    stopped_early: bool
+
+    @property
+    def best(self) -> dict[str, Any] | None:
+        """The journal record with the highest reward."""
+        return best_record(self.records)
+
+    @property
+    def best_reward(self) -> float:
+        return float(self.best["reward"]) if self.records else -math.inf
+
+    @property
+    def best_params(self) -> np.ndarray:
+        """The best 8 CPG parameters, ordered as ``PARAM_NAMES`` (env units)."""
+        if not self.records:
+            raise RuntimeError("no evaluation has been made")
+        return params_vector(self.best)
+
+    @property
+    def history(self) -> np.ndarray:
+        """Best reward so far after each evaluation."""
+        return best_so_far(self.records)
+
+
+def prepare_run_dir(out: str | os.PathLike) -> Path:
+    """Create the folder of a new run; ``ValueError`` if it is not empty or cannot be written."""
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"out {str(path)!r} is a file, not a folder")
+    if path.is_dir() and any(path.iterdir()):
+        raise ValueError(f"out {str(path)!r} is not empty; resume the run there or pick a new folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / ".write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise ValueError(f"out {str(path)!r} cannot be written: {exc.strerror or exc}") from exc
+    return path
+
+
+def load_run(out: str | os.PathLike) -> RunConfig:
+    """The configuration of the run in ``out``; ``ValueError`` if there is none."""
+    path = Path(out) / RUN_FILE
+    if not path.is_file():
+        raise ValueError(f"out {str(Path(out))!r} holds no run to resume (no {RUN_FILE})")
+    data = read_json(path)
+    if data.get("format") != RUN_FORMAT:
+        raise ValueError(f"{path}: unsupported run format {data.get('format')!r} (this version writes {RUN_FORMAT})")
+    if not os.access(Path(out), os.W_OK):
+        raise ValueError(f"out {str(Path(out))!r} cannot be written")
+    return RunConfig.from_json(data["config"]).validated()
+
+
+def write_run_file(run_dir: Path, config: RunConfig, space: SearchSpace) -> None:
+    write_json_atomic(run_dir / RUN_FILE, {
+        "format": RUN_FORMAT, "config": config.to_json(), "search_space": space.describe(),
+        "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    })
+
+
+def create_run(out: str | os.PathLike, config: RunConfig) -> Path:
+    """Check ``config`` and start a run folder ``out`` holding its ``run.json`` (no simulation).
+
+    Raises ``ValueError`` for a bad argument or a folder that is not empty or cannot be written.
+    """
+    config = config.validated()
+    space = SearchSpace.for_env(**config.env)
+    run_dir = prepare_run_dir(out)
+    write_run_file(run_dir, config, space)
+    return run_dir
+
+
+def optimize(task: str = "y+", mode: str | None = None, *, out: str | os.PathLike, budget: int = 200,
+             batch: int = 8, optimizer: str = "hebo", seed: int = 0, early_stop: int | None = None,
+             workers: int | None = None, backend: str = "local", address: str | None = None,
+             progress: bool = True, **env_kwargs: Any) -> OptimizationResult:
+    """Optimise the 8 CPG parameters for ``task`` and ``mode`` in a new run folder ``out``.
+
+    Example (from a notebook)::
+
+        from baselines import optimize
+        result = optimize(task="x+", mode="fast", budget=50, batch=8, out="runs/x", seed=0)
+        result.best_reward, result.best_params
+
+    ``env_kwargs`` go to ``OriPixel-v0`` (obj, duration [s], settle [s], friction, servo_kp,
+    rows, cols, control_rate [Hz], ...). Everything is checked before any simulation
+    (``ValueError`` naming the bad argument). ``workers``: parallel evaluations (default: CPUs);
+    ``backend``: "local" threads or "ray" tasks on the cluster at ``address``. Interrupting
+    (``KeyboardInterrupt``) keeps every finished evaluation; :func:`resume` continues.
+    """
+    config = RunConfig(env={"task": task, "mode": mode, **env_kwargs}, optimizer=optimizer, budget=budget,
+                       batch=batch, seed=seed, early_stop=early_stop)
+    validate_execution(workers, backend, address)
+    run_dir = create_run(out, config)
+    return resume(run_dir, workers=workers, backend=backend, address=address, progress=progress)
+
+
+def resume(out: str | os.PathLike, *, workers: int | None = None, backend: str = "local", address: str | None = None,
+           progress: bool = True) -> OptimizationResult:
+    """Run, or continue, the run in ``out``: its ``run.json`` fixes everything but how it is executed.
+
+    A complete run is not evaluated again; its output files are rewritten from the journal.
+    """
+    config = load_run(out)
+    workers = validate_execution(workers, backend, address)
+    return _execute(Path(out), config, SearchSpace.for_env(**config.env), workers, backend, address, progress)
+
+
+def _batch_coords(records: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray]:
+    return np.array([r["x"] for r in records], dtype=float), np.array([r["J"] for r in records], dtype=float)
+
+
+def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: PendingBatch | None
+                ) -> tuple[list[tuple[np.ndarray, np.ndarray]], PendingBatch | None]:
+    """Split a journal into the batches told to the optimiser and the batch still being evaluated.
+
+    Raises :class:`JournalError` if the journal does not belong to ``config`` or does not match
+    the pending batch.
+    """
+    by_batch: dict[int, list[dict[str, Any]]] = {}
+    for record in records:
+        if not 0 <= record["i"] < config.budget or record["batch"] != record["i"] // config.batch:
+            raise JournalError(f"evaluation {record['i']} (batch {record['batch']}) does not fit budget "
+                               f"{config.budget} and batch {config.batch}")
+        if record["seed"] != config.seed:
+            raise JournalError(f"evaluation {record['i']} has seed {record['seed']}, the run {config.seed}")
+        by_batch.setdefault(record["batch"], []).append(record)
+    last = max(by_batch, default=-1)
+    if pending is not None and pending.batch not in (last, last + 1):
+        raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} but the journal ends in batch {last}")
+    missing = [k for k in range(last) if len(by_batch.get(k, [])) != config.batch_size(k)]
+    if missing:
+        raise JournalError(f"batches {missing} are incomplete although later batches were started")
+    told = [_batch_coords(by_batch[k]) for k in range(last)]
+    last_complete = last >= 0 and len(by_batch[last]) == config.batch_size(last)
+    current = None
+    if pending is not None and not (pending.batch == last and last_complete):
+        current = pending
+        for record in by_batch.get(pending.batch, []):
+            if not np.array_equal(np.asarray(record["x"], float), pending.coords[record["i"] - pending.start]):
+                raise JournalError(f"evaluation {record['i']} does not match the pending batch's suggestion")
+    if last_complete:
+        told.append(_batch_coords(by_batch[last]))
+    elif last >= 0 and current is None:
+        raise JournalError(f"batch {last} is incomplete and {PENDING_FILE} does not hold it")
+    return told, current
+
+
+def _write_outputs(run_dir: Path, config: RunConfig, records: list[dict[str, Any]], complete: bool,
+                   stopped: bool) -> None:
+    best = best_record(records)
+    write_json_atomic(run_dir / BEST_FILE, {
+        "optimizer": config.optimizer, "task": config.env["task"], "mode": config.env.get("mode", "custom"),
+        "seed": config.seed, "evaluations": len(records), "budget": config.budget, "complete": complete,
+        "stopped_early": stopped, "best": best,
+        "best_params": None if best is None else dict(zip(PARAM_NAMES, params_vector(best).tolist())),
+    })
+    write_csv(records, run_dir / CSV_FILE)
+    title = f"{config.optimizer} - task {config.env['task']}, {config.env.get('mode', 'custom')} mode, seed {config.seed}"
+    plot_convergence(records, run_dir / PLOT_FILE, title)
+
+
+def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int, backend_name: str,
+             address: str | None, progress: bool) -> OptimizationResult:
+    journal = Journal(run_dir / JOURNAL_FILE)
+    pending_path = run_dir / PENDING_FILE
+    pending = PendingBatch.from_json(read_json(pending_path)) if pending_path.exists() else None
+    told, current = resume_plan(config, journal.records, pending)
+    optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
+    if told or current is not None:
+        if pending is None:
+            raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
+        optimizer.restore(told, None if current is None else current.coords, pending.state)
+
+    def finished(at_batch_end: bool) -> tuple[bool, bool]:
+        """(complete, stopped early); early stopping is decided at batch ends only."""
+        rewards = np.array([r["reward"] for r in journal.records], dtype=float)
+        stopped = at_batch_end and len(rewards) < config.budget and early_stopped(rewards, config.early_stop)
+        return len(rewards) >= config.budget or stopped, stopped
+
+    complete, stopped = finished(at_batch_end=current is None)
+    written = -1  # number of evaluations the output files show
+    backend = None if complete else make_backend(backend_name, config.env, workers, address)
+    best = best_record(journal.records)
+    bar = tqdm(total=config.budget, initial=len(journal), unit="eval", disable=not progress or complete,
+               desc=f"{config.optimizer} {config.env['task']}", dynamic_ncols=True)
+    if best is not None:
+        bar.set_postfix_str(f"best reward {best['reward']:.5g}")
+    try:
+        while not complete:
+            if current is None:
+                k = len(told)
+                coords = optimizer.ask(config.batch_size(k))
+                current = PendingBatch(k, k * config.batch, coords, optimizer.state())
+                write_json_atomic(pending_path, current.to_json())
+            params = [space.to_params(free) for free in optimizer.decode(current.coords)]
+            todo = [j for j in range(len(params)) if current.start + j not in journal]
+            for pos, result, wall in backend.evaluate([params[j] for j in todo]):
+                j = todo[pos]
+                record = evaluation_record(current.start + j, current.batch, params[j], current.coords[j], result,
+                                           config.seed, wall)
+                journal.append(record)
+                if best is None or record["reward"] > best["reward"]:
+                    best = record
+                    bar.set_postfix_str(f"best reward {best['reward']:.5g}")
+                bar.update(1)
+            batch_records = [r for r in journal.records if r["batch"] == current.batch]
+            told.append(_batch_coords(batch_records))
+            optimizer.tell(*told[-1])
+            current = None
+            complete, stopped = finished(at_batch_end=True)
+            _write_outputs(run_dir, config, journal.records, complete, stopped)
+            written = len(journal)
+    finally:
+        bar.close()
+        if backend is not None:
+            backend.close()
+        journal.close()
+        if written != len(journal):
+            _write_outputs(run_dir, config, journal.records, complete, stopped)
+    if complete and pending_path.exists():
+        pending_path.unlink()
+    return OptimizationResult(run_dir, config, journal.records, complete, stopped)
