@@ -83,9 +83,10 @@ class PoseSource(ABC):
             self.rejected += 1
             self.last_rejection = why
 
-    def _problem(self, age: float | None) -> str:
+    def _problem(self, age: float | None, context: str = "") -> str:
         what = f"no pose received from {self.name}" if age is None else \
             f"pose stream {self.name} is stale: last pose {age:.3f} s ago (limit {self.stale_after:.3f} s)"
+        what += context
         if self.rejected:
             what += f"; {self.rejected} malformed message(s), last: {self.last_rejection}"
         return what
@@ -110,8 +111,8 @@ class PoseSource(ABC):
                 remaining = deadline - time.monotonic()
                 if remaining <= 0.0:
                     last = self._history[-1].t if self._history else None
-                    raise PoseStreamError(self._problem(None if last is None else time.monotonic() - last)
-                                          + f" (waited {timeout:.1f} s for the object to be seen)")
+                    raise PoseStreamError(self._problem(None if last is None else time.monotonic() - last,
+                                                        f" (waited {timeout:.1f} s for the object to be seen)"))
                 self._new_pose.wait(remaining)
             return self._history[-1]
 

@@ -1,0 +1,161 @@
+"""Calibration file and angle conversions; pose sources and stale-stream detection."""
+
+from __future__ import annotations
+
+import json
+import math
+import socket
+import time
+
+import numpy as np
+import pytest
+
+from oripixel_gym import constants as C
+from oripixel_gym.kinematics import servo_calibration_deg
+from oripixel_gym.real.calibration import DEFAULT_CALIBRATION_PATH, Calibration, PoseTransform, resolve_calibration
+from oripixel_gym.real.errors import PoseStreamError
+from oripixel_gym.real.pose import UdpPoseSource, make_pose_source
+from oripixel_gym.real.xl320 import DEG_PER_UNIT, describe_hardware_error
+
+
+# --- calibration ---------------------------------------------------------------------------------
+def test_default_file_is_the_documented_default():
+    calib = Calibration.load(DEFAULT_CALIBRATION_PATH)
+    default = Calibration.default()
+    assert (calib.rows, calib.cols, calib.n_servos) == (5, 5, 75)
+    np.testing.assert_array_equal(calib.ids, np.arange(1, 76))
+    np.testing.assert_array_equal(calib.ids, default.ids)
+    np.testing.assert_array_equal(calib.zero, default.zero)
+    np.testing.assert_array_equal(calib.direction, default.direction)
+    # controller index 3 k + leg, k = rows * ix + iy
+    assert calib.describe_index(3 * (5 * 1 + 3) + 2) == "servo id 27 (module (1, 3), leg 2)"
+    assert calib.describe_id(99) == "servo id 99 (not in the calibration)"
+
+
+def test_angle_conversions():
+    calib = Calibration.default(2, 2)
+    theta = np.linspace(*C.SERVO_CTRL_RANGE, 12)
+    raw = calib.theta_to_raw(theta)
+    np.testing.assert_allclose(raw, 512.0 + servo_calibration_deg(theta) / DEG_PER_UNIT)
+    np.testing.assert_allclose(calib.raw_to_theta(raw), theta, atol=1e-12)
+    # 45 deg IK -> 33 deg servo map angle -> 512 + 33 / (300/1023)
+    assert calib.command(np.full(12, math.radians(45)))[0][0] == round(512 + 33 / DEG_PER_UNIT)
+
+
+def test_command_clamps_to_the_servo_range_and_reports_it():
+    calib = Calibration.default(1, 1)
+    raw, clamped = calib.command(np.array([-1.0, 0.8, np.nan]))
+    lo_raw, hi_raw = np.rint(calib.theta_to_raw(np.array(C.SERVO_CTRL_RANGE)[:, None]))[:, 0]
+    assert raw[0] == lo_raw and clamped.tolist() == [True, False, True]
+    assert raw[2] == round(float(calib.theta_to_raw(np.array([C.RETRACTED_LEG_ANGLE]))[0]))
+    raw, clamped = calib.command(np.array([5.0, 5.0, 5.0]))
+    assert (raw == hi_raw).all() and clamped.all() and raw.dtype == np.int64
+
+
+def test_reversed_direction_and_offsets_round_trip(tmp_path):
+    spec = Calibration.default(1, 2).to_dict()
+    spec["servos"][4].update(id=40, zero=900.0, direction=-1)
+    path = tmp_path / "calib.json"
+    path.write_text(json.dumps(spec))
+    calib = Calibration.load(path)
+    assert calib.ids[4] == 40 and calib.direction[4] == -1
+    theta = np.full(6, 0.9)
+    raw, _ = calib.command(theta)
+    assert raw[4] < 900 < 1023 and raw[0] > 512
+    np.testing.assert_allclose(calib.raw_to_theta(raw), theta, atol=0.01)
+    calib.save(tmp_path / "again.json")
+    assert Calibration.load(tmp_path / "again.json").to_dict() == calib.to_dict()
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda s: s["servos"][3].update(id=1), r"servo id 1 is assigned twice: module \(0, 0\), leg 0, module \(0, 1\), leg 0"),
+    (lambda s: s["servos"].pop(5), r"no servo for module \(0, 1\), leg 2"),
+    (lambda s: s["servos"][2].update(zero=900.0), r"servo id 3 \(module \(0, 0\), leg 2\): the leg range .* check its zero"),
+    (lambda s: s["servos"][1].update(direction=0), r"servo id 2 \(module \(0, 0\), leg 1\): direction must be"),
+    (lambda s: s.update(format="v0"), r"format must be"),
+    (lambda s: s.update(baudrate=12345), r"baudrate must be one of"),
+])
+def test_invalid_calibration_names_the_servo(tmp_path, edit, message):
+    spec = Calibration.default(2, 1).to_dict()
+    edit(spec)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(spec))
+    with pytest.raises(ValueError, match=message):
+        Calibration.load(path)
+
+
+def test_resolve_calibration_checks_the_grid(tmp_path):
+    assert resolve_calibration(None, 3, 3).n_servos == 27
+    assert resolve_calibration(None, 5, 5).n_servos == 75
+    with pytest.raises(ValueError, match="calibration is for a 5 x 5 surface, the env has 3 x 3"):
+        resolve_calibration(DEFAULT_CALIBRATION_PATH, 3, 3)
+    with pytest.raises(ValueError, match="cannot read calibration file"):
+        resolve_calibration(tmp_path / "missing.json", 5, 5)
+
+
+def test_pose_transform():
+    transform = PoseTransform((0.1, -0.2, 0.0), math.pi / 2)
+    pos, quat = transform.apply(np.array([1.0, 0.0, 0.5]), np.array([1.0, 0.0, 0.0, 0.0]))
+    np.testing.assert_allclose(pos, [0.1, 0.8, 0.5], atol=1e-12)
+    np.testing.assert_allclose(quat, [math.cos(math.pi / 4), 0, 0, math.sin(math.pi / 4)], atol=1e-12)
+
+
+def test_hardware_error_names():
+    assert describe_hardware_error(0x01) == "overload"
+    assert describe_hardware_error(0x06) == "overheating, input voltage"
+    assert describe_hardware_error(0x10) == "unknown bits 0x10"
+
+
+# --- pose sources --------------------------------------------------------------------------------
+def send(address, message) -> None:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.sendto(message if isinstance(message, bytes) else json.dumps(message).encode(), address)
+
+
+def test_udp_source_receives_transforms_and_detects_stale():
+    source = UdpPoseSource("127.0.0.1", 0, stale_after=0.15, transform=PoseTransform((1.0, 0.0, 0.0), 0.0))
+    try:
+        with pytest.raises(PoseStreamError, match="no pose received from udp://127.0.0.1"):
+            source.latest()
+        t0 = time.monotonic()
+        send(source.address, {"pos": [0.1, 0.2, 0.3], "quat": [2.0, 0.0, 0.0, 0.0], "t": 1.0})
+        sample = source.wait_fresh(2.0)
+        np.testing.assert_allclose(sample.pos, [1.1, 0.2, 0.3])
+        np.testing.assert_allclose(sample.quat, [1.0, 0.0, 0.0, 0.0])
+        assert source.latest() is sample and source.between(t0, time.monotonic()) == [sample]
+        time.sleep(0.25)
+        with pytest.raises(PoseStreamError, match=r"is stale: last pose 0\.\d+ s ago \(limit 0\.150 s\)"):
+            source.latest()
+    finally:
+        source.close()
+
+
+def test_udp_source_counts_malformed_messages_and_reports_them():
+    source = UdpPoseSource("127.0.0.1", 0, stale_after=0.1)
+    try:
+        send(source.address, b"not json")
+        send(source.address, {"pos": [0.0, 0.0], "quat": [1, 0, 0, 0]})
+        send(source.address, {"pos": [0.0, 0.0, float("nan")], "quat": [1, 0, 0, 0]})
+        with pytest.raises(PoseStreamError, match=r"waited 0\.3 s .*3 malformed message\(s\)"):
+            source.wait_fresh(0.3)
+        assert source.rejected == 3
+    finally:
+        source.close()
+
+
+def test_make_pose_source_urls():
+    with pytest.raises(ValueError, match="pose_source must be"):
+        make_pose_source("tcp://localhost:1")
+    with pytest.raises(ValueError, match="pose_source must be"):
+        make_pose_source("vicon://host")
+    with pytest.raises(PoseStreamError, match="pyvicon-datastream"):
+        make_pose_source("vicon://127.0.0.1/plate")
+    source = make_pose_source("udp://127.0.0.1:0")
+    try:
+        assert source.name.startswith("udp://127.0.0.1:")
+    finally:
+        source.close()
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as busy:
+        busy.bind(("127.0.0.1", 0))
+        with pytest.raises(PoseStreamError, match="cannot listen for poses"):
+            make_pose_source(f"udp://127.0.0.1:{busy.getsockname()[1]}")
