@@ -47,6 +47,9 @@ class SurfaceConfig:
     joint_damping: float = C.JOINT_DAMPING  # N m s / rad
     friction: float = C.FRICTION  # sliding friction plate / object
     timestep: float = C.TIMESTEP  # s
+    # Reduced linkage: the top plate is part of leg 0's short link instead of a free body welded to
+    # all three legs (15 DoF and 2 welds per module instead of 21 and 3); see tests/test_reduced_model.py.
+    plate_on_leg: bool = False
 
     def __post_init__(self):
         checks = {
@@ -129,12 +132,7 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     base.add_geom(type=_BOX, size=np.array(C.BASE_SIZE) / 2, pos=[0, 0, C.BASE_SIZE[2] / 2],
                   mass=C.BASE_MASS, rgba=[0.3, 0.3, 0.35, 1.0], **NO_COLLISION)
     plate_pos = np.array([0.0, 0.0, B_JOINT_HEIGHT + REST_HEIGHT])
-    plate = world.add_body(name="plate", pos=plate_pos)
-    plate.add_freejoint(name="plate_free")
-    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
-                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
-                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
-                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+    short_links = []
     for k in range(3):
         g = leg_geometry(k)
         seat_centre = g.b - np.array([0.0, 0.0, C.SEAT_SIZE[2] / 2])
@@ -152,13 +150,25 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
         short = upper.add_body(name=f"short{k}", pos=g.r - g.m)
         _hinge(short, f"R{k}", axis, C.SETTLE_LEG_ANGLE, (C.LEG_ANGLE_MIN, C.LEG_ANGLE_MAX), config)
         _link(short, np.zeros(3), plate_pos - g.r)
-        spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name=f"weld{k}", name1=f"short{k}", name2="plate",
-                          objtype=mujoco.mjtObj.mjOBJ_BODY, solref=C.WELD_SOLREF, solimp=C.WELD_SOLIMP,
-                          data=WELD_AT_REST_POSE)
+        short_links.append((short, g))
         servo = spec.add_actuator(name=f"servo{k}", target=f"B{k}", trntype=mujoco.mjtTrn.mjTRN_JOINT)
         servo.set_to_position(kp=config.servo_kp)
         servo.ctrllimited = _TRUE
         servo.ctrlrange = C.SERVO_CTRL_RANGE
+    if config.plate_on_leg:
+        leg0, g0 = short_links[0]
+        plate = leg0.add_body(name="plate", pos=plate_pos - g0.r)
+    else:
+        plate = world.add_body(name="plate", pos=plate_pos)
+        plate.add_freejoint(name="plate_free")
+    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
+                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
+                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+    for k in range(1 if config.plate_on_leg else 0, 3):
+        spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name=f"weld{k}", name1=f"short{k}", name2="plate",
+                          objtype=mujoco.mjtObj.mjOBJ_BODY, solref=C.WELD_SOLREF, solimp=C.WELD_SOLIMP,
+                          data=WELD_AT_REST_POSE)
     return spec
 
 

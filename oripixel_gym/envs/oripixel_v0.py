@@ -27,7 +27,7 @@ def default_config() -> dict[str, Any]:
         "obj": "i", "start_xy": None, "start_yaw": 0.0, "start_noise": 0.0, "control_rate": C.CONTROL_RATE,
         "record_trajectory": False, "rows": C.GRID_ROWS, "cols": C.GRID_COLS, "pitch": C.GRID_PITCH,
         "servo_kp": C.SERVO_KP, "joint_stiffness": C.JOINT_STIFFNESS, "joint_damping": C.JOINT_DAMPING,
-        "friction": C.FRICTION, "timestep": C.TIMESTEP, "render_mode": None, "width": 640, "height": 480,
+        "friction": C.FRICTION, "timestep": C.TIMESTEP, "plate_on_leg": False, "render_mode": None, "width": 640, "height": 480,
     }
 
 
@@ -89,7 +89,8 @@ class OriPixelEnv(gym.Env):
     centre modules for rotation), ``start_yaw`` [rad], ``start_noise`` [m] (std of a random start
     offset drawn from the reset seed), ``control_rate`` [Hz] (activation updates), ``record_trajectory``,
     physics: ``rows``, ``cols``, ``pitch`` [m], ``servo_kp`` [N m/rad] (default 1, the paper states 5),
-    ``joint_stiffness`` [N m/rad], ``joint_damping`` [N m s/rad], ``friction``, ``timestep`` [s];
+    ``joint_stiffness`` [N m/rad], ``joint_damping`` [N m s/rad], ``friction``, ``timestep`` [s],
+    ``plate_on_leg`` (reduced linkage, about 1.4x faster, object trajectory within 6 mm of the full model);
     rendering: ``render_mode`` ("rgb_array"), ``width``, ``height`` [px].
     """
 
