@@ -1,0 +1,27 @@
+"""Optimisation baselines for OriPixel-v0: the paper's HEBO agent, CMA-ES and random search.
+
+Python API (the ``oripixel-optimize`` command runs the same)::
+
+    from baselines import optimize, resume
+    result = optimize(task="x+", mode="fast", budget=50, batch=8, out="runs/x", optimizer="hebo", seed=0)
+    result.best_reward, result.best_params, result.history
+    result = resume("runs/x")                    # continue an interrupted run
+
+Lower level: :class:`SearchSpace` (the env's action space narrowed per mode), the optimisers'
+ask/tell interface (:func:`make_optimizer`, :class:`HEBOAgent`) and the run journal.
+"""
+
+from .optimizers import OPTIMIZER_NAMES, CMAES, Optimizer, RandomSearch, make_optimizer
+from .runner import OptimizationResult, RunConfig, create_run, optimize, resume
+from .space import SearchSpace
+
+__all__ = ["CMAES", "HEBOAgent", "OPTIMIZER_NAMES", "OptimizationResult", "Optimizer", "RandomSearch", "RunConfig",
+           "SearchSpace", "create_run", "make_optimizer", "optimize", "resume"]
+
+
+def __getattr__(name: str):
+    if name == "HEBOAgent":  # imported on demand: it loads torch
+        from .hebo_agent import HEBOAgent
+
+        return HEBOAgent
+    raise AttributeError(f"module 'baselines' has no attribute {name!r}")

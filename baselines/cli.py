@@ -35,6 +35,39 @@ DEFAULTS: dict[str, Any] = {"task": "y+", "mode": None, "optimizer": "hebo", "bu
                             "early_stop": None}
 
 
+def add_execution_options(p: argparse.ArgumentParser) -> None:
+    """Options that say how a run is executed (they may change on --resume)."""
+    g = p.add_argument_group("execution")
+    g.add_argument("--workers", type=int, help="parallel evaluations / local Ray CPUs (default: all CPUs)")
+    g.add_argument("--backend", choices=BACKEND_NAMES, default="local", help="where batches run (default: local)")
+    g.add_argument("--address", help="Ray cluster address for --backend ray ('auto', 'host:6379', "
+                                     "'ray://host:10001', or 'local' for a private local instance)")
+    g.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def add_env_options(p: argparse.ArgumentParser) -> None:
+    """The OriPixel-v0 arguments a run can set."""
+    g = p.add_argument_group("environment (OriPixel-v0 arguments)")
+    g.add_argument("--task", choices=TASK_NAMES, help="world direction or rotation sense (default: y+)")
+    g.add_argument("--mode", choices=tuple(C.MODE_WEIGHTS), help="cost weights of Eq. 4 (default: fast, "
+                                                                 "rotation for cw/ccw)")
+    g.add_argument("--obj", choices=tuple(OBJECTS), help="object of Table II (default: i)")
+    g.add_argument("--duration", type=float, help=f"s of CPG per trial (default: {C.TRIAL_DURATION})")
+    g.add_argument("--settle", type=float, help=f"s of settling before the CPG (default: {C.SETTLE_DURATION})")
+    g.add_argument("--friction", type=float, help=f"sliding friction plate/object (default: {C.FRICTION})")
+    g.add_argument("--servo-kp", type=float, help=f"servo gain, N m/rad (default: {C.SERVO_KP})")
+    g.add_argument("--rows", type=int, help=f"modules along y (default: {C.GRID_ROWS})")
+    g.add_argument("--cols", type=int, help=f"modules along x (default: {C.GRID_COLS})")
+    g.add_argument("--control-rate", type=float, help=f"Hz of activation updates (default: {C.CONTROL_RATE})")
+
+
+def add_budget_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--budget", type=int, help="number of evaluations (default: 200)")
+    p.add_argument("--batch", type=int, help="suggestions evaluated in parallel per step (default: 8)")
+    p.add_argument("--early-stop", type=int, metavar="WINDOW",
+                   help="stop when the best reward has not improved over WINDOW evaluations")
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="oripixel-optimize",
@@ -47,29 +80,18 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", required=True, type=Path, help="run folder (journal, best.json, CSV, plot)")
     run.add_argument("--resume", action="store_true", help="continue the interrupted run in --out")
     run.add_argument("--optimizer", choices=OPTIMIZER_NAMES, help="default: hebo")
-    run.add_argument("--budget", type=int, help="number of evaluations (default: 200)")
-    run.add_argument("--batch", type=int, help="suggestions evaluated in parallel per step (default: 8)")
     run.add_argument("--seed", type=int, help="optimiser seed (default: 0)")
-    run.add_argument("--early-stop", type=int, metavar="WINDOW",
-                     help="stop when the best reward has not improved over WINDOW evaluations")
-    run.add_argument("--workers", type=int, help="parallel evaluations / local Ray CPUs (default: all CPUs)")
-    run.add_argument("--backend", choices=BACKEND_NAMES, default="local", help="where batches run (default: local)")
-    run.add_argument("--address", help="Ray cluster address for --backend ray ('auto', 'host:6379', "
-                                       "'ray://host:10001', or 'local' for a private local instance)")
-    run.add_argument("--no-progress", action="store_true", help="no progress bar")
-    env = p.add_argument_group("environment (OriPixel-v0 arguments)")
-    env.add_argument("--task", choices=TASK_NAMES, help="world direction or rotation sense (default: y+)")
-    env.add_argument("--mode", choices=tuple(C.MODE_WEIGHTS), help="cost weights of Eq. 4 (default: fast, "
-                                                                   "rotation for cw/ccw)")
-    env.add_argument("--obj", choices=tuple(OBJECTS), help="object of Table II (default: i)")
-    env.add_argument("--duration", type=float, help=f"s of CPG per trial (default: {C.TRIAL_DURATION})")
-    env.add_argument("--settle", type=float, help=f"s of settling before the CPG (default: {C.SETTLE_DURATION})")
-    env.add_argument("--friction", type=float, help=f"sliding friction plate/object (default: {C.FRICTION})")
-    env.add_argument("--servo-kp", type=float, help=f"servo gain, N m/rad (default: {C.SERVO_KP})")
-    env.add_argument("--rows", type=int, help=f"modules along y (default: {C.GRID_ROWS})")
-    env.add_argument("--cols", type=int, help=f"modules along x (default: {C.GRID_COLS})")
-    env.add_argument("--control-rate", type=float, help=f"Hz of activation updates (default: {C.CONTROL_RATE})")
+    add_budget_options(run)
+    add_execution_options(p)
+    add_env_options(p)
     return p
+
+
+def env_arguments(args: argparse.Namespace) -> dict[str, Any]:
+    """The OriPixel-v0 arguments given on the command line (task defaults to y+)."""
+    env = {name: getattr(args, name) for name in ENV_OPTIONS if getattr(args, name) is not None}
+    env.setdefault("task", DEFAULTS["task"])
+    return env
 
 
 def _option(name: str) -> str:
@@ -125,9 +147,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                              + ". Drop them, or start a new run in another folder.")
         else:
             run = {name: DEFAULTS[name] if getattr(args, name) is None else getattr(args, name) for name in RUN_OPTIONS}
-            env = {name: getattr(args, name) for name in ENV_OPTIONS if getattr(args, name) is not None}
-            env.setdefault("task", DEFAULTS["task"])
-            create_run(args.out, RunConfig(env=env, **run))  # checks every argument, then the folder
+            create_run(args.out, RunConfig(env=env_arguments(args), **run))  # checks every argument, then the folder
     except ValueError as exc:
         parser.error(cli_message(str(exc)))
     try:

@@ -12,7 +12,26 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from oripixel_gym.constants import INFEASIBLE_COST  # noqa: E402
+
 from .journal import best_so_far  # noqa: E402
+
+INFEASIBLE_REWARD = -INFEASIBLE_COST
+
+
+def _focus(ax, values: np.ndarray, reference: tuple[str, float] | None) -> float | None:
+    """Limit the y axis to the rewards of simulated trials (the -1 of infeasible ones would flatten
+    them); returns the lower limit, or None if nothing was simulated."""
+    values = np.asarray(values, float)
+    shown = values[np.isfinite(values) & (values > INFEASIBLE_REWARD)]
+    if reference is not None:
+        shown = np.append(shown, reference[1])
+    if shown.size == 0:
+        return None
+    lo, hi = shown.min(), shown.max()
+    pad = 0.08 * (hi - lo) if hi > lo else 0.1 * max(abs(hi), 1e-3)
+    ax.set_ylim(lo - pad, hi + pad)
+    return lo - pad
 
 
 def _save(fig, path: Path) -> None:
@@ -24,20 +43,24 @@ def _save(fig, path: Path) -> None:
 
 def plot_convergence(records: list[dict[str, Any]], path: Path, title: str,
                      reference: tuple[str, float] | None = None) -> None:
-    """Best reward so far (line) and every evaluation's reward (dots; crosses: infeasible, not simulated).
+    """Best reward so far (line) and every evaluation's reward (dots).
 
-    ``records`` in index order; ``reference`` is an optional (label, reward) horizontal line.
+    The y axis covers the simulated trials; infeasible suggestions (reward -1, not simulated) are
+    crosses along its bottom edge. ``records`` in index order; ``reference`` is an optional
+    (label, reward) horizontal line.
     """
     fig, ax = plt.subplots(figsize=(7, 4.2))
     n = np.arange(1, len(records) + 1)
     rewards = np.array([r["reward"] for r in records], dtype=float)
     feasible = np.array([bool(r["feasible"]) for r in records], dtype=bool)
-    if len(records):
-        ax.plot(n[feasible], rewards[feasible], ".", color="0.55", label="evaluation")
-        ax.plot(n[~feasible], rewards[~feasible], "x", color="0.75", ms=4, label="infeasible (not simulated)")
-        ax.step(n, best_so_far(records), where="post", color="C0", lw=2, label="best so far")
     if reference is not None:
         ax.axhline(reference[1], color="C3", ls="--", lw=1, label=reference[0])
+    if len(records):
+        bottom = _focus(ax, rewards, reference)
+        ax.plot(n[feasible], rewards[feasible], ".", color="0.45", label="evaluation")
+        ax.plot(n[~feasible], np.full((~feasible).sum(), INFEASIBLE_REWARD if bottom is None else bottom), "x",
+                color="0.6", ms=4, clip_on=False, label="infeasible (reward -1, not simulated)")
+        ax.step(n, best_so_far(records), where="post", color="C0", lw=2, label="best so far")
     ax.set_xlabel("evaluations")
     ax.set_ylabel("reward = -J")
     ax.set_title(title)
@@ -51,9 +74,10 @@ def plot_median_curves(curves: Mapping[str, np.ndarray], path: Path, title: str,
                        reference: tuple[str, float] | None = None) -> None:
     """Median (line) and range over seeds (band) of best-so-far curves, one per optimiser.
 
-    ``curves[name]`` has shape (seeds, evaluations).
+    ``curves[name]`` has shape (seeds, evaluations); the y axis covers rewards above -1.
     """
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    _focus(ax, np.concatenate([np.asarray(c, float).ravel() for c in curves.values()]), reference)
     for k, (name, runs) in enumerate(curves.items()):
         runs = np.asarray(runs, float)
         n = np.arange(1, runs.shape[1] + 1)

@@ -313,10 +313,6 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
     pending = PendingBatch.from_json(read_json(pending_path)) if pending_path.exists() else None
     told, current = resume_plan(config, journal.records, pending)
     optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
-    if told or current is not None:
-        if pending is None:
-            raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
-        optimizer.restore(told, None if current is None else current.coords, pending.state)
 
     def finished(at_batch_end: bool) -> tuple[bool, bool]:
         """(complete, stopped early); early stopping is decided at batch ends only."""
@@ -325,6 +321,10 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
         return len(rewards) >= config.budget or stopped, stopped
 
     complete, stopped = finished(at_batch_end=current is None)
+    if not complete and (told or current is not None):
+        if pending is None:
+            raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
+        optimizer.restore(told, None if current is None else current.coords, pending.state)
     written = -1  # number of evaluations the output files show
     backend = None if complete else make_backend(backend_name, config.env, workers, address)
     best = best_record(journal.records)
