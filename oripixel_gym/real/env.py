@@ -176,7 +176,7 @@ class OriPixelRealEnv(gym.Env):
             metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
             terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
             cost = C.INFEASIBLE_COST
-            info.update(metrics, feasible=False, object_left_surface=False)
+            info.update(metrics, feasible=False, object_left_surface=False, mean_active_modules=0.0)
         else:
             controller = CPGController(params, task, self.layout, self.obj)
             n_ticks = int(round(settings.duration * self.loop.rate))

@@ -5,7 +5,9 @@ and SYNC READ (and broadcast PING) as XL-320s do: status packets in ID order, th
 alert bit while a hardware error is set, access / range / instruction / CRC errors for packets it
 cannot honour. :class:`PtyServer` serves the array on a pseudo-terminal whose path a host opens as
 its serial port. :class:`Faults` injects a silent servo, corrupted status packets or a hardware
-error, each from the start or a given time after that servo's torque was first enabled.
+error, each from the start or a given time after that servo's torque was first enabled. A silent
+servo still hears (and obeys writes, broadcast torque-off included) but never answers, like a
+servo with a broken transmit line; one that neither hears nor answers is unpowered, torque off.
 """
 
 from __future__ import annotations
@@ -194,15 +196,18 @@ class ServoArray:
                 return b"".join(self._ping(s, now) for s in self._answering(self.order, now))
             if inst == P.WRITE and len(params) > 2:
                 for servo in self.servos.values():
-                    if not self._silent(servo, now):
-                        self._write(servo, params, now)
+                    self._write(servo, params, now)
             elif inst == P.SYNC_WRITE:
                 self._sync_write(params, now)
             elif inst == P.SYNC_READ:
                 return self._sync_read(params, now)
             return b""
         servo = self.servos.get(packet.device_id)
-        if servo is None or self._silent(servo, now):
+        if servo is None:
+            return b""
+        if self._silent(servo, now):  # hears and obeys writes, never answers
+            if inst == P.WRITE and len(params) > 2:
+                self._write(servo, params, now)
             return b""
         if inst == P.PING:
             return self._ping(servo, now)
@@ -216,7 +221,7 @@ class ServoArray:
         return [self.servos[i] for i in ids if i in self.servos and not self._silent(self.servos[i], now)]
 
     def _ping(self, servo: VirtualServo, now: float) -> bytes:
-        model = xl320.MODEL_NUMBER
+        model = servo.get(xl320.MODEL_NUMBER_ADDR)
         return self._status(servo, 0, bytes([model & 0xFF, model >> 8, FIRMWARE]), now)
 
     def _read(self, servo: VirtualServo, addr: int, length: int, now: float) -> bytes:
@@ -237,7 +242,7 @@ class ServoArray:
         body = params[4:]
         for i in range(0, len(body) - length, length + 1):
             servo = self.servos.get(body[i])
-            if servo is not None and not self._silent(servo, now):
+            if servo is not None:
                 self._write(servo, bytes([addr & 0xFF, addr >> 8]) + body[i + 1:i + 1 + length], now)
 
     def _sync_read(self, params: bytes, now: float) -> bytes:

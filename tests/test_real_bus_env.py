@@ -1,0 +1,338 @@
+"""Servo bus, control loop, safety and faults of OriPixelReal-v0 against in-process virtual XL-320s.
+
+The servos here track their goals ideally (no physics) and a thread publishes a fixed object
+pose, so these tests are fast; the end-to-end test with the MuJoCo model is test_real_e2e.py.
+"""
+
+from __future__ import annotations
+
+import _thread
+import json
+import math
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from oripixel_gym import constants as C
+from oripixel_gym.envs.oripixel_v0 import OriPixelEnv
+from oripixel_gym.published import PUBLISHED_PARAMS
+from oripixel_gym.real import xl320
+from oripixel_gym.real.bus import ServoBus
+from oripixel_gym.real.calibration import Calibration
+from oripixel_gym.real.env import HARDWARE_INFO_KEY, OriPixelRealEnv
+from oripixel_gym.real.errors import BusError, MissingServoError, PoseStreamError, ServoHardwareError
+from oripixel_gym.real.virtual_servos import Faults, PtyServer, ServoArray
+
+ROWS = COLS = 3
+CALIB = Calibration.default(ROWS, COLS)
+PARAMS = PUBLISHED_PARAMS[("fast", "Y-")]  # drives task y+ in our model
+ENV_KW = dict(task="y+", obj="ii", rows=ROWS, cols=COLS, duration=1.0, settle=0.1)
+INFEASIBLE = np.array([0.04, 0.5, 0.5, 0.04, 0.0, 4.0, math.pi, 0.2])  # H up to 80 mm > 2 l
+REST_RAW = CALIB.command(np.full(CALIB.n_servos, C.SETTLE_LEG_ANGLE))[0]
+
+
+class PosePublisher:
+    """Publishes a fixed object pose as JSON over UDP at 100 Hz until stopped."""
+
+    def __init__(self, pos=(0.12, 0.12, 0.09)):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        probe.bind(("127.0.0.1", 0))
+        self.address = probe.getsockname()
+        probe.close()
+        self.message = json.dumps({"pos": list(pos), "quat": [1.0, 0.0, 0.0, 0.0]}).encode()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    @property
+    def url(self) -> str:
+        return f"udp://{self.address[0]}:{self.address[1]}"
+
+    def _run(self):
+        while not self._stop.wait(0.01):
+            self.sock.sendto(self.message, self.address)
+
+    def stop(self):
+        self._stop.set()
+        self._thread.join(timeout=2)
+        self.sock.close()
+
+
+@pytest.fixture
+def rig():
+    """Factory of (servo array, pty server); everything is closed afterwards."""
+    made = []
+
+    def make(faults: Faults | None = None, ids=CALIB.ids) -> tuple[ServoArray, PtyServer]:
+        servos = ServoArray(ids, faults, ideal_tracking=True)
+        server = PtyServer(servos)
+        made.append(server)
+        return servos, server
+
+    yield make
+    for server in made:
+        server.close()
+
+
+@pytest.fixture
+def real_env(rig):
+    """Factory of (env, servos, publisher) on a fresh virtual bus; closed afterwards."""
+    made = []
+
+    def make(faults: Faults | None = None, **kwargs):
+        servos, server = rig(faults)
+        publisher = PosePublisher()
+        env = OriPixelRealEnv(port=server.path, pose_source=publisher.url, **{**ENV_KW, **kwargs})
+        made.append((env, publisher))
+        return env, servos, publisher
+
+    yield make
+    for env, publisher in made:
+        env.close()
+        publisher.stop()
+
+
+def assert_safe(servos: ServoArray, skip=()) -> None:
+    """Torque off everywhere, and every answering servo was last sent the rest pose.
+
+    The servos run on their own thread: the broadcast torque-off the env has sent may still be on
+    its way through the pseudo-terminal, so wait for it (briefly).
+    """
+    deadline = time.monotonic() + 0.5
+    while any(servos.torque_flags().values()) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert not any(servos.torque_flags().values())
+    for i, sid in enumerate(CALIB.ids):
+        if sid not in skip:
+            assert servos.servos[sid].get(xl320.GOAL_POSITION) == REST_RAW[i], CALIB.describe_index(i)
+
+
+# --- bus -----------------------------------------------------------------------------------------
+def test_bus_verify_torque_sync_write_and_read(rig):
+    servos, server = rig()
+    bus = ServoBus(server.path, CALIB)
+    try:
+        assert bus.verify() == {int(i): 350 for i in CALIB.ids}
+        bus.torque_on()
+        assert all(servos.torque_flags().values())
+        goals = np.arange(CALIB.n_servos) * 30 + 100
+        bus.write_goals(goals)
+        np.testing.assert_array_equal(bus.read_positions(), goals)
+        bus.torque_off()
+        time.sleep(0.05)
+        assert not any(servos.torque_flags().values())
+        assert bus.stats.retries == 0
+    finally:
+        bus.close()
+
+
+def test_missing_servo_is_named(rig):
+    _, server = rig(Faults(silent={5: None}))
+    bus = ServoBus(server.path, CALIB)
+    t = time.monotonic()
+    try:
+        with pytest.raises(MissingServoError, match=r"1 of 27 servos missing .*servo id 5 \(module \(0, 1\), leg 1\) did not answer"):
+            bus.verify()
+    finally:
+        bus.close()
+    assert time.monotonic() - t < 3.0
+
+
+def test_wrong_model_is_reported(rig):
+    servos, server = rig()
+    servos.servos[8].set(xl320.MODEL_NUMBER_ADDR, 1060)
+    bus = ServoBus(server.path, CALIB)
+    try:
+        with pytest.raises(MissingServoError, match=r"servo id 8 \(module \(0, 2\), leg 1\) has model number 1060, expected 350"):
+            bus.verify()
+    finally:
+        bus.close()
+
+
+def test_silent_bus_fails_in_bounded_time(rig):
+    _, server = rig(Faults(silent={int(i): None for i in CALIB.ids}))
+    bus = ServoBus(server.path, CALIB, retries=1)
+    t = time.monotonic()
+    try:
+        with pytest.raises(MissingServoError, match="no servo answered a ping .* check the power supply"):
+            bus.verify()
+    finally:
+        bus.close()
+    assert time.monotonic() - t < 3.0
+
+
+def test_unopenable_port_is_named():
+    with pytest.raises(BusError, match="cannot open servo port '/dev/does-not-exist'"):
+        ServoBus("/dev/does-not-exist", CALIB)
+
+
+@pytest.mark.parametrize("faults, error, message", [
+    (Faults(silent={7: 0.0}), BusError, r"servo id 7 \(module \(0, 2\), leg 0\): There is no status packet"),
+    (Faults(corrupt={4: 0.05}), BusError, r"servo id 4 \(module \(0, 1\), leg 0\): Incorrect status packet"),
+    (Faults(hardware_error={10: (0x01, 0.0)}), ServoHardwareError,
+     r"servo id 10 \(module \(1, 0\), leg 0\) reports a hardware error: overload \(Hardware Error Status 0x01\)"),
+    (Faults(hardware_error={27: (0x06, 0.0)}), ServoHardwareError,
+     r"servo id 27 \(module \(2, 2\), leg 2\) reports a hardware error: overheating, input voltage"),
+])
+def test_read_faults_end_in_named_errors_in_bounded_time(rig, faults, error, message):
+    _, server = rig(faults)
+    bus = ServoBus(server.path, CALIB)
+    try:
+        bus.verify()
+        bus.torque_on()
+        bus.write_goals(REST_RAW)
+        time.sleep(0.1)
+        t = time.monotonic()
+        with pytest.raises(error, match=message) as caught:
+            bus.read_positions()
+        assert time.monotonic() - t < 1.0  # 3 tries of a 27-servo sync read, 40 ms timeouts
+    finally:
+        bus.close()
+    if error is ServoHardwareError:
+        assert caught.value.servo_id in (10, 27) and caught.value.leg == (caught.value.servo_id - 1) % 3
+
+
+def test_occasional_corruption_is_retried(rig):
+    servos, server = rig(Faults(corrupt={12: 0.05}, corrupt_probability=0.3))
+    bus = ServoBus(server.path, CALIB)
+    try:
+        bus.verify()
+        bus.torque_on()
+        time.sleep(0.1)
+        for k in range(20):
+            goals = REST_RAW + k
+            bus.write_goals(goals)
+            np.testing.assert_array_equal(bus.read_positions(), goals)
+        assert bus.stats.retries == servos.corrupted_out > 0
+    finally:
+        bus.close()
+
+
+# --- env: interface equal to OriPixel-v0 ---------------------------------------------------------
+def test_spaces_and_info_keys_equal_oripixel_v0(real_env):
+    env, _, _ = real_env(record_trajectory=True, duration=0.5)
+    sim = OriPixelEnv(**{**ENV_KW, "duration": 0.5, "record_trajectory": True})
+    try:
+        assert env.action_space == sim.action_space
+        assert env.observation_space == sim.observation_space
+        obs, info = env.reset(seed=0)
+        sim_obs, sim_info = sim.reset(seed=0)
+        assert set(info) == set(sim_info)
+        assert obs.shape == sim_obs.shape and obs.dtype == sim_obs.dtype and env.observation_space.contains(obs)
+        np.testing.assert_allclose(obs[:4], sim_obs[:4])  # object size and mass
+        np.testing.assert_allclose(obs[4:6], (0.12, 0.12))  # measured start
+        for action in (PARAMS, INFEASIBLE):
+            if action is INFEASIBLE:
+                env.reset()
+            obs, reward, terminated, truncated, info = env.step(action)
+            _, sim_reward, _, _, sim_info = sim.step(action)
+            assert (terminated, truncated) == (True, False)
+            assert set(info) - {HARDWARE_INFO_KEY} == set(sim_info), action
+            assert list(info)[:-1] == list(sim_info) and list(info)[-1] == HARDWARE_INFO_KEY
+            assert info["feasible"] == sim_info["feasible"]
+            assert set(info["reward_terms"]) == set(sim_info["reward_terms"])
+            assert reward == pytest.approx(-info["J"])
+            if info["feasible"]:
+                assert set(info["trajectory"]) == set(sim_info["trajectory"])
+                assert info["trajectory"]["active"].shape == (10, ROWS * COLS)
+            else:
+                assert reward == -1.0 and info[HARDWARE_INFO_KEY]["timing"] == {}
+    finally:
+        sim.close()
+
+
+def test_episode_tick_log_and_log_file(real_env, tmp_path):
+    env, servos, _ = real_env(log_dir=tmp_path)
+    env.reset()
+    _, reward, _, _, info = env.step(PARAMS)
+    hw = info[HARDWARE_INFO_KEY]
+    timing, log = hw["timing"], hw["log"]
+    assert timing["n_ticks"] == 20 and timing["overruns"] == 0 and timing["skipped"] == 0
+    assert timing["mean_period"] == pytest.approx(0.05, abs=1e-3)
+    assert timing["max_jitter"] < 0.02
+    np.testing.assert_array_equal(log["present_raw"], log["commanded_raw"])  # ideal servos
+    np.testing.assert_allclose(log["present_theta"], np.clip(log["commanded_theta"], *C.SERVO_CTRL_RANGE), atol=0.01)
+    assert log["commanded_raw"].shape == (20, CALIB.n_servos) and (log["pose_age"] < 0.05).all()
+    # the object (static here) over the centre module: it and its neighbours are active
+    assert info["mean_active_modules"] == log["active"].sum(axis=1).mean() > 0
+    assert info["v"] == pytest.approx(0.0, abs=1e-9) and reward == pytest.approx(0.0, abs=1e-9)
+    saved = np.load(hw["log_file"])
+    np.testing.assert_array_equal(saved["commanded_raw"], log["commanded_raw"])
+    assert saved["timing_n_ticks"] == 20 and saved["stream_pos"].shape[1] == 3
+
+
+def test_invalid_action_and_step_without_reset(real_env):
+    env, servos, _ = real_env()
+    with pytest.raises(RuntimeError, match="call reset"):
+        env.step(PARAMS)
+    env.reset()
+    packets = servos.packets_in
+    bad = PARAMS.copy()
+    bad[2] = 5.0
+    with pytest.raises(ValueError, match=r"parameter f = 5.0 Hz is outside its valid range"):
+        env.step(bad)
+    assert servos.packets_in == packets  # nothing was sent
+
+
+# --- env: safety -----------------------------------------------------------------------------------
+@pytest.mark.parametrize("faults, error, message", [
+    (Faults(hardware_error={14: (0x01, 0.5)}), ServoHardwareError, r"servo id 14 \(module \(1, 1\), leg 1\) .*overload"),
+    (Faults(silent={20: 0.5}), BusError, r"servo id 20 \(module \(2, 0\), leg 1\): There is no status packet"),
+    (Faults(corrupt={3: 0.5}), BusError, r"servo id 3 \(module \(0, 0\), leg 2\): Incorrect status packet"),
+])
+def test_fault_mid_episode_stops_with_torque_off(real_env, faults, error, message):
+    env, servos, _ = real_env(faults, rest_time=0.2)
+    env.reset()
+    t = time.monotonic()
+    with pytest.raises(error, match=message):
+        env.step(PARAMS)
+    elapsed = time.monotonic() - t
+    assert 0.2 < elapsed < 2.0  # the fault comes ~0.35 s into the episode; rest pose 0.2 s
+    assert env.loop.log.summary()["n_ticks"] < 20
+    assert_safe(servos, skip=set(faults.hardware_error))  # the faulty servo shut down at its last goal
+
+
+def test_stale_pose_stream_stops_the_episode(real_env):
+    env, servos, publisher = real_env(stale_after=0.15, rest_time=0.1)
+    env.reset()
+    threading.Timer(0.2, publisher.stop).start()
+    with pytest.raises(PoseStreamError, match=r"is stale: last pose 0\.1\d\d s ago \(limit 0\.150 s\)"):
+        env.step(PARAMS)
+    assert_safe(servos)
+
+
+def test_reset_waits_for_the_object_then_fails_safe(real_env):
+    env, servos, publisher = real_env(pose_timeout=0.3, rest_time=0.1)
+    publisher.stop()
+    time.sleep(0.3)
+    with pytest.raises(PoseStreamError, match=r"waited 0\.3 s for the object to be seen"):
+        env.reset()
+    assert_safe(servos)
+
+
+def test_keyboard_interrupt_goes_to_rest_and_torque_off(real_env):
+    env, servos, _ = real_env(rest_time=0.2)
+    env.reset()
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        env.step(PARAMS)
+    timer.join()
+    assert_safe(servos)
+
+
+def test_close_rest_pose_torque_off_port_closed(real_env):
+    env, servos, _ = real_env(rest_time=0.1)
+    env.reset()
+    env.step(PARAMS)
+    assert all(servos.torque_flags().values())
+    env.close()
+    assert_safe(servos)
+    assert not env.bus.port.is_open
+    env.close()  # idempotent
+    with pytest.raises(RuntimeError, match="closed"):
+        env.reset()
