@@ -184,7 +184,10 @@ class OriPixelRealEnv(gym.Env):
                 with self._safety():
                     start = self.poses.latest()
                     log = self.loop.run(cpg_command(controller, self.loop.rate, settings.duration), n_ticks)
-                    samples = self.poses.between(log.t0, log.t0 + n_ticks / self.loop.rate)
+                    end = log.t0 + n_ticks / self.loop.rate  # the last tick's command holds until here
+                    time.sleep(max(0.0, end - time.monotonic()))
+                    self.poses.latest()  # still streaming at the end
+                    samples = self.poses.between(log.t0, end)
                     if not samples:
                         raise PoseStreamError(f"no pose received from {self.poses.name} during the episode")
             finally:

@@ -1,0 +1,137 @@
+"""End to end: the virtual Ori-Pixel in a subprocess (pty + MuJoCo + UDP poses) and OriPixelReal-v0.
+
+A 3 x 3 grid with the 200 mm plate (object ii) keeps up with real time on this machine's shared
+cores (the full 5 x 5 model runs at about real time on one core: see docs/hardware.md).
+"""
+
+from __future__ import annotations
+
+import socket
+import subprocess
+import sys
+import time
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from oripixel_gym.metrics import Trajectory, cost_terms, trajectory_metrics
+from oripixel_gym.published import PUBLISHED_PARAMS
+from oripixel_gym.real import xl320
+from oripixel_gym.real.bus import ServoBus
+from oripixel_gym.real.calibration import Calibration
+from oripixel_gym.real.env import HARDWARE_INFO_KEY
+from oripixel_gym.real.errors import ServoHardwareError
+
+ENV_ID = "OriPixelReal-v0"
+GRID = ["--rows", "3", "--cols", "3", "--obj", "ii", "--settle", "0.5"]
+ENV_KW = dict(task="y+", mode="fast", obj="ii", rows=3, cols=3, duration=2.0, settle=0.5, record_trajectory=True)
+
+if ENV_ID not in gym.registry:  # oripixel_gym/__init__.py registers it once merged
+    gym.register(id=ENV_ID, entry_point="oripixel_gym.real.env:OriPixelRealEnv")
+
+
+def free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class VirtualRobot:
+    """``python -m oripixel_gym.real.virtual_robot`` in a subprocess; killed on exit."""
+
+    def __init__(self, *args: str):
+        self.pose_port = free_udp_port()
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "oripixel_gym.real.virtual_robot", *GRID, "--pose-to", f"127.0.0.1:{self.pose_port}",
+             "--report-every", "1", *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        self.lines: list[str] = []
+        while True:
+            line = self.proc.stdout.readline()
+            assert line, f"virtual robot exited early: {self.lines}"
+            self.lines.append(line.strip())
+            if line.startswith("PTY "):
+                self.path = line.split()[1]
+            if line.startswith("READY"):
+                break
+
+    @property
+    def pose_url(self) -> str:
+        return f"udp://127.0.0.1:{self.pose_port}"
+
+    def stop(self) -> list[str]:
+        """Terminate (SIGTERM), wait, and return everything it printed."""
+        if self.proc.poll() is None:
+            self.proc.terminate()
+        try:
+            out, _ = self.proc.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            out, _ = self.proc.communicate()
+        self.lines += out.splitlines()
+        return self.lines
+
+    def __enter__(self) -> "VirtualRobot":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
+def test_episode_on_the_virtual_robot_moves_the_object_at_20_hz():
+    with VirtualRobot() as robot:
+        env = gym.make(ENV_ID, port=robot.path, pose_source=robot.pose_url, **ENV_KW)
+        try:
+            obs, _ = env.reset(seed=0)
+            np.testing.assert_allclose(obs[4:6], (0.12, 0.12), atol=0.005)  # the settled start, measured
+            obs, reward, terminated, truncated, info = env.step(PUBLISHED_PARAMS[("fast", "Y-")])
+        finally:
+            env.close()
+        lines = robot.stop()
+    assert robot.proc.returncode == 0 and lines[-1].startswith("STOPPED")
+    rtf = [float(line.split()[1]) for line in lines if line.startswith("RTF")]
+    assert rtf and min(rtf) > 0.9, lines
+
+    # the object moved along +y (task y+), as the parameter set drives it in simulation
+    assert terminated and not truncated and info["feasible"]
+    assert info["displacement_y"] > 0.005 and abs(info["displacement_x"]) < 0.005
+    assert not info["object_left_surface"]
+    # the reward is computed from the streamed poses
+    traj = info["trajectory"]
+    assert len(traj["t"]) > 150 and 0.0 < traj["t"][0] < 0.05 and 1.95 < traj["t"][-1] <= 2.0
+    metrics = trajectory_metrics(env.unwrapped.task, Trajectory(traj["t"], traj["pos"], traj["quat"]),
+                                 traj["start_pos"], traj["start_quat"], 2.0)
+    assert reward == pytest.approx(-sum(cost_terms(metrics, info["weights"]).values()))
+    assert reward == pytest.approx(info["v"]) and info["v"] == pytest.approx(info["displacement_y"] / 2.0)
+    # the tick log: 20 Hz, no overrun, commanded and read-back positions
+    timing = info[HARDWARE_INFO_KEY]["timing"]
+    assert timing["n_ticks"] == 40 and timing["overruns"] == 0 and timing["skipped"] == 0
+    assert timing["mean_period"] == pytest.approx(0.05, rel=0.01)
+    assert timing["max_jitter"] < 0.01 and timing["max_tick_duration"] < 0.05
+    log = info[HARDWARE_INFO_KEY]["log"]
+    assert log["commanded_raw"].shape == log["present_raw"].shape == (40, 27)
+    moving = log["active"][-1].repeat(3)
+    assert np.ptp(log["present_raw"][:, moving], axis=0).min() > 5  # the active legs followed the CPG
+    assert info[HARDWARE_INFO_KEY]["bus_retries"] == 0
+
+
+def test_injected_hardware_error_ends_in_a_named_error_with_torque_off():
+    with VirtualRobot("--hw-error", "14:1@1.0") as robot:  # overload 1 s after torque-on: mid-episode
+        env = gym.make(ENV_ID, port=robot.path, pose_source=robot.pose_url, **ENV_KW)
+        try:
+            env.reset()
+            t = time.monotonic()
+            with pytest.raises(ServoHardwareError, match=r"servo id 14 \(module \(1, 1\), leg 1\) .*overload"):
+                env.step(PUBLISHED_PARAMS[("fast", "Y-")])
+            assert time.monotonic() - t < 2.0
+        finally:
+            env.close()
+        # read the servos' torque flags back over the same pseudo-terminal
+        bus = ServoBus(robot.path, Calibration.default(3, 3))
+        try:
+            torque = [bus.ph.read1ByteTxRx(bus.port, int(sid), xl320.TORQUE_ENABLE[0]) for sid in bus.ids]
+        finally:
+            bus.close()
+        assert all(result == 0 and value == 0 for value, result, _ in torque), torque
+        lines = robot.stop()
+    assert robot.proc.returncode == 0 and lines[-1].startswith("STOPPED")
