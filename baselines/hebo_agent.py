@@ -8,6 +8,7 @@ of suggestions (MACE acquisition, parallel by construction) and ``HEBO.observe``
 
 from __future__ import annotations
 
+import warnings
 from contextlib import contextmanager
 from typing import Any, Iterator, Sequence
 
@@ -37,10 +38,20 @@ def seeded_global_rngs(seed: int) -> Iterator[None]:
     np.random.seed(seed)
     torch.manual_seed(seed)
     try:
-        yield
+        with quiet_hebo():
+            yield
     finally:
         np.random.set_state(np_state)
         torch.set_rng_state(torch_state)
+
+
+@contextmanager
+def quiet_hebo() -> Iterator[None]:
+    """Silence the pandas / torch deprecation warnings HEBO 0.3.6 triggers inside its own code."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", category=FutureWarning, module=r"hebo\.")
+        warnings.filterwarnings("ignore", category=UserWarning, module=r"hebo\.")
+        yield
 
 
 def design_space(space: SearchSpace) -> DesignSpace:
@@ -72,7 +83,8 @@ class HEBOAgent(Optimizer):
 
     def tell(self, coords: np.ndarray, costs: np.ndarray) -> None:
         frame = pd.DataFrame(np.asarray(coords, float).reshape(-1, self.space.dim), columns=list(self.space.names))
-        self.hebo.observe(frame, np.asarray(costs, float).reshape(-1, 1))
+        with quiet_hebo():
+            self.hebo.observe(frame, np.asarray(costs, float).reshape(-1, 1))
 
     def state(self) -> dict[str, Any]:
         return {"asks": self._asks, "sobol_drawn": int(self.hebo.sobol.num_generated)}

@@ -1,0 +1,178 @@
+"""The run journal, resume planning, early stopping and the Python API on tiny simulations."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import baselines.runner as runner
+from baselines import optimize, resume
+from baselines.journal import (CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
+                               PendingBatch, params_vector)
+from baselines.runner import RunConfig, early_stopped, resume_plan
+from oripixel_gym.cpg import PARAM_NAMES
+from oripixel_gym.metrics import METRIC_NAMES
+from oripixel_gym.simulation import SurfaceSimulator
+
+TINY = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.1)
+OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")
+
+
+def outcome(records):
+    """What must not depend on interruptions: everything but timings."""
+    return [{k: r[k] for k in OUTCOME} for r in records]
+
+
+def test_journal_drops_a_torn_last_line_and_rejects_corruption(tmp_path):
+    path = tmp_path / JOURNAL_FILE
+    journal = Journal(path)
+    journal.append({"i": 0, "reward": 1.0})
+    journal.append({"i": 1, "reward": 2.0})
+    with pytest.raises(JournalError, match="already"):
+        journal.append({"i": 1, "reward": 3.0})
+    journal.close()
+    with open(path, "a") as fh:
+        fh.write('{"i": 2, "rew')  # killed while writing
+    journal = Journal(path)
+    assert [r["i"] for r in journal.records] == [0, 1]
+    journal.append({"i": 2, "reward": 0.5})
+    journal.close()
+    assert [json.loads(line)["i"] for line in path.read_text().splitlines()] == [0, 1, 2]
+    path.write_text('{"i": 0}\nnot json\n{"i": 1}\n')
+    with pytest.raises(JournalError, match="line 2"):
+        Journal(path)
+    path.write_text('{"i": 0}\n{"i": 0}\n')
+    with pytest.raises(JournalError, match="twice"):
+        Journal(path)
+
+
+def test_early_stopped_window():
+    assert not early_stopped(np.array([-1.0, 0.1, 0.2]), None)
+    assert not early_stopped(np.array([0.1, 0.2, 0.3]), 3)  # not more than a window yet
+    assert early_stopped(np.array([0.3, 0.1, 0.2, 0.3]), 3)  # tie: no improvement
+    assert not early_stopped(np.array([0.3, 0.1, 0.2, 0.31]), 3)
+    assert early_stopped(np.array([0.0, 0.5, 0.1, 0.2, 0.4]), 3)
+
+
+def _record(i, batch_size=4):
+    return {"i": i, "batch": i // batch_size, "x": [float(i)], "J": -float(i), "seed": 0}
+
+
+def test_resume_plan_splits_told_and_pending():
+    config = RunConfig(env={"task": "x+"}, optimizer="random", budget=10, batch=4)
+    records = [_record(i) for i in (0, 1, 2, 3, 4, 6)]
+    pending = PendingBatch(1, 4, np.array([[4.0], [5.0], [6.0], [7.0]]), {})
+    told, current = resume_plan(config, records, pending)
+    assert len(told) == 1 and told[0][0].tolist() == [[0.0], [1.0], [2.0], [3.0]]
+    assert current is pending
+    with pytest.raises(JournalError, match="incomplete"):
+        resume_plan(config, records, None)
+    with pytest.raises(JournalError, match="does not match"):
+        resume_plan(config, records, PendingBatch(1, 4, np.array([[4.0], [5.0], [9.0], [7.0]]), {}))
+    with pytest.raises(JournalError, match="incomplete although"):
+        resume_plan(config, [_record(i) for i in (0, 1, 4)], pending)
+    with pytest.raises(JournalError, match="does not fit"):
+        resume_plan(config, [_record(12)], None)
+    told, current = resume_plan(config, [_record(i) for i in range(8)], PendingBatch(2, 8, np.array([[8.0], [9.0]]), {}))
+    assert len(told) == 2 and current.batch == 2  # asked, nothing evaluated yet
+    told, current = resume_plan(config, [_record(i) for i in range(8)], pending)
+    assert len(told) == 2 and current is None  # the pending batch is fully journaled
+
+
+class InterruptAfter:
+    """Wraps a backend and raises KeyboardInterrupt (as Ctrl-C would) after ``n`` results."""
+
+    def __init__(self, inner, n):
+        self.inner, self.left = inner, n
+
+    def evaluate(self, params):
+        for item in self.inner.evaluate(params):
+            if self.left == 0:
+                raise KeyboardInterrupt
+            self.left -= 1
+            yield item
+
+    def close(self):
+        self.inner.close()
+
+
+@pytest.mark.parametrize("name,seed", [("random", 7), ("cmaes", 4)])  # seeds with simulated (feasible) points
+def test_interrupt_and_resume_equals_an_uninterrupted_run(tmp_path, monkeypatch, name, seed):
+    kwargs = dict(task="y+", mode="fast", budget=10, batch=4, optimizer=name, seed=seed, workers=2, progress=False,
+                  **TINY)
+    reference = optimize(out=tmp_path / "ref", **kwargs)
+    assert reference.complete and len(reference.records) == 10
+    assert sum(r["feasible"] for r in reference.records) >= 3
+
+    make_backend = runner.make_backend
+    monkeypatch.setattr(runner, "make_backend", lambda *a, **k: InterruptAfter(make_backend(*a, **k), 6))
+    with pytest.raises(KeyboardInterrupt):
+        optimize(out=tmp_path / "run", **kwargs)
+    monkeypatch.undo()
+    assert len((tmp_path / "run" / JOURNAL_FILE).read_text().splitlines()) == 6
+    assert (tmp_path / "run" / PENDING_FILE).exists()
+
+    resumed = resume(tmp_path / "run", workers=1, progress=False)
+    assert resumed.complete
+    assert outcome(resumed.records) == outcome(reference.records)
+    lines = [json.loads(line) for line in (tmp_path / "run" / JOURNAL_FILE).read_text().splitlines()]
+    assert sorted(r["i"] for r in lines) == list(range(10))
+    assert not (tmp_path / "run" / PENDING_FILE).exists()
+    np.testing.assert_array_equal(resumed.best_params, reference.best_params)
+
+
+def test_run_outputs_and_infeasible_points_are_not_simulated(tmp_path, monkeypatch):
+    calls = []
+    run_trial = SurfaceSimulator.run_trial
+    monkeypatch.setattr(SurfaceSimulator, "run_trial", lambda self, *a, **k: calls.append(1) or run_trial(self, *a, **k))
+    result = optimize(task="y+", out=tmp_path / "r", budget=8, batch=4, optimizer="random", seed=7, workers=2,
+                      progress=False, **TINY)
+    records = result.records
+    assert 0 < sum(r["feasible"] for r in records) < len(records)
+    assert len(calls) == sum(r["feasible"] for r in records)
+    for r in records:
+        if not r["feasible"]:
+            assert r["reward"] == -1.0 and r["J"] == 1.0 and r["v"] == 0.0
+        assert set(r["params"]) == set(PARAM_NAMES) and r["params"]["phi"] == np.pi
+        assert r["seed"] == 7 and r["wall_time"] >= 0.0
+        assert all(name in r for name in METRIC_NAMES)
+    out = tmp_path / "r"
+    assert {p.name for p in out.iterdir()} == {RUN_FILE, JOURNAL_FILE, "best.json", CSV_FILE, PLOT_FILE}
+    best = json.loads((out / "best.json").read_text())
+    assert best["complete"] and best["evaluations"] == 8 and best["best"]["reward"] == result.best_reward
+    assert best["best_params"] == dict(zip(PARAM_NAMES, params_vector(result.best).tolist()))
+    rows = list(csv.DictReader(open(out / CSV_FILE)))
+    assert [int(r["i"]) for r in rows] == list(range(8))
+    assert float(rows[3]["reward"]) == records[3]["reward"]
+    assert (out / PLOT_FILE).read_bytes()[:4] == b"\x89PNG"
+    run = json.loads((out / RUN_FILE).read_text())
+    assert run["config"]["env"]["mode"] == "fast"
+    assert [row["name"] for row in run["search_space"] if "fixed" in row] == ["phi"]
+    np.testing.assert_array_equal(result.history, np.maximum.accumulate([r["reward"] for r in records]))
+    again = resume(out, progress=False)  # a complete run evaluates nothing more
+    assert outcome(again.records) == outcome(records)
+
+
+def test_early_stop_ends_the_run_at_a_batch_end(tmp_path):
+    result = optimize(task="y+", out=tmp_path / "r", budget=40, batch=4, optimizer="random", seed=7, early_stop=8,
+                      workers=2, progress=False, **TINY)
+    n = len(result.records)
+    assert result.stopped_early and result.complete and 8 < n < 40 and n % 4 == 0
+    rewards = np.array([r["reward"] for r in result.records])
+    assert early_stopped(rewards, 8)
+    assert not any(early_stopped(rewards[:k], 8) for k in range(4, n, 4))
+    assert json.loads((tmp_path / "r" / "best.json").read_text())["stopped_early"]
+    assert len(resume(tmp_path / "r", progress=False).records) == n
+
+
+def test_api_rejects_bad_arguments_before_writing(tmp_path):
+    for kwargs, match in ((dict(task="z+"), "task must be one of"), (dict(budget=0), "budget must be"),
+                          (dict(duration=-1.0), "duration"), (dict(record_trajectory=True), "unknown env argument"),
+                          (dict(optimizer="cmaes", batch=1), "batch must be an integer >= 2"),
+                          (dict(workers=0), "workers must be"), (dict(address="auto"), "address is only used")):
+        with pytest.raises(ValueError, match=match):
+            optimize(out=tmp_path / "never", **{"budget": 4, **TINY, **kwargs})
+        assert not (tmp_path / "never").exists()
