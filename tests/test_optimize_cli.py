@@ -1,0 +1,151 @@
+"""``oripixel-optimize``: bad arguments, resume conflicts, and SIGKILL mid-batch then --resume."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from baselines.cli import main
+from baselines.journal import JOURNAL_FILE, PENDING_FILE, RUN_FILE
+from oripixel_gym.simulation import SurfaceSimulator
+
+REPO = Path(__file__).resolve().parents[1]
+TINY = ["--task", "y+", "--rows", "3", "--cols", "3", "--obj", "ii", "--settle", "0.1", "--workers", "1",
+        "--no-progress"]
+
+
+@pytest.fixture
+def no_simulation(monkeypatch):
+    """Fail the test if anything is simulated."""
+    def refuse(*args, **kwargs):
+        raise AssertionError("a simulation started")
+
+    monkeypatch.setattr(SurfaceSimulator, "run_trial", refuse)
+    monkeypatch.setattr(SurfaceSimulator, "reset_to_settled", refuse)
+
+
+def exit_code_and_error(argv, capsys) -> tuple[int, str]:
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    return info.value.code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--task", "z+"], "argument --task: invalid choice: 'z+'"),
+    (["--budget", "0"], "--budget must be an integer >= 1, got 0"),
+    (["--budget", "-3"], "--budget must be an integer >= 1, got -3"),
+    (["--batch", "0"], "--batch must be an integer >= 1, got 0"),
+    (["--optimizer", "cmaes", "--batch", "1"], "--batch must be an integer >= 2 (cmaes"),
+    (["--early-stop", "0"], "--early-stop must be an integer >= 1, got 0"),
+    (["--seed", "-1"], "--seed must be an integer >= 0"),
+    (["--workers", "0"], "--workers must be an integer >= 1, got 0"),
+    (["--duration", "0"], "--duration = 0.0 is outside its valid range [0.001, 600]"),
+    (["--settle", "-1"], "--settle = -1.0 is outside its valid range [0.0, 60]"),
+    (["--rows", "0"], "--rows = 0 is outside its valid range [1, 50]"),
+    (["--friction", "-0.5"], "--friction = -0.5 is outside its valid range [0.0, 10.0]"),
+    (["--control-rate", "0"], "--control-rate = 0.0 is outside its valid range"),
+    (["--address", "auto"], "--address is only used by the ray backend"),
+    (["--budget", "ten"], "argument --budget: invalid int value: 'ten'"),
+])
+def test_bad_arguments_exit_2_before_anything(tmp_path, capsys, no_simulation, args, message):
+    out = tmp_path / "run"
+    code, err = exit_code_and_error(["--out", str(out), *args], capsys)
+    assert code == 2
+    assert message in err
+    assert not out.exists()
+
+
+def test_unwritable_or_used_output_folder(tmp_path, capsys, no_simulation):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    code, err = exit_code_and_error(["--out", str(blocker / "run"), "--budget", "4"], capsys)
+    assert code == 2 and "--out" in err and "cannot be written" in err
+    code, err = exit_code_and_error(["--out", str(blocker), "--budget", "4"], capsys)
+    assert code == 2 and "is a file" in err
+    used = tmp_path / "used"
+    used.mkdir()
+    (used / "notes.txt").write_text("keep me")
+    code, err = exit_code_and_error(["--out", str(used), "--budget", "4"], capsys)
+    assert code == 2 and "is not empty" in err
+    assert sorted(p.name for p in used.iterdir()) == ["notes.txt"]
+    code, err = exit_code_and_error(["--out", str(tmp_path / "nothing"), "--resume"], capsys)
+    assert code == 2 and "holds no run to resume" in err
+
+
+def test_resume_refuses_conflicting_options(tmp_path, capsys, no_simulation):
+    from baselines.runner import RunConfig, create_run
+
+    out = tmp_path / "run"
+    create_run(out, RunConfig(env={"task": "y+", "rows": 3, "cols": 3, "obj": "ii"}, optimizer="random", budget=8,
+                              batch=4))
+    code, err = exit_code_and_error(["--out", str(out), "--resume", "--budget", "20", "--task", "x+"], capsys)
+    assert code == 2
+    assert "--budget 20 (the run has 8)" in err and "--task x+ (the run has y+)" in err
+    assert not (out / JOURNAL_FILE).exists()
+
+
+def count_lines(path: Path) -> int:
+    try:
+        return path.read_bytes().count(b"\n")
+    except FileNotFoundError:
+        return 0
+
+
+def cli(*args: str) -> list[str]:
+    return [sys.executable, "-m", "baselines.cli", *args]
+
+
+def read_journal(path: Path) -> list[dict]:
+    return [json.loads(line) for line in path.read_text().splitlines()]
+
+
+def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
+    """HEBO, 12 evaluations in batches of 4 on one worker; killed while a batch is partly journaled.
+
+    Batches after the first are HEBO model suggestions; the resumed journal must hold indices
+    0..11 exactly once, and equal an uninterrupted run's (resume changes nothing)."""
+    args = [*TINY, "--duration", "1.0", "--budget", "12", "--batch", "4"]
+    killed = tmp_path / "killed"
+    journal = killed / JOURNAL_FILE
+    proc = subprocess.Popen(cli(*args, "--out", str(killed)), cwd=REPO, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)
+    seen = None
+    deadline = time.monotonic() + 120
+    while proc.poll() is None and time.monotonic() < deadline:
+        n = count_lines(journal)
+        if n >= 5 and n % 4:  # past the first batch, inside a batch
+            os.kill(proc.pid, signal.SIGKILL)
+            seen = n
+            break
+        time.sleep(0.002)
+    proc.wait(timeout=30)
+    assert seen is not None, f"the run ended before it could be killed mid-batch: {proc.stderr.read()!r}"
+    assert proc.returncode == -signal.SIGKILL
+    left = read_journal(journal)
+    assert seen <= len(left) < 12 and (killed / PENDING_FILE).exists()
+    with open(journal, "a") as fh:
+        fh.write('{"i": 99, "batch"')  # as if the kill had hit a write
+
+    resumed = subprocess.run(cli("--resume", "--out", str(killed), "--no-progress"), cwd=REPO,
+                             capture_output=True, text=True, timeout=120)
+    assert resumed.returncode == 0, resumed.stderr
+    assert "12 of 12 evaluations" in resumed.stdout
+    records = read_journal(journal)
+    assert sorted(r["i"] for r in records) == list(range(12))
+    assert len({tuple(r["params"].values()) for r in records}) == 12
+    assert [r["i"] for r in records[:len(left)]] == [r["i"] for r in left]  # nothing rewritten
+    assert not (killed / PENDING_FILE).exists()
+
+    reference = tmp_path / "reference"
+    done = subprocess.run(cli(*args, "--out", str(reference)), cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    expected = {r["i"]: (r["params"], r["reward"]) for r in read_journal(reference / JOURNAL_FILE)}
+    assert {r["i"]: (r["params"], r["reward"]) for r in records} == expected
+    assert json.loads((killed / RUN_FILE).read_text())["config"]["optimizer"] == "hebo"
