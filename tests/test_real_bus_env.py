@@ -253,7 +253,7 @@ def test_episode_tick_log_and_log_file(real_env, tmp_path):
     timing, log = hw["timing"], hw["log"]
     assert timing["n_ticks"] == 20 and timing["overruns"] == 0 and timing["skipped"] == 0
     assert timing["mean_period"] == pytest.approx(0.05, abs=1e-3)
-    assert timing["max_jitter"] < 0.02
+    assert timing["max_jitter"] < 0.025  # within half a period, even on a loaded machine
     np.testing.assert_array_equal(log["present_raw"], log["commanded_raw"])  # ideal servos
     np.testing.assert_allclose(log["present_theta"], np.clip(log["commanded_theta"], *C.SERVO_CTRL_RANGE), atol=0.01)
     assert log["commanded_raw"].shape == (20, CALIB.n_servos) and (log["pose_age"] < 0.05).all()

@@ -119,7 +119,7 @@ def test_udp_source_receives_transforms_and_detects_stale():
             source.latest()
         t0 = time.monotonic()
         send(source.address, {"pos": [0.1, 0.2, 0.3], "quat": [2.0, 0.0, 0.0, 0.0], "t": 1.0})
-        sample = source.wait_fresh(2.0)
+        sample = source.wait_fresh(2.0, since=t0)
         np.testing.assert_allclose(sample.pos, [1.1, 0.2, 0.3])
         np.testing.assert_allclose(sample.quat, [1.0, 0.0, 0.0, 0.0])
         assert source.latest() is sample and source.between(t0, time.monotonic()) == [sample]

@@ -102,12 +102,16 @@ class PoseSource(ABC):
             raise PoseStreamError(self._problem(age))
         return sample
 
-    def wait_fresh(self, timeout: float) -> PoseSample:
-        """Block until a pose newer than now arrives (at most ``timeout`` s, then :class:`PoseStreamError`)."""
+    def wait_fresh(self, timeout: float, since: float | None = None) -> PoseSample:
+        """Block until a pose received after ``since`` (monotonic clock; default: now) is there.
+
+        Waits at most ``timeout`` s, then raises :class:`PoseStreamError`.
+        """
         start = time.monotonic()
+        since = start if since is None else since
         deadline = start + timeout
         with self._lock:
-            while not (self._history and self._history[-1].t >= start):
+            while not (self._history and self._history[-1].t >= since):
                 remaining = deadline - time.monotonic()
                 if remaining <= 0.0:
                     last = self._history[-1].t if self._history else None
