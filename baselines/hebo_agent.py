@@ -8,8 +8,10 @@ of suggestions (MACE acquisition, parallel by construction) and ``HEBO.observe``
 
 from __future__ import annotations
 
+import io
+import logging
 import warnings
-from contextlib import contextmanager
+from contextlib import contextmanager, redirect_stdout
 from typing import Any, Iterator, Sequence
 
 import numpy as np
@@ -45,13 +47,23 @@ def seeded_global_rngs(seed: int) -> Iterator[None]:
         torch.set_rng_state(torch_state)
 
 
+LOG = logging.getLogger(__name__)
+
+
 @contextmanager
 def quiet_hebo() -> Iterator[None]:
-    """Silence the pandas / torch deprecation warnings HEBO 0.3.6 triggers inside its own code."""
-    with warnings.catch_warnings():
+    """Keep HEBO 0.3.6 off the terminal: the pandas / torch deprecation warnings its own code
+    triggers are dropped, and what it prints (e.g. "jitter is too large, output random
+    predictions" when every cost so far is equal) goes to this module's debug log."""
+    printed = io.StringIO()
+    with warnings.catch_warnings(), redirect_stdout(printed):
         warnings.filterwarnings("ignore", category=FutureWarning, module=r"hebo\.")
         warnings.filterwarnings("ignore", category=UserWarning, module=r"hebo\.")
-        yield
+        try:
+            yield
+        finally:
+            if printed.getvalue().strip():
+                LOG.debug("HEBO: %s", printed.getvalue().strip())
 
 
 def design_space(space: SearchSpace) -> DesignSpace:

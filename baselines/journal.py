@@ -102,45 +102,52 @@ def params_vector(record: dict[str, Any]) -> np.ndarray:
     return np.array([record["params"][name] for name in PARAM_NAMES], dtype=float)
 
 
+def read_journal(path: Path, repair: bool = False) -> list[dict[str, Any]]:
+    """The records of a journal file in index order (none if it does not exist).
+
+    A last line that a kill left unfinished (no newline, or not valid JSON) is ignored, and with
+    ``repair`` cut off the file; any other bad line, or an index seen twice, is a :class:`JournalError`.
+    """
+    path = Path(path)
+    if not path.exists():
+        return []
+    data = path.read_bytes()
+    lines = data.split(b"\n")
+    complete, tail = lines[:-1], lines[-1]  # tail: bytes after the last newline
+    records, good_bytes = [], 0
+    for n, line in enumerate(complete):
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError as exc:
+            if n == len(complete) - 1 and not tail:
+                break  # a final line cut short and newline-terminated by chance: drop it
+            raise JournalError(f"{path}: line {n + 1} is not valid JSON ({exc})") from exc
+        records.append(record)
+        good_bytes += len(line) + 1
+    if repair and good_bytes != len(data):
+        with open(path, "r+b") as fh:  # drop the unfinished last line before appending
+            fh.truncate(good_bytes)
+            fh.flush()
+            os.fsync(fh.fileno())
+    by_index: dict[int, dict[str, Any]] = {}
+    for record in records:
+        if record["i"] in by_index:
+            raise JournalError(f"{path}: evaluation {record['i']} appears twice")
+        by_index[record["i"]] = record
+    return [by_index[i] for i in sorted(by_index)]
+
+
 class Journal:
     """Append-only JSON-lines journal of evaluations, one ``fsync`` per line.
 
     Opening an existing journal reads it and cuts off a last line that a kill left unfinished
-    (no newline, or not valid JSON); any other bad line is an error.
+    (see :func:`read_journal`).
     """
 
     def __init__(self, path: Path):
         self.path = Path(path)
-        self._by_index = {r["i"]: r for r in self._load()}
+        self._by_index = {r["i"]: r for r in read_journal(self.path, repair=True)}
         self._fh = open(self.path, "a", encoding="utf-8")
-
-    def _load(self) -> list[dict[str, Any]]:
-        if not self.path.exists():
-            return []
-        data = self.path.read_bytes()
-        lines = data.split(b"\n")
-        complete, tail = lines[:-1], lines[-1]  # tail: bytes after the last newline
-        records, good_bytes = [], 0
-        for n, line in enumerate(complete):
-            try:
-                record = json.loads(line)
-            except json.JSONDecodeError as exc:
-                if n == len(complete) - 1 and not tail:
-                    break  # a final line cut short and newline-terminated by chance: drop it
-                raise JournalError(f"{self.path}: line {n + 1} is not valid JSON ({exc})") from exc
-            records.append(record)
-            good_bytes += len(line) + 1
-        if good_bytes != len(data):
-            with open(self.path, "r+b") as fh:  # drop the unfinished last line before appending
-                fh.truncate(good_bytes)
-                fh.flush()
-                os.fsync(fh.fileno())
-        seen: set[int] = set()
-        for record in records:
-            if record["i"] in seen:
-                raise JournalError(f"{self.path}: evaluation {record['i']} appears twice")
-            seen.add(record["i"])
-        return records
 
     def append(self, record: dict[str, Any]) -> None:
         """Write one evaluation and make it durable before returning."""

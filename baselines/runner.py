@@ -36,7 +36,7 @@ from oripixel_gym.model import SurfaceConfig
 
 from .backends import BACKEND_NAMES, make_backend
 from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_json,
+                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_journal, read_json,
                       write_csv, write_json_atomic)
 from .optimizers import OPTIMIZER_NAMES, make_optimizer
 from .plots import plot_convergence
@@ -362,8 +362,9 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
         if backend is not None:
             backend.close()
         journal.close()
-        if written != len(journal):
-            _write_outputs(run_dir, config, journal.records, complete, stopped)
+        on_disk = read_journal(journal.path)  # the truth if interrupted between a line's fsync and its bookkeeping
+        if written != len(on_disk):
+            _write_outputs(run_dir, config, on_disk, complete, stopped)
     if complete and pending_path.exists():
         pending_path.unlink()
     return OptimizationResult(run_dir, config, journal.records, complete, stopped)

@@ -149,3 +149,25 @@ def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
     expected = {r["i"]: (r["params"], r["reward"]) for r in read_journal(reference / JOURNAL_FILE)}
     assert {r["i"]: (r["params"], r["reward"]) for r in records} == expected
     assert json.loads((killed / RUN_FILE).read_text())["config"]["optimizer"] == "hebo"
+
+
+def test_ctrl_c_keeps_finished_evaluations_and_writes_outputs(tmp_path):
+    out = tmp_path / "run"
+    args = [*TINY, "--duration", "1.0", "--budget", "12", "--batch", "4", "--optimizer", "random", "--seed", "7"]
+    proc = subprocess.Popen(cli(*args, "--out", str(out)), cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.monotonic() + 60
+    while proc.poll() is None and count_lines(out / JOURNAL_FILE) < 3 and time.monotonic() < deadline:
+        time.sleep(0.005)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "oripixel-optimize --resume --out" in err
+    records = read_journal(out / JOURNAL_FILE)
+    best = json.loads((out / "best.json").read_text())
+    assert 3 <= best["evaluations"] == len(records) < 12 and not best["complete"]
+    assert len((out / "evaluations.csv").read_text().splitlines()) == len(records) + 1
+    done = subprocess.run(cli("--resume", "--out", str(out), "--no-progress"), cwd=REPO, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert sorted(r["i"] for r in read_journal(out / JOURNAL_FILE)) == list(range(12))

@@ -156,3 +156,19 @@ def test_cmaes_needs_a_population_and_rejects_oversized_asks():
         CMAES(space, 0, 4).ask(5)
     with pytest.raises(ValueError, match="optimizer must be one of"):
         make_optimizer("bayes", space, 0, 4)
+
+
+def test_hebo_copes_with_all_costs_equal(capsys):
+    """Early on, every suggestion may be infeasible (J = 1): HEBO must still suggest valid new points, quietly."""
+    space = SearchSpace.for_env(task="x+", mode="fast")
+    agent = HEBOAgent(space, 0, 4)
+    seen = []
+    for _ in range(2):  # HEBO's initial design: 1 + 7 points, so the next ask fits its GP on constant costs
+        coords = agent.ask(4)
+        seen += [tuple(r) for r in coords]
+        agent.tell(coords, np.ones(4))
+    coords = agent.ask(4)
+    free = agent.decode(coords)
+    assert np.all(free >= space.low) and np.all(free <= space.high)
+    assert len(set(seen) | {tuple(r) for r in coords}) == 12
+    assert capsys.readouterr().out == ""
