@@ -1,6 +1,7 @@
 """oripixel-gym: the Ori-Pixel origami robot surface as Gymnasium environments.
 
-``import oripixel_gym`` registers ``OriPixel-v0`` (simulation).
+``import oripixel_gym`` registers ``OriPixel-v0`` (simulation) and ``OriPixelReal-v0`` (the
+prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real`` extra).
 """
 
 from gymnasium.envs.registration import register, registry
@@ -15,6 +16,8 @@ __version__ = "0.1.0"
 
 if "OriPixel-v0" not in registry:
     register(id="OriPixel-v0", entry_point="oripixel_gym.envs.oripixel_v0:OriPixelEnv")
+if "OriPixelReal-v0" not in registry:
+    register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 
 __all__ = [
     "BatchEvaluator", "BoxObject", "CylinderObject", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES", "PARAM_UNITS",

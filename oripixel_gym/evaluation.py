@@ -19,7 +19,7 @@ import numpy as np
 
 from . import constants as C
 from .cpg import cpg_feasible, parameter_bounds, validate_params
-from .metrics import METRIC_NAMES, cost_terms, trajectory_metrics
+from .metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
 from .model import B_JOINT_HEIGHT, SurfaceConfig
 from .objects import SurfaceObject, resolve_object
 from .simulation import SurfaceSimulator
@@ -110,13 +110,43 @@ def make_trial_setup(
     return config, resolve_object(obj), settings, mode_name
 
 
-def object_left_surface(sim: SurfaceSimulator, pos: np.ndarray) -> bool:
+def object_left_surface(config: SurfaceConfig, pos: np.ndarray) -> bool:
     """True if the object centre dropped to the module bases or left the grid's footprint."""
-    cfg = sim.config
     margin = C.TOP_PLATE_SIZE[0] / 2.0
-    hi = np.array([cfg.cols - 1, cfg.rows - 1]) * cfg.pitch + margin
+    hi = np.array([config.cols - 1, config.rows - 1]) * config.pitch + margin
     outside = (pos[:, :2] < -margin).any() or (pos[:, :2] > hi).any()
     return bool(outside or (pos[:, 2] < B_JOINT_HEIGHT).any())
+
+
+def _result(settings: TrialSettings, params: np.ndarray, metrics: dict, cost: float, terms: dict, **extra) -> TrialResult:
+    info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": settings.task.name}
+    info.update(metrics, **extra)
+    info["J"] = cost
+    info["reward_terms"] = {name: -value for name, value in terms.items()}
+    return TrialResult(-cost, info)
+
+
+def infeasible_result(settings: TrialSettings, params: np.ndarray) -> TrialResult:
+    """The answer to a parameter set whose CPG leaves the IK workspace: nothing runs, J = INFEASIBLE_COST."""
+    metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
+    terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
+    return _result(settings, params, metrics, C.INFEASIBLE_COST, terms,
+                   feasible=False, object_left_surface=False, mean_active_modules=0.0)
+
+
+def score_trial(settings: TrialSettings, config: SurfaceConfig, params: np.ndarray, trajectory: Trajectory,
+                start_pos: np.ndarray, start_quat: np.ndarray, active: np.ndarray) -> TrialResult:
+    """Reward and ``info`` of a trial that ran, from the object trajectory and the activation log
+    (``active``: (n_ticks, n_modules) bool). Shared by the simulator and the real robot."""
+    metrics = trajectory_metrics(settings.task, trajectory, start_pos, start_quat, settings.duration)
+    terms = cost_terms(metrics, settings.weights)
+    result = _result(settings, params, metrics, float(sum(terms.values())), terms, feasible=True,
+                     object_left_surface=object_left_surface(config, trajectory.pos),
+                     mean_active_modules=float(active.sum(axis=1).mean()))
+    if settings.record_trajectory:
+        result.info["trajectory"] = {**trajectory.as_dict(), "active": active, "start_pos": start_pos,
+                                     "start_quat": start_quat}
+    return result
 
 
 def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.ndarray) -> TrialResult:
@@ -125,29 +155,13 @@ def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.nd
     Raises:
         ValueError: a parameter is NaN, infinite or outside its range (the message names it).
     """
-    low, high = settings.action_bounds
-    params = validate_params(action, low, high)
-    task = settings.task
-    info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": task.name}
-    if not cpg_feasible(params, task.plan.roles):
-        metrics = {name: 0.0 for name in METRIC_NAMES}  # not simulated: the object stays put
-        terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
-        cost = C.INFEASIBLE_COST
-        info.update(metrics, feasible=False, object_left_surface=False, mean_active_modules=0.0)
-    else:
-        record = sim.run_trial(params, task, settings.start_xy, settings.start_yaw, settings.duration,
-                               settings.settle, settings.control_rate)
-        metrics = trajectory_metrics(task, record.trajectory, record.start_pos, record.start_quat, settings.duration)
-        terms = cost_terms(metrics, settings.weights)
-        cost = float(sum(terms.values()))
-        info.update(metrics, feasible=True, object_left_surface=object_left_surface(sim, record.trajectory.pos),
-                    mean_active_modules=float(record.active.sum(axis=1).mean()))
-        if settings.record_trajectory:
-            info["trajectory"] = {**record.trajectory.as_dict(), "active": record.active,
-                                  "start_pos": record.start_pos, "start_quat": record.start_quat}
-    info["J"] = cost
-    info["reward_terms"] = {name: -value for name, value in terms.items()}
-    return TrialResult(-cost, info)
+    params = validate_params(action, *settings.action_bounds)
+    if not cpg_feasible(params, settings.task.plan.roles):
+        return infeasible_result(settings, params)
+    record = sim.run_trial(params, settings.task, settings.start_xy, settings.start_yaw, settings.duration,
+                           settings.settle, settings.control_rate)
+    return score_trial(settings, sim.config, params, record.trajectory, record.start_pos, record.start_quat,
+                       record.active)
 
 
 class BatchEvaluator:

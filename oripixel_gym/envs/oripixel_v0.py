@@ -12,6 +12,7 @@ from gymnasium import spaces
 
 from .. import constants as C
 from ..evaluation import evaluate_trial, make_trial_setup, validate_start_xy
+from ..model import SurfaceConfig
 from ..simulation import SurfaceSimulator
 
 OBSERVATION_NAMES = (
@@ -29,6 +30,16 @@ def default_config() -> dict[str, Any]:
         "servo_kp": C.SERVO_KP, "joint_stiffness": C.JOINT_STIFFNESS, "joint_damping": C.JOINT_DAMPING,
         "friction": C.FRICTION, "timestep": C.TIMESTEP, "plate_on_leg": False, "render_mode": None, "width": 640, "height": 480,
     }
+
+
+def trial_spaces(config: SurfaceConfig, action_bounds: tuple[np.ndarray, np.ndarray]) -> tuple[spaces.Box, spaces.Box]:
+    """Action and observation spaces of a trial on a surface of ``config`` (see :class:`OriPixelEnv`)."""
+    extent = max(config.rows, config.cols) * config.pitch
+    obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
+    obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
+    low, high = action_bounds
+    return (spaces.Box(low=low, high=high, dtype=np.float64),
+            spaces.Box(low=obs_low, high=obs_high, dtype=np.float64))
 
 
 def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float) -> tuple[float, float]:
@@ -108,12 +119,7 @@ class OriPixelEnv(gym.Env):
         self.start_noise = float(start_noise)
         self._nominal_start = self.settings.start_xy
         self._renderer = None
-        low, high = self.settings.action_bounds
-        self.action_space = spaces.Box(low=low, high=high, dtype=np.float64)
-        extent = max(self.config.rows, self.config.cols) * self.config.pitch
-        obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
-        obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
-        self.observation_space = spaces.Box(low=obs_low, high=obs_high, dtype=np.float64)
+        self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
 
     @property
     def task(self):

@@ -9,7 +9,6 @@ by a motion-capture system.
 from __future__ import annotations
 
 import logging
-import math
 import time
 from contextlib import contextmanager
 from dataclasses import replace
@@ -18,15 +17,13 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from gymnasium import spaces
 
 from .. import constants as C
 from ..controller import CPGController, SurfaceLayout
 from ..cpg import cpg_feasible, validate_params
-from ..envs.oripixel_v0 import OriPixelEnv
-from ..evaluation import make_trial_setup
-from ..metrics import METRIC_NAMES, Trajectory, cost_terms, quat_to_rpy, trajectory_metrics
-from ..model import B_JOINT_HEIGHT, SurfaceConfig
+from ..envs.oripixel_v0 import OriPixelEnv, trial_spaces
+from ..evaluation import infeasible_result, make_trial_setup, score_trial
+from ..metrics import Trajectory, quat_to_rpy
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
@@ -36,24 +33,6 @@ from .pose import DEFAULT_STALE_AFTER, PoseSource, make_pose_source
 logger = logging.getLogger(__name__)
 
 HARDWARE_INFO_KEY = "hardware"  # the one info key the real env adds to OriPixel-v0's
-
-
-def spaces_for(config: SurfaceConfig, action_bounds: tuple[np.ndarray, np.ndarray]) -> tuple[spaces.Box, spaces.Box]:
-    """Action and observation spaces of ``OriPixel-v0`` for ``config`` (same bounds, same dtype)."""
-    low, high = action_bounds
-    extent = max(config.rows, config.cols) * config.pitch
-    obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
-    obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
-    return (spaces.Box(low=low, high=high, dtype=np.float64),
-            spaces.Box(low=obs_low, high=obs_high, dtype=np.float64))
-
-
-def object_left_surface(config: SurfaceConfig, pos: np.ndarray) -> bool:
-    """``OriPixel-v0``'s rule: the object centre dropped to the module bases or left the grid."""
-    margin = C.TOP_PLATE_SIZE[0] / 2.0
-    hi = np.array([config.cols - 1, config.rows - 1]) * config.pitch + margin
-    outside = (pos[:, :2] < -margin).any() or (pos[:, :2] > hi).any()
-    return bool(outside or (pos[:, 2] < B_JOINT_HEIGHT).any())
 
 
 class OriPixelRealEnv(gym.Env):
@@ -99,7 +78,7 @@ class OriPixelRealEnv(gym.Env):
         self.config, self.obj, self.settings, self.mode = make_trial_setup(control_rate=control_rate, **kwargs)
         self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
         self.layout = SurfaceLayout.from_config(self.config)
-        self.action_space, self.observation_space = spaces_for(self.config, self.settings.action_bounds)
+        self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
         self.pose_timeout, self.rest_time = float(pose_timeout), float(rest_time)
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self._episode = 0
@@ -170,13 +149,9 @@ class OriPixelRealEnv(gym.Env):
             raise RuntimeError("call reset() before step(): each episode starts from a reset (the object is measured there)")
         self._ready = False
         task, settings = self.settings.task, self.settings
-        info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": task.name}
         log: TickLog | None = None
         if not cpg_feasible(params, task.plan.roles):
-            metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
-            terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
-            cost = C.INFEASIBLE_COST
-            info.update(metrics, feasible=False, object_left_surface=False, mean_active_modules=0.0)
+            result = infeasible_result(settings, params)
         else:
             controller = CPGController(params, task, self.layout, self.obj)
             n_ticks = int(round(settings.duration * self.loop.rate))
@@ -196,19 +171,11 @@ class OriPixelRealEnv(gym.Env):
                     self._save_log(self.loop.log, params)
             traj = Trajectory(np.array([s.t - log.t0 for s in samples]), np.array([s.pos for s in samples]),
                               np.array([s.quat for s in samples]))
-            metrics = trajectory_metrics(task, traj, start.pos, start.quat, settings.duration)
-            terms = cost_terms(metrics, settings.weights)
-            cost = float(sum(terms.values()))
-            active = np.array(log.active, bool)
-            info.update(metrics, feasible=True, object_left_surface=object_left_surface(self.config, traj.pos),
-                        mean_active_modules=float(active.sum(axis=1).mean()))
-            if settings.record_trajectory:
-                info["trajectory"] = {**traj.as_dict(), "active": active, "start_pos": start.pos,
-                                      "start_quat": start.quat}
-        info["J"] = cost
-        info["reward_terms"] = {name: -value for name, value in terms.items()}
+            result = score_trial(settings, self.config, params, traj, start.pos, start.quat,
+                                 np.array(log.active, bool))
+        info = result.info
         info[HARDWARE_INFO_KEY] = self._hardware_info(log)
-        return self._observation(), -cost, True, False, info
+        return self._observation(), result.reward, True, False, info
 
     def _hardware_info(self, log: TickLog | None) -> dict[str, Any]:
         return {
