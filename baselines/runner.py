@@ -309,10 +309,22 @@ def _write_outputs(run_dir: Path, config: RunConfig, records: list[dict[str, Any
 def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int, backend_name: str,
              address: str | None, progress: bool) -> OptimizationResult:
     journal = Journal(run_dir / JOURNAL_FILE)
+    try:
+        complete, stopped = _run_batches(run_dir, config, space, journal, workers, backend_name, address, progress)
+    finally:
+        journal.close()
+    pending_path = run_dir / PENDING_FILE
+    if complete and pending_path.exists():
+        pending_path.unlink()
+    return OptimizationResult(run_dir, config, journal.records, complete, stopped)
+
+
+def _run_batches(run_dir: Path, config: RunConfig, space: SearchSpace, journal: Journal, workers: int,
+                 backend_name: str, address: str | None, progress: bool) -> tuple[bool, bool]:
+    """Ask, evaluate, journal and tell batch after batch; returns (complete, stopped early)."""
     pending_path = run_dir / PENDING_FILE
     pending = PendingBatch.from_json(read_json(pending_path)) if pending_path.exists() else None
     told, current = resume_plan(config, journal.records, pending)
-    optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
 
     def finished(at_batch_end: bool) -> tuple[bool, bool]:
         """(complete, stopped early); early stopping is decided at batch ends only."""
@@ -321,18 +333,21 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
         return len(rewards) >= config.budget or stopped, stopped
 
     complete, stopped = finished(at_batch_end=current is None)
+    optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
     if not complete and (told or current is not None):
         if pending is None:
             raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
         optimizer.restore(told, None if current is None else current.coords, pending.state)
     written = -1  # number of evaluations the output files show
-    backend = None if complete else make_backend(backend_name, config.env, workers, address)
     best = best_record(journal.records)
     bar = tqdm(total=config.budget, initial=len(journal), unit="eval", disable=not progress or complete,
                desc=f"{config.optimizer} {config.env['task']}", dynamic_ncols=True)
     if best is not None:
         bar.set_postfix_str(f"best reward {best['reward']:.5g}")
+    backend = None
     try:
+        if not complete:
+            backend = make_backend(backend_name, config.env, workers, address)
         while not complete:
             if current is None:
                 k = len(told)
@@ -350,8 +365,7 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
                     best = record
                     bar.set_postfix_str(f"best reward {best['reward']:.5g}")
                 bar.update(1)
-            batch_records = [r for r in journal.records if r["batch"] == current.batch]
-            told.append(_batch_coords(batch_records))
+            told.append(_batch_coords([r for r in journal.records if r["batch"] == current.batch]))
             optimizer.tell(*told[-1])
             current = None
             complete, stopped = finished(at_batch_end=True)
@@ -361,10 +375,7 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
         bar.close()
         if backend is not None:
             backend.close()
-        journal.close()
         on_disk = read_journal(journal.path)  # the truth if interrupted between a line's fsync and its bookkeeping
         if written != len(on_disk):
             _write_outputs(run_dir, config, on_disk, complete, stopped)
-    if complete and pending_path.exists():
-        pending_path.unlink()
-    return OptimizationResult(run_dir, config, journal.records, complete, stopped)
+    return complete, stopped
