@@ -34,6 +34,8 @@ PARAM_BOUNDS = {
     "epsilon": (0.1, 0.5),
 }
 SIGMA_INTERVALS = {+1: (0.0, math.pi), -1: (math.pi, 2.0 * math.pi)}
+SIGMA_HINT = (" (sigma's interval is set by the task's direction; oripixel_gym.PUBLISHED_TASK names the task "
+              "each published parameter set drives)")
 
 # Tilt azimuth in the kinematic frame that drives along each world axis (authors' convention).
 AXIS_AZIMUTH = {"x": math.radians(150.0), "y": math.radians(60.0)}
@@ -61,9 +63,10 @@ def validate_params(params: np.ndarray, low: np.ndarray, high: np.ndarray) -> np
     for i, name in enumerate(PARAM_NAMES):
         value = arr[i]
         if not np.isfinite(value) or not (low[i] <= value <= high[i]):
+            hint = SIGMA_HINT if name == "sigma" else ""
             raise ValueError(
                 f"parameter {name} = {value!r} {PARAM_UNITS[i]} is outside its valid range "
-                f"[{low[i]:.6g}, {high[i]:.6g}]"
+                f"[{low[i]:.6g}, {high[i]:.6g}]{hint}"
             )
     return arr
 
