@@ -78,12 +78,13 @@ def disc_box_area(centre_xy: np.ndarray, radius: float, box_min: np.ndarray, box
     lo = box_min - np.asarray(centre_xy, float)
     hi = box_max - np.asarray(centre_xy, float)
     x0, x1, y0, y1 = lo[..., 0], hi[..., 0], lo[..., 1], hi[..., 1]
-    strip = _disc_strip_area
-    above = lambda h: strip(x0, x1, np.maximum(h, 0.0), radius)  # noqa: E731
-    below = lambda h: strip(x0, x1, np.maximum(-h, 0.0), radius)  # noqa: E731
-    # area with y in [y0, y1], split at y = 0 so each piece is a strip above a non-negative height
-    upper = np.where(y1 > 0.0, above(np.maximum(y0, 0.0)) - above(y1), 0.0)
-    lower = np.where(y0 < 0.0, below(np.minimum(y1, 0.0)) - below(y0), 0.0)
+
+    def above(h: np.ndarray) -> np.ndarray:  # disc area in [x0, x1] beyond |y| >= h, one half
+        return _disc_strip_area(x0, x1, np.maximum(h, 0.0), radius)
+
+    # area with y in [y0, y1], split at y = 0; the lower half is the upper half mirrored
+    upper = np.where(y1 > 0.0, above(y0) - above(y1), 0.0)
+    lower = np.where(y0 < 0.0, above(-y1) - above(-y0), 0.0)
     return upper + lower
 
 
