@@ -37,7 +37,7 @@
 
   <worldbody>
     <geom name="floor" size="1.48 1.48 0.05" pos="0.24 0.24 0" type="plane" conaffinity="2" friction="0.5 0.01 0.01" rgba="0.2 0.22 0.25 1"/>
-    <camera name="overview" quat="0.948683 0.316228 0 0" pos="0.24 -0.55 0.75"/>
+    <camera name="overview" quat="0.939455 0.342671 0 0" pos="0.24 -0.394834 0.834441"/>
     <light pos="0.24 0.24 1.5" diffuse="0.8 0.8 0.8"/>
     <body name="m0_0_base">
       <geom size="0.03 0.03 0.0015" pos="0 0 0.0015" type="box" contype="0" conaffinity="0" rgba="0.3 0.3 0.35 1" mass="0.1"/>

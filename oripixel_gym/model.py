@@ -220,7 +220,10 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
                    pos=[extent[0] / 2, extent[1] / 2, 0.0], rgba=[0.2, 0.22, 0.25, 1.0],
                    friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], contype=1, conaffinity=2)
     world.add_light(pos=[extent[0] / 2, extent[1] / 2, 1.5], dir=[0, 0, -1], diffuse=[0.8, 0.8, 0.8])
-    world.add_camera(name="overview", pos=[extent[0] / 2, -0.55, 0.75], xyaxes=[1, 0, 0, 0, 0.8, 0.6])
+    view = np.array([0.0, 0.69, -0.82]) / np.linalg.norm([0.0, 0.69, -0.82])  # looking +y and down
+    span = max(extent) + C.TOP_PLATE_SIZE[0]
+    world.add_camera(name="overview", pos=np.array([extent[0] / 2, extent[1] / 2, 0.08]) - 1.7 * span * view,
+                     xyaxes=[1, 0, 0, 0, -view[2], view[1]])
     module = canfield_module_spec(config)
     index, centres = module_grid(config)
     for (ix, iy), (x, y) in zip(index, centres):
