@@ -61,13 +61,7 @@ def plot_convergence(records: list[dict[str, Any]], path: Path, title: str,
         ax.plot(n[~feasible], np.full((~feasible).sum(), INFEASIBLE_REWARD if bottom is None else bottom), "x",
                 color="0.6", ms=4, clip_on=False, label="infeasible (reward -1, not simulated)")
         ax.step(n, best_so_far(records), where="post", color="C0", lw=2, label="best so far")
-    ax.set_xlabel("evaluations")
-    ax.set_ylabel("reward = -J")
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
-    ax.legend(loc="lower right", fontsize=8)
-    fig.tight_layout()
-    _save(fig, path)
+    _finish(fig, ax, path, "reward = -J", title)
 
 
 def plot_median_curves(curves: Mapping[str, np.ndarray], path: Path, title: str,
@@ -85,8 +79,13 @@ def plot_median_curves(curves: Mapping[str, np.ndarray], path: Path, title: str,
         ax.fill_between(n, runs.min(axis=0), runs.max(axis=0), color=f"C{k}", alpha=0.15, lw=0)
     if reference is not None:
         ax.axhline(reference[1], color="k", ls="--", lw=1, label=reference[0])
+    _finish(fig, ax, path, "best reward so far", title)
+
+
+def _finish(fig, ax, path: Path, ylabel: str, title: str) -> None:
+    """Labels, grid and legend shared by both plots, then write the figure."""
     ax.set_xlabel("evaluations")
-    ax.set_ylabel("best reward so far")
+    ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)

@@ -87,8 +87,7 @@ def run(duration: float, episodes: int, workers: int, memory_envs: tuple[int, ..
     start = time.perf_counter()
     env.reset(seed=0)
     settle_s = time.perf_counter() - start
-    n_steps = env.unwrapped.simulator.model.opt.timestep
-    n_steps = int(round(duration / n_steps))
+    n_steps = int(round(duration / env.unwrapped.simulator.model.opt.timestep))
     start = time.perf_counter()
     env.step(PARAMS)
     later_s = time.perf_counter() - start

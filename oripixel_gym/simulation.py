@@ -87,10 +87,6 @@ class SurfaceSimulator:
         self._object_dof = self.model.jnt_dofadr[self.model.joint("object_free").id]
         self._state = np.empty(mujoco.mj_stateSize(self.model, STATE_SPEC))
 
-    @property
-    def n_modules(self) -> int:
-        return self.config.n_modules
-
     def clone(self) -> "SurfaceSimulator":
         """A simulator sharing this one's model and settle cache, with its own ``MjData``."""
         return SurfaceSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
@@ -153,7 +149,7 @@ class SurfaceSimulator:
         start_pos, start_quat = self.object_pose()
         pos = np.empty((n_steps, 3))
         quat = np.empty((n_steps, 4))
-        sources_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.n_modules), np.int8)
+        sources_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.layout.n_modules), np.int8)
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
