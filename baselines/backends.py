@@ -15,7 +15,8 @@ from typing import Any, Iterator, Protocol, Sequence
 
 import numpy as np
 
-from oripixel_gym.evaluation import BatchEvaluator, TrialResult
+from oripixel_gym.evaluation import BatchEvaluator
+from oripixel_gym.trial import TrialResult
 
 BACKEND_NAMES = ("local", "ray")
 

@@ -20,7 +20,7 @@ from typing import Any, Sequence
 
 from oripixel_gym import constants as C
 from oripixel_gym.cpg import PARAM_NAMES, PARAM_UNITS
-from oripixel_gym.envs.oripixel_v0 import default_config
+from oripixel_gym.config import default_config
 from oripixel_gym.objects import OBJECTS
 from oripixel_gym.tasks import TASK_NAMES
 

@@ -35,7 +35,7 @@ from typing import Any, Iterable
 import numpy as np
 
 from oripixel_gym.cpg import PARAM_NAMES
-from oripixel_gym.evaluation import TrialResult
+from oripixel_gym.trial import TrialResult
 from oripixel_gym.metrics import METRIC_NAMES
 
 RUN_FILE = "run.json"

@@ -31,8 +31,7 @@ import numpy as np
 from tqdm import tqdm
 
 from oripixel_gym.cpg import PARAM_NAMES
-from oripixel_gym.evaluation import make_trial_setup
-from oripixel_gym.model import SurfaceConfig
+from oripixel_gym.config import TRIAL_PARTS, EnvConfig, iter_settings
 
 from .backends import BACKEND_NAMES, make_backend
 from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
@@ -43,9 +42,9 @@ from .plots import plot_convergence
 from .space import SearchSpace
 
 RUN_FORMAT = 1
-# OriPixel-v0 arguments a run may set (what BatchEvaluator takes; objects by their Table II name).
-ENV_ARGUMENTS = ("task", "mode", "weights", "duration", "settle", "obj", "start_xy", "start_yaw", "control_rate",
-                 *SurfaceConfig.__dataclass_fields__)
+# OriPixel-v0 arguments a run may set: a trial's settings (what BatchEvaluator takes) but the
+# recording of trajectories; objects by their Table II name.
+ENV_ARGUMENTS = tuple(name for name, _, _ in iter_settings(TRIAL_PARTS) if name != "record_trajectory")
 
 
 @dataclass(frozen=True)
@@ -77,7 +76,7 @@ class RunConfig:
         for key in ("weights", "start_xy"):
             if key in env:
                 env[key] = [float(v) for v in np.asarray(env[key], float).reshape(-1)]
-        _, _, _, mode = make_trial_setup(**env)  # raises ValueError / TypeError on a bad env argument
+        mode = EnvConfig.from_kwargs(TRIAL_PARTS, **env).trial.resolved_weights()[1]  # ValueError / TypeError if bad
         if mode != "custom":
             env["mode"] = mode
         if self.optimizer not in OPTIMIZER_NAMES:

@@ -16,7 +16,8 @@ import numpy as np
 from gymnasium import spaces
 
 from oripixel_gym.cpg import PARAM_NAMES, PARAM_UNITS
-from oripixel_gym.evaluation import make_trial_setup
+from oripixel_gym.config import TRIAL_PARTS, EnvConfig
+from oripixel_gym.trial import TrialSettings
 
 # Parameters each mode fixes (name -> value in the parameter's unit).
 MODE_FIXED: dict[str, dict[str, float]] = {"fast": {"phi": math.pi}}
@@ -28,8 +29,9 @@ def action_space(**env_kwargs: Any) -> tuple[spaces.Box, str]:
     Built from the same trial setup as the env (no simulator is created), so it equals
     ``gymnasium.make("OriPixel-v0", **env_kwargs).action_space``.
     """
-    _, _, settings, mode = make_trial_setup(**env_kwargs)
-    low, high = settings.action_bounds
+    config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
+    low, high = TrialSettings.from_config(config).action_bounds
+    mode = config.trial.resolved_weights()[1]
     return spaces.Box(low=low, high=high, dtype=np.float64), mode
 
 

@@ -6,7 +6,8 @@ prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real`` extra
 
 from gymnasium.envs.registration import register, registry
 
-from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS
+from .config import EnvConfig, SurfaceConfig, TrialConfig, default_config
+from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
 from .evaluation import BatchEvaluator, evaluate_trial
 from .objects import OBJECTS, BoxObject, CylinderObject
 from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
@@ -20,6 +21,7 @@ if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 
 __all__ = [
-    "BatchEvaluator", "BoxObject", "CylinderObject", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES", "PARAM_UNITS",
-    "PUBLISHED_PARAMS", "PUBLISHED_TASK", "TASK_NAMES", "evaluate_trial",
+    "BatchEvaluator", "BoxObject", "CPGParams", "CylinderObject", "EnvConfig", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES",
+    "PARAM_UNITS", "PUBLISHED_PARAMS", "PUBLISHED_TASK", "SurfaceConfig", "TASK_NAMES", "TrialConfig", "default_config",
+    "evaluate_trial",
 ]

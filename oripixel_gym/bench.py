@@ -23,6 +23,7 @@ import subprocess
 import sys
 import time
 
+import gymnasium as gym
 import mujoco
 import mujoco.rollout
 import numpy as np
@@ -40,7 +41,7 @@ def episode_controls(env) -> np.ndarray:
     """Run one episode of ``PARAMS`` and return the servo targets applied at every physics step."""
     base = env.unwrapped
     sim, s = base.simulator, base.settings
-    record = sim.run_trial(PARAMS, s.task, s.start_xy, s.start_yaw, s.duration, s.settle, s.control_rate)
+    record = sim.run_trial(PARAMS, s)
     return record.controls(CPGController(PARAMS, s.task, sim.layout, sim.obj), sim.model.opt.timestep)
 
 
@@ -81,8 +82,6 @@ def peak_rss_mb(n_envs: int, duration: float) -> float:
 
 
 def run(duration: float, episodes: int, workers: int, memory_envs: tuple[int, ...]) -> dict:
-    import gymnasium as gym
-
     env = gym.make("OriPixel-v0", task=TASK, duration=duration)
     start = time.perf_counter()
     env.reset(seed=0)

@@ -3,7 +3,7 @@
 For one CPG parameter set and task, :class:`CPGController` answers two questions:
 
 * which modules are active and in which role, given the object's pose
-  (:meth:`CPGController.module_sources`: contact ratio >= epsilon, role from the motion plan);
+  (:meth:`CPGController.module_roles`: contact ratio >= epsilon, role from the motion plan);
 * what every servo should be at, given instants and those sources
   (:meth:`CPGController.role_targets` then :func:`module_targets`), by IK of the CPG.
 """
@@ -15,13 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import constants as C
+from .config import SurfaceConfig
 from .coverage import module_plate_boxes
-from .cpg import role_leg_angles
-from .model import SurfaceConfig, module_grid
+from .cpg import CPGParams, role_leg_angles
+from .geometry import module_grid
 from .objects import SurfaceObject
-from .tasks import Task
+from .tasks import NO_ROLE, Task
 
-REST = -1  # source of a module that is not driven by the CPG
+REST = NO_ROLE  # role index of a module that is not driven by the CPG
 
 
 @dataclass(frozen=True)
@@ -35,7 +36,7 @@ class SurfaceLayout:
 
     @classmethod
     def from_config(cls, config: SurfaceConfig) -> "SurfaceLayout":
-        index, xy = module_grid(config)
+        index, xy = module_grid(config.rows, config.cols, config.pitch)
         lo, hi = module_plate_boxes(xy)
         return cls(index, xy, lo, hi)
 
@@ -57,12 +58,9 @@ class CPGController:
 
     def __init__(self, params: np.ndarray, task: Task, layout: SurfaceLayout, obj: SurfaceObject):
         self.params, self.task, self.layout, self.obj = np.asarray(params, float), task, layout, obj
+        self.epsilon = CPGParams.from_vector(params).epsilon
 
-    @property
-    def epsilon(self) -> float:
-        return float(self.params[7])
-
-    def module_sources(self, centre_xy: np.ndarray, yaw: float) -> np.ndarray:
+    def module_roles(self, centre_xy: np.ndarray, yaw: float) -> np.ndarray:
         """Role index (M,) of every module, :data:`REST` where the module is inactive."""
         active = self.layout.contact_ratio(self.obj, centre_xy, yaw) >= self.epsilon
         role = self.task.plan.assign_roles(self.layout.grid_index, self.layout.module_xy, centre_xy)
@@ -74,8 +72,8 @@ class CPGController:
         return targets
 
 
-def module_targets(role_targets: np.ndarray, sources: np.ndarray) -> np.ndarray:
+def module_targets(role_targets: np.ndarray, roles: np.ndarray) -> np.ndarray:
     """Leg angles (T, M, 3) [rad] of every module: its role's targets, or retracted at rest."""
-    out = role_targets[:, np.maximum(sources, 0), :]
-    out[:, sources == REST, :] = C.RETRACTED_LEG_ANGLE
+    out = role_targets[:, np.maximum(roles, 0), :]
+    out[:, roles == REST, :] = C.RETRACTED_LEG_ANGLE
     return out

@@ -9,21 +9,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .geometry import quat_to_rpy
 from .tasks import Task
 
 METRIC_NAMES = (
     "v", "speed", "omega", "max_roll", "max_pitch", "max_z", "z_std",
     "displacement_x", "displacement_y", "yaw_change",
 )
-
-
-def quat_to_rpy(quat: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw [rad] (z-y-x convention) of (..., 4) unit quaternions (w, x, y, z)."""
-    w, x, y, z = np.moveaxis(np.asarray(quat, float), -1, 0)
-    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
-    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    return np.stack([roll, pitch, yaw], axis=-1)
 
 
 def translation_speed(task: Task, displacement_xy: np.ndarray, duration: float) -> float:

@@ -15,12 +15,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
 from . import constants as C
-from .objects import BoxObject, CylinderObject, SurfaceObject
+from .config import SurfaceConfig
+from .geometry import B_JOINT_HEIGHT, REST_HEIGHT, module_grid, top_plate_rest_z
+from .objects import OBJECTS, BoxObject, CylinderObject, SurfaceObject
 
 _HINGE = mujoco.mjtJoint.mjJNT_HINGE
 _BOX = mujoco.mjtGeom.mjGEOM_BOX
@@ -33,38 +36,6 @@ NO_COLLISION = dict(contype=0, conaffinity=0)
 # Weld data: anchor at body2's origin, relative pose taken from the assembled rest pose (zero
 # quaternion), torque scale 1.
 WELD_AT_REST_POSE = np.array([0.0] * 10 + [1.0, 0.0])
-
-
-@dataclass(frozen=True)
-class SurfaceConfig:
-    """Physical and numerical settings of the simulated surface (defaults: the paper's values)."""
-
-    rows: int = C.GRID_ROWS
-    cols: int = C.GRID_COLS
-    pitch: float = C.GRID_PITCH  # m
-    servo_kp: float = C.SERVO_KP  # N m / rad
-    joint_stiffness: float = C.JOINT_STIFFNESS  # N m / rad, every linkage hinge
-    joint_damping: float = C.JOINT_DAMPING  # N m s / rad
-    friction: float = C.FRICTION  # sliding friction plate / object
-    timestep: float = C.TIMESTEP  # s
-    # Reduced linkage: the top plate is part of leg 0's short link instead of a free body welded to
-    # all three legs (15 DoF and 2 welds per module instead of 21 and 3); see tests/test_reduced_model.py.
-    plate_on_leg: bool = False
-
-    def __post_init__(self):
-        checks = {
-            "rows": (self.rows, 1, 50), "cols": (self.cols, 1, 50), "pitch": (self.pitch, C.TOP_PLATE_SIZE[0], 1.0),
-            "servo_kp": (self.servo_kp, 1e-6, 1e4), "joint_stiffness": (self.joint_stiffness, 0.0, 1e3),
-            "joint_damping": (self.joint_damping, 0.0, 1e3), "friction": (self.friction, 0.0, 10.0),
-            "timestep": (self.timestep, 1e-5, 5e-3),
-        }
-        for name, (value, lo, hi) in checks.items():
-            if not (np.isfinite(value) and lo <= value <= hi):
-                raise ValueError(f"{name} = {value!r} is outside its valid range [{lo}, {hi}]")
-
-    @property
-    def n_modules(self) -> int:
-        return self.rows * self.cols
 
 
 @dataclass(frozen=True)
@@ -86,10 +57,6 @@ class LegGeometry:
         return np.cross(self.radial, [0.0, 0.0, 1.0])
 
 
-B_JOINT_HEIGHT = C.SEAT_SIZE[2]  # B joints sit on top of the 40 mm seats
-REST_HEIGHT = 2.0 * C.LINK_LENGTH * math.sin(C.SETTLE_LEG_ANGLE)  # H at the assembled rest pose
-
-
 def leg_geometry(k: int) -> LegGeometry:
     """Leg ``k`` of Eq. 1 (kinematic azimuth 120k deg) in the assembled rest pose."""
     azimuth = C.IK_LEG_AZIMUTHS[k] + C.IK_FRAME_YAW
@@ -100,11 +67,6 @@ def leg_geometry(k: int) -> LegGeometry:
     m = b + C.LINK_LENGTH * (math.cos(theta) * radial + math.sin(theta) * up)
     r = b + REST_HEIGHT * up
     return LegGeometry(azimuth, b, m, r)
-
-
-def top_plate_rest_z() -> float:
-    """Height [m] of the top-plate's upper face above the floor at the rest pose."""
-    return B_JOINT_HEIGHT + REST_HEIGHT + C.TOP_PLATE_SIZE[2]
 
 
 def _hinge(body, name: str, axis: np.ndarray, ref: float, rng, config: SurfaceConfig):
@@ -172,13 +134,6 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     return spec
 
 
-def module_grid(config: SurfaceConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Grid index (M, 2) as (ix, iy) and centre (M, 2) [m] of every module, k = rows * ix + iy."""
-    ix, iy = np.meshgrid(np.arange(config.cols), np.arange(config.rows), indexing="ij")
-    index = np.stack([ix.ravel(), iy.ravel()], axis=1)
-    return index, index * config.pitch
-
-
 def object_spawn_z(obj: SurfaceObject) -> float:
     """Height [m] of the object's centre when released DROP_HEIGHT above the rest-pose plates."""
     return top_plate_rest_z() + C.DROP_HEIGHT + obj.height / 2.0
@@ -225,7 +180,7 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
     world.add_camera(name="overview", pos=np.array([extent[0] / 2, extent[1] / 2, 0.08]) - 1.7 * span * view,
                      xyaxes=[1, 0, 0, 0, -view[2], view[1]])
     module = canfield_module_spec(config)
-    index, centres = module_grid(config)
+    index, centres = module_grid(config.rows, config.cols, config.pitch)
     for (ix, iy), (x, y) in zip(index, centres):
         frame = world.add_frame(pos=[x, y, 0.0])
         spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
@@ -249,10 +204,6 @@ def write_mjcf_assets(directory) -> list:
     ``python -c "import oripixel_gym.model as m; m.write_mjcf_assets('envs_assets')"``); the env
     itself builds its model with ``MjSpec`` from the arguments it is given.
     """
-    from pathlib import Path
-
-    from .objects import OBJECTS
-
     directory = Path(directory)
     written = []
     for name, obj in ASSET_FILES.items():

@@ -2,7 +2,7 @@
 
 Keys are ``(mode, label)`` with the authors' labels. A label names the parameter set (its sigma
 interval and axis), not a verified direction. Measured in our model (object i, friction 0.5,
-defaults otherwise; ``python -m oripixel_gym.evaluate``):
+defaults otherwise; ``oripixel-evaluate``):
 
 ========  ==============  ==========================
 label     sigma interval  world direction it drives

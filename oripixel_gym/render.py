@@ -33,8 +33,7 @@ def record_episode_video(env: gym.Env, action: np.ndarray, path: str | Path, fps
                 renderer.update_scene(data, camera=camera)
                 writer.append_data(renderer.render())
 
-            base.simulator.run_trial(params, settings.task, settings.start_xy, settings.start_yaw, settings.duration,
-                                     settings.settle, settings.control_rate, frame_callback=grab, frame_rate=fps)
+            base.simulator.run_trial(params, settings, frame_callback=grab, frame_rate=fps)
     finally:
         renderer.close()
     return path

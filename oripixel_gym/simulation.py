@@ -18,17 +18,14 @@ import numpy as np
 
 from . import constants as C
 from .controller import REST, CPGController, SurfaceLayout, module_targets
-from .metrics import Trajectory, quat_to_rpy
-from .model import SurfaceConfig, build_model, object_spawn_z
+from .config import SurfaceConfig
+from .geometry import yaw_of, yaw_quat
+from .metrics import Trajectory
+from .model import build_model, object_spawn_z
 from .objects import SurfaceObject
-from .tasks import Task
+from .trial import TrialSettings
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
-
-
-def yaw_quat(yaw: float) -> np.ndarray:
-    """Unit quaternion (w, x, y, z) of a rotation by ``yaw`` [rad] about z."""
-    return np.array([np.cos(yaw / 2.0), 0.0, 0.0, np.sin(yaw / 2.0)])
 
 
 @dataclass
@@ -38,20 +35,20 @@ class TrialRecord:
     trajectory: Trajectory
     start_pos: np.ndarray  # (3,) m, object centre when the CPG starts
     start_quat: np.ndarray  # (4,)
-    sources: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
+    roles: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
     steps_per_tick: int
 
     @property
     def active(self) -> np.ndarray:
-        return self.sources != REST
+        return self.roles != REST
 
     def controls(self, controller: CPGController, dt: float) -> np.ndarray:
         """The servo targets (n_steps, nu) [rad] applied at every physics step of the trial."""
         n_steps = len(self.trajectory.t)
         role_targets = controller.role_targets(np.arange(n_steps) * dt)
         per_tick = self.steps_per_tick
-        chunks = [module_targets(role_targets[k * per_tick:(k + 1) * per_tick], sources)
-                  for k, sources in enumerate(self.sources)]
+        chunks = [module_targets(role_targets[k * per_tick:(k + 1) * per_tick], roles)
+                  for k, roles in enumerate(self.roles)]
         return np.concatenate(chunks).reshape(n_steps, -1)
 
 
@@ -84,8 +81,6 @@ class SurfaceSimulator:
         self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
         self.layout = SurfaceLayout.from_config(config)
         self._object_qpos = self.model.jnt_qposadr[self.model.joint("object_free").id]
-        self._object_dof = self.model.jnt_dofadr[self.model.joint("object_free").id]
-        self._state = np.empty(mujoco.mj_stateSize(self.model, STATE_SPEC))
 
     def clone(self) -> "SurfaceSimulator":
         """A simulator sharing this one's model and settle cache, with its own ``MjData``."""
@@ -123,39 +118,35 @@ class SurfaceSimulator:
     def run_trial(
         self,
         params: np.ndarray,
-        task: Task,
-        start_xy,
-        start_yaw: float = 0.0,
-        duration: float = C.TRIAL_DURATION,
-        settle_duration: float = C.SETTLE_DURATION,
-        control_rate: float = C.CONTROL_RATE,
+        settings: TrialSettings,
         frame_callback: Callable[[mujoco.MjData], None] | None = None,
         frame_rate: float = 30.0,
     ) -> TrialRecord:
-        """Settle (cached), then run ``duration`` s of the CPG ``params`` under ``task``'s motion plan.
+        """Settle (cached), then run ``settings.duration`` s of the CPG ``params`` under the task's
+        motion plan.
 
         ``frame_callback(data)`` is called at ``frame_rate`` Hz (for video) if given.
         """
         m, d = self.model, self.data
-        self.reset_to_settled(start_xy, start_yaw, settle_duration)
+        self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
         dt = m.opt.timestep
-        n_steps = int(round(duration / dt))
-        steps_per_tick = max(1, int(round(1.0 / (control_rate * dt))))
+        n_steps = int(round(settings.duration / dt))
+        steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
         steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
         t = np.arange(n_steps) * dt
-        controller = CPGController(params, task, self.layout, self.obj)
+        controller = CPGController(params, settings.task, self.layout, self.obj)
         role_targets = controller.role_targets(t)  # (n_steps, n_roles, 3)
 
         start_pos, start_quat = self.object_pose()
         pos = np.empty((n_steps, 3))
         quat = np.empty((n_steps, 4))
-        sources_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.layout.n_modules), np.int8)
+        roles_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.layout.n_modules), np.int8)
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
-            sources = controller.module_sources(centre[:2], quat_to_rpy(q)[2])
-            sources_log[tick] = sources
-            controls = module_targets(role_targets[first:last], sources).reshape(last - first, -1)
+            roles = controller.module_roles(centre[:2], yaw_of(q))
+            roles_log[tick] = roles
+            controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
             for i, k in enumerate(range(first, last)):
                 d.ctrl[:] = controls[i]
                 mujoco.mj_step(m, d)
@@ -163,4 +154,4 @@ class SurfaceSimulator:
                 quat[k] = d.sensordata[3:7]
                 if frame_callback is not None and k % steps_per_frame == 0:
                     frame_callback(d)
-        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, sources_log, steps_per_tick)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick)

@@ -1,14 +1,100 @@
-"""The six manipulation tasks: translation along +-X / +-Y and rotation clockwise / counter-clockwise."""
+"""The six manipulation tasks and their collective motion plans.
+
+A task is translation along +-X / +-Y or rotation clockwise / counter-clockwise. Its motion plan
+(:class:`MotionPlan`) turns the CPG into a few *roles* (a group phase and a tilt azimuth each),
+says which interval sigma takes, and assigns every module a role from the object's pose. A new
+plan is one class here that follows the protocol.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-from .cpg import RotationPlan, TranslationPlan
+from .constants import GRID_PITCH
 
 TASK_NAMES = ("x+", "x-", "y+", "y-", "cw", "ccw")
+NO_ROLE = -1  # role of a module a plan leaves at rest
+
+# Tilt azimuth in the kinematic frame that drives along each world axis (authors' convention).
+AXIS_AZIMUTH = {"x": math.radians(150.0), "y": math.radians(60.0)}
+# World direction (+1 / -1 along the axis) that sigma in [0, pi] drives in our model, measured with
+# the published fast sets (see oripixel_gym.published): near the top of the height cycle the tilt
+# swings back, and the plate centre, which leans with the tilt, carries the object against the
+# tilt azimuth (world +Y for the Y azimuth, world -X for the X azimuth).
+POSITIVE_SIGMA_DRIVES = {"x": +1, "y": -1}
+
+
+@dataclass(frozen=True)
+class Role:
+    """One CPG stream: modules in a role share group phase and tilt azimuth."""
+
+    group: int  # 0: phase 0, 1: phase phi
+    azimuth: float  # rad, kinematic frame
+
+
+def direction_azimuth(axis: str, world_sign: int, sigma_sign: int) -> float:
+    """Tilt azimuth that makes a CPG with sigma of ``sigma_sign`` drive ``world_sign`` along ``axis``."""
+    base = AXIS_AZIMUTH[axis]
+    flips = POSITIVE_SIGMA_DRIVES[axis] * sigma_sign != world_sign
+    return base + math.pi if flips else base
+
+
+class TranslationPlan:
+    """Fig. 3(c): two checkerboard groups (phase 0 and phi) driving along one world axis."""
+
+    def __init__(self, axis: str, world_sign: int):
+        self.axis, self.world_sign = axis, world_sign
+        self.sigma_sign = world_sign * POSITIVE_SIGMA_DRIVES[axis]
+        azimuth = AXIS_AZIMUTH[axis]
+        self.roles = (Role(0, azimuth), Role(1, azimuth))
+
+    def assign_roles(self, grid_index: np.ndarray, module_xy: np.ndarray, object_xy: np.ndarray) -> np.ndarray:
+        """Role of every module: 0 where ix + iy is even, 1 otherwise."""
+        return grid_index.sum(axis=1) % 2
+
+
+class RotationPlan:
+    """Fig. 3(d): quadrants around the object drive tangentially, X pairs against Y pairs (phi = pi).
+
+    Clockwise (seen from above): top-left +X, bottom-right -X (group 0), top-right -Y,
+    bottom-left +Y (group 1). Counter-clockwise reverses every direction. Modules within a
+    quarter pitch of the object's centre lines sit between quadrants and stay at rest.
+    """
+
+    sigma_sign = +1
+
+    def __init__(self, sense: int, dead_band: float = GRID_PITCH / 4.0):
+        self.sense, self.dead_band = sense, dead_band  # sense: -1 clockwise, +1 counter-clockwise
+        cw = sense < 0
+        s = 1 if cw else -1
+        self.roles = (
+            Role(0, direction_azimuth("x", +s, +1)),  # top-left
+            Role(0, direction_azimuth("x", -s, +1)),  # bottom-right
+            Role(1, direction_azimuth("y", -s, +1)),  # top-right
+            Role(1, direction_azimuth("y", +s, +1)),  # bottom-left
+        )
+
+    def assign_roles(self, grid_index: np.ndarray, module_xy: np.ndarray, object_xy: np.ndarray) -> np.ndarray:
+        """Role of every module by its quadrant around the object's centre; NO_ROLE on a centre line."""
+        d = module_xy - object_xy
+        right, up = d[:, 0] > 0.0, d[:, 1] > 0.0
+        role = np.where(up, np.where(right, 2, 0), np.where(right, 1, 3))
+        on_line = (np.abs(d[:, 0]) < self.dead_band) | (np.abs(d[:, 1]) < self.dead_band)
+        return np.where(on_line, NO_ROLE, role)
+
+
+class MotionPlan(Protocol):
+    """How the modules share the CPG for one task."""
+
+    roles: tuple[Role, ...]  # the CPG streams
+    sigma_sign: int  # +1: sigma in [0, pi], -1: sigma in [pi, 2 pi]
+
+    def assign_roles(self, grid_index: np.ndarray, module_xy: np.ndarray, object_xy: np.ndarray) -> np.ndarray:
+        """Role index (M,) of every module (``NO_ROLE``: at rest) for an object centred at ``object_xy`` [m]."""
 
 
 @dataclass(frozen=True)
@@ -20,7 +106,7 @@ class Task:
     """
 
     name: str
-    plan: TranslationPlan | RotationPlan
+    plan: MotionPlan
     direction: np.ndarray | None
     rotation_sense: int
 

@@ -5,7 +5,7 @@ import pytest
 
 from oripixel_gym.controller import SurfaceLayout
 from oripixel_gym.coverage import disc_box_area, polygon_box_area, rectangle_corners
-from oripixel_gym.model import SurfaceConfig
+from oripixel_gym.config import SurfaceConfig
 from oripixel_gym.objects import OBJECTS, BoxObject, CylinderObject
 
 

@@ -7,14 +7,12 @@ import pytest
 
 from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.controller import REST, CPGController, SurfaceLayout, module_targets
-from oripixel_gym.cpg import (
-    AXIS_AZIMUTH, PARAM_NAMES, cpg_feasible, cpg_height_inclination, parameter_bounds, validate_params,
-)
+from oripixel_gym.config import SurfaceConfig
 from oripixel_gym.constants import RETRACTED_LEG_ANGLE
+from oripixel_gym.cpg import PARAM_NAMES, cpg_feasible, cpg_height_inclination, parameter_bounds, validate_params
 from oripixel_gym.kinematics import canfield_ik
-from oripixel_gym.model import SurfaceConfig
 from oripixel_gym.objects import OBJECTS
-from oripixel_gym.tasks import default_start_xy, make_task
+from oripixel_gym.tasks import AXIS_AZIMUTH, default_start_xy, make_task
 
 PARAMS = np.array([0.01, 0.5, 0.7, 0.03, 0.05, 1.2, 2.0, 0.2])
 
@@ -68,14 +66,14 @@ def test_inactive_modules_retract_and_activation_uses_epsilon():
     task = make_task("y+")
     layout = SurfaceLayout.from_config(SurfaceConfig())
     ctrl = CPGController(PUBLISHED_PARAMS["fast", "Y-"], task, layout, OBJECTS["i"])
-    sources = ctrl.module_sources(default_start_xy(task, 5, 5, 0.12), 0.0)
+    sources = ctrl.module_roles(default_start_xy(task, 5, 5, 0.12), 0.0)
     assert np.count_nonzero(sources != REST) == 9
     targets = module_targets(ctrl.role_targets(np.linspace(0, 1, 5)), sources)
     assert targets.shape == (5, 25, 3)
     np.testing.assert_array_equal(targets[:, sources == REST], RETRACTED_LEG_ANGLE)
     high_eps = PUBLISHED_PARAMS["fast", "Y-"].copy()
     high_eps[7] = 0.9
-    assert np.count_nonzero(CPGController(high_eps, task, layout, OBJECTS["i"]).module_sources(
+    assert np.count_nonzero(CPGController(high_eps, task, layout, OBJECTS["i"]).module_roles(
         default_start_xy(task, 5, 5, 0.12), 0.0) != REST) == 1
 
 

@@ -11,7 +11,9 @@ from oripixel_gym.kinematics import (
     canfield_fk_top_pose, canfield_ik, knee_positions, servo_calibration_deg, servo_calibration_inverse,
     workspace_map,
 )
-from oripixel_gym.model import B_JOINT_HEIGHT, SurfaceConfig, build_model
+from oripixel_gym.config import SurfaceConfig
+from oripixel_gym.geometry import B_JOINT_HEIGHT
+from oripixel_gym.model import build_model
 
 
 def test_level_pose_has_closed_form_angles():

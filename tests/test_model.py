@@ -6,7 +6,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from oripixel_gym.model import SurfaceConfig, build_model, top_plate_rest_z
+from oripixel_gym.config import SurfaceConfig
+from oripixel_gym.geometry import top_plate_rest_z
+from oripixel_gym.model import build_model
 from oripixel_gym.objects import OBJECTS
 
 DOF_PER_MODULE = 3 * 5 + 6  # per leg B + ball (3) + R; free top plate

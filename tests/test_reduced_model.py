@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK, BatchEvaluator
-from oripixel_gym.model import SurfaceConfig, build_model
+from oripixel_gym.config import SurfaceConfig
+from oripixel_gym.model import build_model
 from oripixel_gym.objects import OBJECTS
 
 

@@ -1,5 +1,6 @@
 """Gymnasium environments of Ori-Pixel."""
 
-from .oripixel_v0 import OriPixelEnv, default_config
+from ..config import default_config
+from .oripixel_v0 import OriPixelEnv
 
 __all__ = ["OriPixelEnv", "default_config"]

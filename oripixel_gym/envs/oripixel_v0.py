@@ -2,45 +2,17 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
+import mujoco
 import numpy as np
-from gymnasium import spaces
 
-from .. import constants as C
-from ..evaluation import evaluate_trial, make_trial_setup, validate_start_xy
-from ..model import SurfaceConfig
+from ..config import EnvConfig, check_setting, validate_start_xy
+from ..evaluation import evaluate_trial
 from ..simulation import SurfaceSimulator
-
-OBSERVATION_NAMES = (
-    "object_size_x", "object_size_y", "object_size_z", "object_mass", "start_x", "start_y", "start_yaw",
-    "friction", "direction_x", "direction_y", "rotation_sense",
-)
-
-
-def default_config() -> dict[str, Any]:
-    """Keyword arguments of ``OriPixel-v0`` and their defaults (the paper's values)."""
-    return {
-        "task": "y+", "mode": None, "weights": None, "duration": C.TRIAL_DURATION, "settle": C.SETTLE_DURATION,
-        "obj": "i", "start_xy": None, "start_yaw": 0.0, "start_noise": 0.0, "control_rate": C.CONTROL_RATE,
-        "record_trajectory": False, "rows": C.GRID_ROWS, "cols": C.GRID_COLS, "pitch": C.GRID_PITCH,
-        "servo_kp": C.SERVO_KP, "joint_stiffness": C.JOINT_STIFFNESS, "joint_damping": C.JOINT_DAMPING,
-        "friction": C.FRICTION, "timestep": C.TIMESTEP, "plate_on_leg": False, "render_mode": None, "width": 640, "height": 480,
-    }
-
-
-def trial_spaces(config: SurfaceConfig, action_bounds: tuple[np.ndarray, np.ndarray]) -> tuple[spaces.Box, spaces.Box]:
-    """Action and observation spaces of a trial on a surface of ``config`` (see :class:`OriPixelEnv`)."""
-    extent = max(config.rows, config.cols) * config.pitch
-    obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
-    obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
-    low, high = action_bounds
-    return (spaces.Box(low=low, high=high, dtype=np.float64),
-            spaces.Box(low=obs_low, high=obs_high, dtype=np.float64))
-
+from ..trial import TrialSettings, context_observation, trial_spaces
 
 def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float) -> tuple[float, float]:
     """Domain randomisation of the start pose: Gaussian offset of std ``noise`` [m] per axis."""
@@ -94,6 +66,8 @@ class OriPixelEnv(gym.Env):
     ``record_trajectory=True``, ``trajectory`` (object pose every physics step, activation log).
 
     ## Arguments
+    Every argument and its default is defined once in :mod:`oripixel_gym.config`
+    (``oripixel_gym.config.default_config()`` lists them):
     ``task`` ({x+, x-, y+, y-, cw, ccw}, world directions), ``mode``, ``weights``, ``duration`` [s],
     ``settle`` [s], ``obj`` (Table II index "i".."iv" or a BoxObject / CylinderObject),
     ``start_xy`` [m] (default: the middle of the side opposite the travel direction; between the
@@ -107,16 +81,15 @@ class OriPixelEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
-    def __init__(self, render_mode: str | None = None, width: int = 640, height: int = 480,
-                 start_noise: float = 0.0, **kwargs):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        if not (np.isfinite(start_noise) and 0.0 <= start_noise <= 0.1):
-            raise ValueError(f"start_noise = {start_noise!r} m is outside its valid range [0, 0.1]")
-        self.config, self.obj, self.settings, self.mode = make_trial_setup(**kwargs)
+    def __init__(self, **kwargs):
+        self.env_config = EnvConfig.from_kwargs(**kwargs)
+        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
+        self.settings = TrialSettings.from_config(self.env_config)
+        self.mode = self.env_config.trial.resolved_weights()[1]
+        options = self.env_config.options
+        self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
+        self.start_noise = options.start_noise
         self.simulator = SurfaceSimulator(self.config, self.obj)
-        self.render_mode, self.width, self.height = render_mode, int(width), int(height)
-        self.start_noise = float(start_noise)
         self._nominal_start = self.settings.start_xy
         self._renderer = None
         self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
@@ -126,20 +99,14 @@ class OriPixelEnv(gym.Env):
         return self.settings.task
 
     def _observation(self) -> np.ndarray:
-        size = (*self.obj.footprint_xy, self.obj.height)
-        task = self.settings.task
-        direction = task.direction if task.direction is not None else np.zeros(2)
-        return np.array([*size, self.obj.mass, *self.settings.start_xy, self.settings.start_yaw,
-                         self.config.friction, *direction, float(task.rotation_sense)], dtype=np.float64)
+        return context_observation(self.obj, self.settings, self.config)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         options = options or {}
         nominal = validate_start_xy(options.get("start_xy", self._nominal_start), self.config)
         start_xy = validate_start_xy(randomize_start(self.np_random, nominal, self.start_noise), self.config)
-        start_yaw = float(options.get("start_yaw", self.settings.start_yaw))
-        if not (np.isfinite(start_yaw) and -math.pi <= start_yaw <= math.pi):
-            raise ValueError(f"start_yaw = {start_yaw!r} rad is outside its valid range [-pi, pi]")
+        start_yaw = check_setting("start_yaw", options.get("start_yaw", self.settings.start_yaw))
         self.settings = replace(self.settings, start_xy=start_xy, start_yaw=start_yaw)
         self.simulator.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
         return self._observation(), {"start_xy": self.settings.start_xy, "start_yaw": self.settings.start_yaw}
@@ -152,8 +119,6 @@ class OriPixelEnv(gym.Env):
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
-            import mujoco
-
             self._renderer = mujoco.Renderer(self.simulator.model, height=self.height, width=self.width)
         self._renderer.update_scene(self.simulator.data, camera="overview")
         return self._renderer.render()

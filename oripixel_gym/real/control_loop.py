@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import constants as C
 from ..controller import REST, CPGController, module_targets
-from ..metrics import quat_to_rpy
+from ..geometry import yaw_of
 from .bus import ServoBus
 from .calibration import Calibration
 from .pose import PoseSample, PoseSource
@@ -45,9 +45,8 @@ def cpg_command(controller: CPGController, rate: float, duration: float) -> Comm
 
     def command(t: float, pose: PoseSample | None) -> tuple[np.ndarray, np.ndarray]:
         tick = min(int(round(t * rate)), n_ticks - 1)
-        yaw = float(quat_to_rpy(pose.quat)[2])
-        sources = controller.module_sources(pose.pos[:2], yaw)
-        return module_targets(role_targets[tick:tick + 1], sources)[0], sources != REST
+        roles = controller.module_roles(pose.pos[:2], yaw_of(pose.quat))
+        return module_targets(role_targets[tick:tick + 1], roles)[0], roles != REST
 
     return command
 

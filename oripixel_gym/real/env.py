@@ -19,11 +19,12 @@ import gymnasium as gym
 import numpy as np
 
 from .. import constants as C
+from ..config import TRIAL_PARTS, EnvConfig
 from ..controller import CPGController, SurfaceLayout
 from ..cpg import cpg_feasible, validate_params
-from ..envs.oripixel_v0 import OriPixelEnv, trial_spaces
-from ..evaluation import infeasible_result, make_trial_setup, score_trial
-from ..metrics import Trajectory, quat_to_rpy
+from ..geometry import yaw_of
+from ..metrics import Trajectory
+from ..trial import TrialSettings, context_observation, infeasible_result, score_trial, trial_spaces
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
@@ -75,7 +76,10 @@ class OriPixelRealEnv(gym.Env):
         for name, value, lo, hi in (("pose_timeout", pose_timeout, 0.01, 600.0), ("rest_time", rest_time, 0.0, 10.0)):
             if not (np.isfinite(value) and lo <= value <= hi):
                 raise ValueError(f"{name} = {value!r} s is outside its valid range [{lo}, {hi}]")
-        self.config, self.obj, self.settings, self.mode = make_trial_setup(control_rate=control_rate, **kwargs)
+        self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
+        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
+        self.settings = TrialSettings.from_config(self.env_config)
+        self.mode = self.env_config.trial.resolved_weights()[1]
         self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
         self.layout = SurfaceLayout.from_config(self.config)
         self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
@@ -103,7 +107,8 @@ class OriPixelRealEnv(gym.Env):
     def task(self):
         return self.settings.task
 
-    _observation = OriPixelEnv._observation  # same layout, from self.obj / self.settings / self.config
+    def _observation(self) -> np.ndarray:
+        return context_observation(self.obj, self.settings, self.config)
 
     # --- safety -----------------------------------------------------------------------------------
     def _safe_stop(self) -> None:
@@ -137,7 +142,7 @@ class OriPixelRealEnv(gym.Env):
             self.bus.torque_on()
             self.loop.run(rest_command(self.config.n_modules), n_settle, require_pose=False)
             pose = self.poses.wait_fresh(self.pose_timeout)
-        yaw = float(quat_to_rpy(pose.quat)[2])
+        yaw = yaw_of(pose.quat)
         self.settings = replace(self.settings, start_xy=(float(pose.pos[0]), float(pose.pos[1])), start_yaw=yaw)
         self._ready = True
         return self._observation(), {"start_xy": self.settings.start_xy, "start_yaw": self.settings.start_yaw}

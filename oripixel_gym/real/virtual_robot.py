@@ -36,8 +36,9 @@ import mujoco
 import numpy as np
 
 from .. import constants as C
-from ..evaluation import make_trial_setup
+from ..config import TRIAL_PARTS, EnvConfig
 from ..simulation import SurfaceSimulator
+from ..trial import TrialSettings
 from .calibration import Calibration, resolve_calibration
 from . import xl320
 from .virtual_servos import Faults, PtyServer, ServoArray
@@ -61,7 +62,9 @@ class VirtualOriPixel:
     def __init__(self, calibration: Calibration | None = None, faults: Faults | None = None,
                  pose_to: tuple[str, int] | None = ("127.0.0.1", 51001), pose_rate: float = 100.0,
                  seed: int = 0, **env_kwargs):
-        self.config, self.obj, self.settings, _ = make_trial_setup(**env_kwargs)
+        env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
+        self.config, self.obj = env_config.surface, env_config.trial.obj
+        self.settings = TrialSettings.from_config(env_config)
         self.calibration = calibration or resolve_calibration(None, self.config.rows, self.config.cols)
         if (self.calibration.rows, self.calibration.cols) != (self.config.rows, self.config.cols):
             raise ValueError("calibration grid differs from the simulated grid")

@@ -1,6 +1,6 @@
 """Evaluate the published CPG parameter sets in ``OriPixel-v0`` and print their figures.
 
-    python -m oripixel_gym.evaluate [--friction 0.5] [--duration 5] [--workers 2] [--json out.json]
+    oripixel-evaluate [--friction 0.5] [--duration 5] [--workers 2] [--json out.json]
 
 Each set runs on the task (world direction) it drives in our model (``PUBLISHED_TASK``) with
 its mode's weights; the sets run in parallel through :class:`~oripixel_gym.evaluation.BatchEvaluator`.
@@ -14,10 +14,13 @@ import os
 import sys
 import time
 
+from .config import add_arguments, given_arguments
 from .evaluation import BatchEvaluator
+from .metrics import METRIC_NAMES
 from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
 
-COLUMNS = ("v", "speed", "omega", "max_roll", "max_pitch", "max_z", "z_std", "displacement_x", "displacement_y", "yaw_change", "J")
+COLUMNS = (*METRIC_NAMES, "J")
+ENV_OPTIONS = ("friction", "duration", "settle", "servo_kp", "timestep", "obj", "control_rate")
 
 
 def evaluate_published(workers: int, **env_kwargs) -> list[dict]:
@@ -49,23 +52,20 @@ def format_table(rows: list[dict]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--friction", type=float, default=0.5, help="plate/object sliding friction")
-    parser.add_argument("--duration", type=float, default=5.0, help="trial length [s]")
-    parser.add_argument("--servo-kp", type=float, default=1.0, help="servo position gain [N m/rad]")
-    parser.add_argument("--obj", default="i", help="Table II object index")
+    add_arguments(parser.add_argument_group("environment (OriPixel-v0 arguments)"), ENV_OPTIONS)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel trials")
     parser.add_argument("--json", help="also write the rows to this JSON file")
     args = parser.parse_args(argv)
+    env_kwargs = given_arguments(args, ENV_OPTIONS)
     start = time.perf_counter()
     try:
-        rows = evaluate_published(args.workers, friction=args.friction, duration=args.duration,
-                                  servo_kp=args.servo_kp, obj=args.obj)
+        rows = evaluate_published(args.workers, **env_kwargs)
     except ValueError as err:
         print(f"oripixel-evaluate: {err}", file=sys.stderr)
         return 2
     print(format_table(rows))
-    print(f"({len(rows)} trials of {args.duration:g} s, friction {args.friction:g}, "
-          f"{time.perf_counter() - start:.1f} s wall)")
+    given = ", ".join(f"{k} {v}" for k, v in env_kwargs.items())
+    print(f"({len(rows)} trials{', ' + given if given else ''}; {time.perf_counter() - start:.1f} s wall)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

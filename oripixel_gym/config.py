@@ -1,0 +1,346 @@
+"""Every setting of the environments, defined once.
+
+Each setting is one dataclass field below: its default (the paper's value), unit, valid range and
+help text. Everything else is derived from these definitions: the keyword arguments of
+``OriPixel-v0``, :class:`~oripixel_gym.evaluation.BatchEvaluator` and ``OriPixelReal-v0``,
+:func:`default_config`, the argparse options of the command-line tools (:func:`add_arguments`),
+and validation (one place, :func:`check_field`: a bad value raises ``ValueError`` naming the
+argument and its valid range; a value of the wrong type raises one naming the expected type).
+
+* :class:`SurfaceConfig`: the physical and numerical settings of the (simulated) surface.
+* :class:`TrialConfig`: task, cost weights, timing, object and start pose of a trial.
+* :class:`EnvConfig`: both, plus the settings of the gym env alone (start noise, rendering).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import numbers
+from dataclasses import MISSING, dataclass, field, fields, replace
+from typing import Any, Iterator, Sequence
+
+import numpy as np
+
+from . import constants as C
+from .geometry import surface_extent
+from .objects import OBJECTS, SurfaceObject, resolve_object
+from .tasks import TASK_NAMES, Task, default_start_xy, make_task
+
+MODE_NAMES = tuple(C.MODE_WEIGHTS)
+
+
+def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float, low: float | None = None,
+            high: float | None = None, choices: Sequence[Any] | None = None, cli: bool = True):
+    """A dataclass field that carries its unit, type, range and help text.
+
+    ``kind``: ``int``, ``float``, ``bool``, ``str`` or a name checked by its class
+    (``"task"``, ``"mode"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``); ``cli``: offered as a
+    command-line option.
+    """
+    meta = {"doc": doc, "unit": unit, "kind": kind, "low": low, "high": high, "choices": choices, "cli": cli}
+    return field(default=default, metadata=meta)
+
+
+def _range_text(meta: dict[str, Any]) -> str:
+    """``[low, high] unit``; bounds print as written in their definition."""
+    lo, hi = meta["low"], meta["high"]
+    unit = f" {meta['unit']}" if meta["unit"] else ""
+    return f"[{lo!r}, {hi!r}]{unit}"
+
+
+def check_field(name: str, value: Any, meta: dict[str, Any]) -> Any:
+    """``value`` of setting ``name`` checked against its type and range, normalised to a plain type."""
+    kind = meta["kind"]
+    if kind is bool:
+        if not isinstance(value, (bool, np.bool_)):
+            raise ValueError(f"{name} must be a boolean (True or False), got {value!r}")
+        return bool(value)
+    if kind is int:
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+            raise ValueError(f"{name} must be an integer in {_range_text(meta)}, got {value!r}")
+        value = int(value)
+    elif kind is float:
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+            raise ValueError(f"{name} must be a number in {_range_text(meta)}, got {value!r}")
+        value = float(value)
+    elif kind is str:
+        if not isinstance(value, str) or (meta["choices"] is not None and value not in meta["choices"]):
+            raise ValueError(f"{name} must be one of {tuple(meta['choices'])}, got {value!r}")
+        return value
+    else:
+        return value  # checked by the owning class
+    lo, hi = meta["low"], meta["high"]
+    if not (math.isfinite(value) and lo <= value <= hi):
+        raise ValueError(f"{name} = {value!r} is outside its valid range {_range_text(meta)}")
+    return value
+
+
+def _check_fields(instance) -> None:
+    for f in fields(instance):
+        checked = check_field(f.name, getattr(instance, f.name), f.metadata)
+        object.__setattr__(instance, f.name, checked)
+
+
+@dataclass(frozen=True)
+class SurfaceConfig:
+    """Physical and numerical settings of the simulated surface (defaults: the paper's values)."""
+
+    rows: int = setting(C.GRID_ROWS, "modules along y", kind=int, low=1, high=50)
+    cols: int = setting(C.GRID_COLS, "modules along x", kind=int, low=1, high=50)
+    pitch: float = setting(C.GRID_PITCH, "module centre spacing", unit="m", low=C.TOP_PLATE_SIZE[0], high=1.0)
+    servo_kp: float = setting(C.SERVO_KP, "servo position gain (the paper states 5)", unit="N m/rad",
+                              low=1e-6, high=1e4)
+    joint_stiffness: float = setting(C.JOINT_STIFFNESS, "spring of every linkage hinge", unit="N m/rad",
+                                     low=0.0, high=1e3)
+    joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
+                                   low=0.0, high=1e3)
+    friction: float = setting(C.FRICTION, "sliding friction plate/object", low=0.0, high=10.0)
+    timestep: float = setting(C.TIMESTEP, "physics step", unit="s", low=1e-5, high=5e-3)
+    # Reduced linkage: the top plate is part of leg 0's short link instead of a free body welded to
+    # all three legs (15 DoF and 2 welds per module instead of 21 and 3); see tests/test_reduced_model.py.
+    plate_on_leg: bool = setting(False, "reduced linkage: top plate part of leg 0 (about 1.4x faster)", kind=bool)
+
+    def __post_init__(self):
+        _check_fields(self)
+
+    @property
+    def n_modules(self) -> int:
+        return self.rows * self.cols
+
+    @property
+    def extent(self) -> np.ndarray:
+        """Span (2,) [m] of the module centres along x and y."""
+        return surface_extent(self.rows, self.cols, self.pitch)
+
+
+@dataclass(frozen=True)
+class TrialConfig:
+    """Task, cost weights, timing, object and start pose of a trial (everything that is not physics)."""
+
+    task: str = setting("y+", "world direction or rotation sense", kind="task", choices=TASK_NAMES)
+    mode: str | None = setting(None, "cost weights of Eq. 4 (default: fast, rotation for cw/ccw)", kind="mode",
+                               choices=MODE_NAMES)
+    weights: tuple[float, float, float, float] | None = setting(
+        None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode", kind="weights")
+    duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
+    settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
+    obj: str | SurfaceObject = setting("i", "object of Table II (or a BoxObject / CylinderObject)", kind="obj",
+                                       choices=tuple(OBJECTS))
+    start_xy: tuple[float, float] | None = setting(
+        None, "object start x y (default: the middle of the side opposite the travel direction)",
+        unit="m", kind="start_xy")
+    start_yaw: float = setting(0.0, "object start yaw", unit="rad", low=-math.pi, high=math.pi)
+    control_rate: float = setting(C.CONTROL_RATE, "module activation updates", unit="Hz", low=0.1, high=1e5)
+    record_trajectory: bool = setting(False, "info holds the object pose every physics step", kind=bool, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        object.__setattr__(self, "task", make_task(self.task).name)
+        if self.mode is not None and self.mode not in MODE_NAMES:
+            raise ValueError(f"mode must be one of {MODE_NAMES} or weights given explicitly, got {self.mode!r}")
+        if self.weights is not None:
+            try:
+                w = tuple(float(x) for x in np.asarray(self.weights, float).reshape(-1))
+            except (TypeError, ValueError):
+                w = ()
+            if len(w) != 4 or not all(math.isfinite(x) for x in w) or np.ndim(self.weights) != 1:
+                raise ValueError(f"weights must be four finite numbers (alpha, beta, gamma, varsigma), "
+                                 f"got {self.weights!r}")
+            object.__setattr__(self, "weights", w)
+        object.__setattr__(self, "obj", resolve_object(self.obj))
+        if self.start_xy is not None:
+            start = _float_pair("start_xy", self.start_xy)
+            object.__setattr__(self, "start_xy", start)
+
+    @property
+    def the_task(self) -> Task:
+        return make_task(self.task)
+
+    def resolved_weights(self) -> tuple[tuple[float, float, float, float], str]:
+        """Cost weights (alpha, beta, gamma, varsigma) and the mode's name ("custom" for explicit weights)."""
+        if self.weights is not None:
+            return self.weights, "custom"
+        mode = self.mode or ("rotation" if self.the_task.is_rotation else "fast")
+        return C.MODE_WEIGHTS[mode], mode
+
+
+def _float_pair(name: str, value: Any) -> tuple[float, float]:
+    try:
+        arr = np.asarray(value, float)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be two finite numbers (x, y) in m, got {value!r}")
+    return float(arr[0]), float(arr[1])
+
+
+def validate_start_xy(start_xy: Any, surface: SurfaceConfig) -> tuple[float, float]:
+    """``start_xy`` as a float pair; ``ValueError`` unless it lies over the module centres' span."""
+    limit = surface.extent
+    try:
+        start = _float_pair("start_xy", start_xy)
+    except ValueError:
+        start = None
+    if start is None or min(start) < 0.0 or start[0] > limit[0] or start[1] > limit[1]:
+        raise ValueError(f"start_xy must be a point over the surface, x in [0, {limit[0]:.3f}] m and "
+                         f"y in [0, {limit[1]:.3f}] m, got {start_xy!r}")
+    return start
+
+
+@dataclass(frozen=True)
+class EnvOptions:
+    """Settings of the gym env alone (not of a trial): start randomisation and rendering."""
+
+    start_noise: float = setting(0.0, "std of a random start offset per axis, drawn from the reset seed",
+                                 unit="m", low=0.0, high=0.1, cli=False)
+    render_mode: str | None = setting(None, "'rgb_array' or None", kind="optional_str", choices=("rgb_array",),
+                                      cli=False)
+    width: int = setting(640, "rendered image width", unit="px", kind=int, low=16, high=8192, cli=False)
+    height: int = setting(480, "rendered image height", unit="px", kind=int, low=16, high=8192, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        if self.render_mode is not None and self.render_mode not in ("rgb_array",):
+            raise ValueError(f"render_mode must be one of ['rgb_array'] or None, got {self.render_mode!r}")
+
+
+PARTS = {"trial": TrialConfig, "surface": SurfaceConfig, "options": EnvOptions}
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """The whole configuration of an env: ``trial``, ``surface`` and the env's own ``options``.
+
+    Built from the flat keyword arguments of the envs with :meth:`from_kwargs`; checked
+    across parts (the start over the surface, the control rate within the physics rate).
+    """
+
+    trial: TrialConfig = field(default_factory=TrialConfig)
+    surface: SurfaceConfig = field(default_factory=SurfaceConfig)
+    options: EnvOptions = field(default_factory=EnvOptions)
+
+    def __post_init__(self):
+        if self.trial.start_xy is not None:
+            validate_start_xy(self.trial.start_xy, self.surface)
+        max_rate = 1.0 / self.surface.timestep
+        if self.trial.control_rate > max_rate:
+            raise ValueError(f"control_rate = {self.trial.control_rate!r} is outside its valid range "
+                             f"[0.1, {max_rate:.6g}] Hz (at most one update per physics step)")
+
+    @classmethod
+    def from_kwargs(cls, parts: Sequence[str] = tuple(PARTS), **kwargs: Any) -> "EnvConfig":
+        """The config of these flat keyword arguments; only settings of ``parts`` are accepted."""
+        allowed = {name: part for part in parts for name in field_names(part)}
+        unknown = sorted(set(kwargs) - set(allowed))
+        if unknown:
+            raise TypeError(f"unknown argument(s) {unknown}; the arguments are {sorted(allowed)}")
+        grouped: dict[str, dict[str, Any]] = {part: {} for part in PARTS}
+        for name, value in kwargs.items():
+            grouped[allowed[name]][name] = value
+        return cls(**{part: PARTS[part](**values) for part, values in grouped.items()})
+
+    def start_xy(self) -> tuple[float, float]:
+        """The nominal start [m]: ``trial.start_xy`` or the task's default on this surface."""
+        if self.trial.start_xy is not None:
+            return self.trial.start_xy
+        s = self.surface
+        start = default_start_xy(self.trial.the_task, s.rows, s.cols, s.pitch)
+        return float(start[0]), float(start[1])
+
+    def flat(self, parts: Sequence[str] = tuple(PARTS)) -> dict[str, Any]:
+        """Every setting of ``parts`` by name."""
+        return {name: getattr(getattr(self, part), name) for part in parts for name in field_names(part)}
+
+    def replace(self, **kwargs: Any) -> "EnvConfig":
+        """A copy with these flat settings changed (checked again)."""
+        by_part: dict[str, dict[str, Any]] = {}
+        for name, value in kwargs.items():
+            by_part.setdefault(part_of(name), {})[name] = value
+        return replace(self, **{part: replace(getattr(self, part), **values) for part, values in by_part.items()})
+
+
+def field_names(part: str) -> tuple[str, ...]:
+    return tuple(f.name for f in fields(PARTS[part]))
+
+
+def part_of(name: str) -> str:
+    for part in PARTS:
+        if name in field_names(part):
+            return part
+    raise TypeError(f"unknown argument {name!r}")
+
+
+def iter_settings(parts: Sequence[str] = tuple(PARTS)) -> Iterator[tuple[str, Any, dict[str, Any]]]:
+    """(name, default, metadata) of every setting of ``parts``."""
+    for part in parts:
+        for f in fields(PARTS[part]):
+            default = f.default if f.default is not MISSING else f.default_factory()
+            yield f.name, default, f.metadata
+
+
+def check_setting(name: str, value: Any) -> Any:
+    """``value`` checked as the setting ``name`` is checked (type and range; see :func:`check_field`)."""
+    for setting_name, _, meta in iter_settings():
+        if setting_name == name:
+            return check_field(name, value, meta)
+    raise TypeError(f"unknown argument {name!r}")
+
+
+# Settings of a trial: what BatchEvaluator takes (and a journaled optimisation run, less the recording).
+TRIAL_PARTS = ("trial", "surface")
+
+
+def default_config() -> dict[str, Any]:
+    """Keyword arguments of ``OriPixel-v0`` and their defaults (the paper's values)."""
+    return {name: default for name, default, _ in iter_settings()}
+
+
+# --- command-line options ----------------------------------------------------------------------
+def option_name(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def _help(default: Any, meta: dict[str, Any]) -> str:
+    unit = f" {meta['unit']}" if meta["unit"] and default is not None else ""
+    shown = "see above" if default is None else default
+    return f"{meta['doc']} (default: {shown}{unit})".replace("%", "%%")
+
+
+def add_arguments(parser: argparse.ArgumentParser | argparse._ArgumentGroup, names: Sequence[str] | None = None,
+                  overrides: dict[str, Any] | None = None) -> None:
+    """Add one ``--option`` per setting in ``names`` (default: every command-line setting of a trial).
+
+    Options default to None, so a caller can tell what was given (:func:`given_arguments`); the
+    help text shows the setting's real default (or ``overrides[name]``).
+    """
+    overrides = overrides or {}
+    wanted = None if names is None else set(names)
+    for name, default, meta in iter_settings():
+        if (wanted is None and not meta["cli"]) or (wanted is not None and name not in wanted):
+            continue
+        default = overrides.get(name, default)
+        kind, flag = meta["kind"], option_name(name)
+        help_text = _help(default, meta)
+        if kind is bool:
+            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None, help=help_text)
+        elif kind in (int, float):
+            parser.add_argument(flag, type=kind, help=help_text, metavar=name.upper())
+        elif kind == "weights":
+            parser.add_argument(flag, type=float, nargs=4, metavar=("ALPHA", "BETA", "GAMMA", "VARSIGMA"),
+                                help=help_text)
+        elif kind == "start_xy":
+            parser.add_argument(flag, type=float, nargs=2, metavar=("X", "Y"), help=help_text)
+        else:
+            parser.add_argument(flag, choices=tuple(meta["choices"]), help=help_text)
+
+
+def cli_setting_names() -> tuple[str, ...]:
+    """The settings a command line can give (those of a trial)."""
+    return tuple(name for name, _, meta in iter_settings(TRIAL_PARTS) if meta["cli"])
+
+
+def given_arguments(args: argparse.Namespace, names: Sequence[str] | None = None) -> dict[str, Any]:
+    """The settings among ``names`` (default: :func:`cli_setting_names`) given on the command line."""
+    names = cli_setting_names() if names is None else names
+    return {name: getattr(args, name) for name in names if getattr(args, name, None) is not None}

@@ -1,0 +1,113 @@
+"""One CPG trial as both envs see it: settings, spaces, observation and score (Eq. 4).
+
+Shared by the simulator (``OriPixel-v0``, :class:`~oripixel_gym.evaluation.BatchEvaluator`) and
+the hardware (``OriPixelReal-v0``); nothing here imports a simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+
+from . import constants as C
+from .config import EnvConfig, SurfaceConfig
+from .cpg import parameter_bounds
+from .geometry import B_JOINT_HEIGHT
+from .metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
+from .objects import SurfaceObject
+from .tasks import Task
+
+
+@dataclass(frozen=True)
+class TrialSettings:
+    """Everything about a trial that is not physics, resolved: task, cost weights, timing and start pose."""
+
+    task: Task
+    weights: tuple[float, float, float, float]
+    duration: float = C.TRIAL_DURATION  # s of CPG
+    settle: float = C.SETTLE_DURATION  # s before the CPG starts
+    start_xy: tuple[float, float] = (0.0, 0.0)  # m
+    start_yaw: float = 0.0  # rad
+    control_rate: float = C.CONTROL_RATE  # Hz, activation updates
+    record_trajectory: bool = False
+
+    @classmethod
+    def from_config(cls, config: EnvConfig) -> "TrialSettings":
+        t = config.trial
+        weights, _ = t.resolved_weights()
+        return cls(t.the_task, weights, t.duration, t.settle, config.start_xy(), t.start_yaw, t.control_rate,
+                   t.record_trajectory)
+
+    @property
+    def action_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return parameter_bounds(self.task.sigma_sign)
+
+
+@dataclass
+class TrialResult:
+    """Reward (= -J) and the ``info`` dict of one evaluated parameter set."""
+
+    reward: float
+    info: dict[str, Any] = field(repr=False)
+
+
+def trial_spaces(surface: SurfaceConfig, action_bounds: tuple[np.ndarray, np.ndarray]) -> tuple[spaces.Box, spaces.Box]:
+    """Action and observation spaces of a trial on ``surface`` (see ``OriPixel-v0``'s docstring)."""
+    extent = max(surface.rows, surface.cols) * surface.pitch
+    obs_high = np.array([5.0, 5.0, 5.0, 100.0, extent, extent, math.pi, 10.0, 1.0, 1.0, 1.0])
+    obs_low = np.array([0.0, 0.0, 0.0, 0.0, -extent, -extent, -math.pi, 0.0, -1.0, -1.0, -1.0])
+    low, high = action_bounds
+    return (spaces.Box(low=low, high=high, dtype=np.float64),
+            spaces.Box(low=obs_low, high=obs_high, dtype=np.float64))
+
+
+def context_observation(obj: SurfaceObject, settings: TrialSettings, surface: SurfaceConfig) -> np.ndarray:
+    """The 11-d context of a trial: object size x, y, z [m], mass [kg], start x, y [m], start yaw
+    [rad], friction, task direction x, y (0 for rotation), rotation sense."""
+    task = settings.task
+    direction = task.direction if task.direction is not None else np.zeros(2)
+    return np.array([*obj.footprint_xy, obj.height, obj.mass, *settings.start_xy, settings.start_yaw,
+                     surface.friction, *direction, float(task.rotation_sense)], dtype=np.float64)
+
+
+def object_left_surface(surface: SurfaceConfig, pos: np.ndarray) -> bool:
+    """True if the object centre dropped to the module bases or left the grid's footprint."""
+    margin = C.TOP_PLATE_SIZE[0] / 2.0
+    hi = surface.extent + margin
+    outside = (pos[:, :2] < -margin).any() or (pos[:, :2] > hi).any()
+    return bool(outside or (pos[:, 2] < B_JOINT_HEIGHT).any())
+
+
+def _result(settings: TrialSettings, params: np.ndarray, metrics: dict, cost: float, terms: dict, **extra) -> TrialResult:
+    info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": settings.task.name}
+    info.update(metrics, **extra)
+    info["J"] = cost
+    info["reward_terms"] = {name: -value for name, value in terms.items()}
+    return TrialResult(-cost, info)
+
+
+def infeasible_result(settings: TrialSettings, params: np.ndarray) -> TrialResult:
+    """The answer to a parameter set whose CPG leaves the IK workspace: nothing runs, J = INFEASIBLE_COST."""
+    metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
+    terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
+    return _result(settings, params, metrics, C.INFEASIBLE_COST, terms,
+                   feasible=False, object_left_surface=False, mean_active_modules=0.0)
+
+
+def score_trial(settings: TrialSettings, surface: SurfaceConfig, params: np.ndarray, trajectory: Trajectory,
+                start_pos: np.ndarray, start_quat: np.ndarray, active: np.ndarray) -> TrialResult:
+    """Reward and ``info`` of a trial that ran, from the object trajectory and the activation log
+    (``active``: (n_ticks, n_modules) bool)."""
+    metrics = trajectory_metrics(settings.task, trajectory, start_pos, start_quat, settings.duration)
+    terms = cost_terms(metrics, settings.weights)
+    result = _result(settings, params, metrics, float(sum(terms.values())), terms, feasible=True,
+                     object_left_surface=object_left_surface(surface, trajectory.pos),
+                     mean_active_modules=float(active.sum(axis=1).mean()))
+    if settings.record_trajectory:
+        result.info["trajectory"] = {**trajectory.as_dict(), "active": active, "start_pos": start_pos,
+                                     "start_quat": start_quat}
+    return result
