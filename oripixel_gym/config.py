@@ -30,6 +30,22 @@ from .tasks import TASK_NAMES, Task, default_start_xy, make_task
 MODE_NAMES = tuple(C.MODE_WEIGHTS)
 
 
+@dataclass(frozen=True)
+class PhysicsPreset:
+    """A numerical formulation of the same model: MuJoCo integrator and the steps it is faithful at."""
+
+    integrator: str  # "euler" or "discrete" (mujoco.mjtIntegrator mjINT_EULER / mjINT_DISCRETE)
+    timestep: float  # s, default physics step
+    max_timestep: float  # s, largest step within the fidelity measured by `python -m oripixel_gym.fidelity`
+
+
+# "paper": Sec. II-B of the paper, the reference. "fast": chosen by the fidelity gate (README, Physics presets).
+PHYSICS_PRESETS = {
+    "paper": PhysicsPreset("euler", C.TIMESTEP, C.TIMESTEP),
+    "fast": PhysicsPreset("discrete", 5e-3, 1e-2),
+}
+
+
 def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float, low: float | None = None,
             high: float | None = None, choices: Sequence[Any] | None = None, cli: bool = True):
     """A dataclass field that carries its unit, type, range and help text.
@@ -76,6 +92,10 @@ def check_field(name: str, value: Any, meta: dict[str, Any]) -> Any:
     return value
 
 
+def fields_by_name(cls) -> dict[str, Any]:
+    return {f.name: f for f in fields(cls)}
+
+
 def _check_fields(instance) -> None:
     for f in fields(instance):
         checked = check_field(f.name, getattr(instance, f.name), f.metadata)
@@ -96,13 +116,27 @@ class SurfaceConfig:
     joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
                                    low=0.0, high=1e3)
     friction: float = setting(C.FRICTION, "sliding friction plate/object", low=0.0, high=10.0)
-    timestep: float = setting(C.TIMESTEP, "physics step", unit="s", low=1e-5, high=5e-3)
+    physics: str = setting("paper", "physics preset: paper (Euler, 0.5 ms) or fast (discrete, 5 ms)", kind=str,
+                           choices=tuple(PHYSICS_PRESETS))
+    timestep: float | None = setting(None, "physics step (default: the preset's; at most the preset's largest "
+                                           "faithful step)", unit="s", kind="timestep", low=1e-5)
     # Reduced linkage: the top plate is part of leg 0's short link instead of a free body welded to
     # all three legs (15 DoF and 2 welds per module instead of 21 and 3); see tests/test_reduced_model.py.
     plate_on_leg: bool = setting(False, "reduced linkage: top plate part of leg 0 (about 1.4x faster)", kind=bool)
 
     def __post_init__(self):
         _check_fields(self)
+        preset = self.preset
+        if self.timestep is None:
+            object.__setattr__(self, "timestep", preset.timestep)
+        else:
+            meta = {**fields_by_name(SurfaceConfig)["timestep"].metadata, "kind": float, "high": preset.max_timestep}
+            value = check_field("timestep", self.timestep, meta)
+            object.__setattr__(self, "timestep", value)
+
+    @property
+    def preset(self) -> PhysicsPreset:
+        return PHYSICS_PRESETS[self.physics]
 
     @property
     def n_modules(self) -> int:
@@ -324,8 +358,8 @@ def add_arguments(parser: argparse.ArgumentParser | argparse._ArgumentGroup, nam
         help_text = _help(default, meta)
         if kind is bool:
             parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None, help=help_text)
-        elif kind in (int, float):
-            parser.add_argument(flag, type=kind, help=help_text, metavar=name.upper())
+        elif kind in (int, float, "timestep"):
+            parser.add_argument(flag, type=int if kind is int else float, help=help_text, metavar=name.upper())
         elif kind == "weights":
             parser.add_argument(flag, type=float, nargs=4, metavar=("ALPHA", "BETA", "GAMMA", "VARSIGMA"),
                                 help=help_text)

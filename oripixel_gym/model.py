@@ -33,6 +33,7 @@ _TRUE = mujoco.mjtLimited.mjLIMITED_TRUE
 PLATE_BITS = dict(contype=1, conaffinity=2)  # plates touch the object and floor, not each other
 OBJECT_BITS = dict(contype=2, conaffinity=1)
 NO_COLLISION = dict(contype=0, conaffinity=0)
+INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "discrete": mujoco.mjtIntegrator.mjINT_DISCRETE}
 # Weld data: anchor at body2's origin, relative pose taken from the assembled rest pose (zero
 # quaternion), torque scale 1.
 WELD_AT_REST_POSE = np.array([0.0] * 10 + [1.0, 0.0])
@@ -162,7 +163,7 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
     spec.modelname = "oripixel"
     opt = spec.option
     opt.timestep = config.timestep
-    opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    opt.integrator = INTEGRATORS[config.preset.integrator]
     opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
     opt.tolerance = C.SOLVER_TOLERANCE
     opt.ls_iterations = C.LS_ITERATIONS

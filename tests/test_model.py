@@ -30,7 +30,7 @@ def test_every_module_is_a_full_closed_chain(rows, cols):
 
 def test_physics_arguments_reach_the_model():
     model = build_model(SurfaceConfig(rows=1, cols=1, servo_kp=5.0, joint_stiffness=0.3, joint_damping=0.2,
-                                      friction=0.4, timestep=1e-3), OBJECTS["i"])
+                                      friction=0.4, physics="fast", timestep=1e-3), OBJECTS["i"])
     assert model.actuator_gainprm[0, 0] == 5.0 and model.actuator_biasprm[0, 1] == -5.0
     hinge = model.jnt_type == mujoco.mjtJoint.mjJNT_HINGE
     assert hinge.sum() == 15 and np.all(model.jnt_stiffness[hinge] == 0.3) and np.all(model.dof_damping[model.jnt_dofadr[hinge]] == 0.2)
