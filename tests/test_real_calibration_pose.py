@@ -12,7 +12,9 @@ import pytest
 
 from oripixel_gym import constants as C
 from oripixel_gym.kinematics import servo_calibration_deg
-from oripixel_gym.real.calibration import DEFAULT_CALIBRATION_PATH, Calibration, PoseTransform, resolve_calibration
+from oripixel_gym.geometry import module_index
+from oripixel_gym.real.calibration import (DEFAULT_CALIBRATION_PATH, Calibration, PoseTransform, resolve_calibration,
+                                           servo_index, servo_place)
 from oripixel_gym.real.errors import PoseStreamError
 from oripixel_gym.real.pose import UdpPoseSource, make_pose_source
 from oripixel_gym.real.xl320 import DEG_PER_UNIT, describe_hardware_error
@@ -98,6 +100,48 @@ def test_pose_transform():
     pos, quat = transform.apply(np.array([1.0, 0.0, 0.5]), np.array([1.0, 0.0, 0.0, 0.0]))
     np.testing.assert_allclose(pos, [0.1, 0.8, 0.5], atol=1e-12)
     np.testing.assert_allclose(quat, [math.cos(math.pi / 4), 0, 0, math.sin(math.pi / 4)], atol=1e-12)
+
+
+def rotation_matrix(quat) -> np.ndarray:
+    """Rotation matrix of a unit quaternion (w, x, y, z), written out independently of geometry.py."""
+    w, x, y, z = quat
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def test_pose_transform_turns_a_tilted_pose_about_the_surface_z():
+    """The mocap orientation is turned by the yaw *after* it (R = Rz(yaw) R(q)): with a tilted
+    object, the other order of the product gives a different orientation."""
+    yaw, tilt = 0.7, 0.3
+    transform = PoseTransform((0.05, 0.02, -0.01), yaw)
+    quat = np.array([math.cos(tilt / 2), math.sin(tilt / 2), 0.0, 0.0])  # rolled about x
+    pos, out = transform.apply(np.array([0.2, 0.1, 0.3]), quat)
+    rz = rotation_matrix([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
+    np.testing.assert_allclose(rotation_matrix(out), rz @ rotation_matrix(quat), atol=1e-12)
+    np.testing.assert_allclose(pos, rz @ [0.2, 0.1, 0.3] + [0.05, 0.02, -0.01], atol=1e-12)
+
+
+def test_servo_index_rule_on_a_non_square_grid(tmp_path):
+    """Controller index 3 k + leg with geometry's module index k = rows * ix + iy; a 2 x 3 grid
+    (rows != cols) tells rows from cols apart."""
+    rows, cols = 2, 3
+    places = [((ix, iy), leg) for ix in range(cols) for iy in range(rows) for leg in range(3)]
+    assert [servo_index(ix, iy, leg, rows) for (ix, iy), leg in places] == list(range(3 * rows * cols))
+    assert all(servo_place(servo_index(ix, iy, leg, rows), rows) == ((ix, iy), leg) for (ix, iy), leg in places)
+    assert servo_index(2, 1, 2, rows) == 3 * module_index(2, 1, rows) + 2 == 17
+    spec = Calibration.default(rows, cols).to_dict()
+    assert spec["servos"][17] == {"module": [2, 1], "leg": 2, "id": 18, "zero": 512.0, "direction": 1}
+    spec["servos"][17]["id"] = 99
+    spec["servos"].reverse()  # the file's order does not matter, the module and leg do
+    path = tmp_path / "calib.json"
+    path.write_text(json.dumps(spec))
+    calib = Calibration.load(path)
+    assert calib.describe_index(17) == "servo id 99 (module (2, 1), leg 2)" and calib.describe_id(99) == calib.describe_index(17)
+    spec["servos"] = [s for s in spec["servos"] if s["module"] != [2, 0]]
+    path.write_text(json.dumps(spec))
+    with pytest.raises(ValueError, match=r"no servo for module \(2, 0\), leg 0 \(3 missing\)"):
+        Calibration.load(path)
 
 
 def test_hardware_error_names():

@@ -16,7 +16,8 @@ File format (JSON; :data:`DEFAULT_CALIBRATION_PATH` is the documented default)::
      "servos": [{"module": [ix, iy], "leg": k, "id": 1, "zero": 512.0, "direction": 1}, ...]}
 
 Servos are listed per module (ix, iy) and leg k (0..2, Eq. 1's leg order); the controller's
-servo order is ``3 * (rows * ix + iy) + k``, the actuator order of the MuJoCo model.
+servo order is ``3 * module + k`` with the module index of :func:`~oripixel_gym.geometry.module_index`,
+the actuator order of the MuJoCo model.
 ``pose_transform`` maps motion-capture coordinates into the surface frame (module (0, 0) at the
 origin, x along columns): ``p_surface = Rz(yaw) p_mocap + translation`` [m, rad].
 """
@@ -24,20 +25,31 @@ origin, x along columns): ``p_surface = Rz(yaw) p_mocap + translation`` [m, rad]
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .. import constants as C
+from ..geometry import LEGS_PER_MODULE, module_index, module_position, quat_multiply, rotate_z, yaw_quat
 from ..kinematics import servo_calibration_deg, servo_calibration_inverse
 from . import xl320
 
 FORMAT = "oripixel-calibration/1"
 DEFAULT_CALIBRATION_PATH = Path(__file__).resolve().parents[2] / "envs_assets" / "default_calibration.json"
 DEFAULT_ZERO = 512.0  # raw position at map angle 0 deg in the default calibration (servo centre)
-LEGS_PER_MODULE = 3
+
+
+def servo_index(ix: int, iy: int, leg: int, rows: int) -> int:
+    """Controller index ``3 k + leg`` of leg ``leg`` of module (ix, iy), ``k`` as in
+    :func:`~oripixel_gym.geometry.module_index`."""
+    return LEGS_PER_MODULE * module_index(ix, iy, rows) + int(leg)
+
+
+def servo_place(index: int, rows: int) -> tuple[tuple[int, int], int]:
+    """Module (ix, iy) and leg of controller index ``index`` (inverse of :func:`servo_index`)."""
+    k, leg = divmod(int(index), LEGS_PER_MODULE)
+    return module_position(k, rows), leg
 
 
 @dataclass(frozen=True)
@@ -48,14 +60,8 @@ class PoseTransform:
     yaw: float = 0.0
 
     def apply(self, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Position (3,) [m] and quaternion (4,) (w, x, y, z) in the surface frame."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        x, y, z = np.asarray(pos, float)
-        out_pos = np.array([c * x - s * y, s * x + c * y, z]) + np.asarray(self.translation)
-        hw, hz = math.cos(self.yaw / 2.0), math.sin(self.yaw / 2.0)
-        w, qx, qy, qz = np.asarray(quat, float)
-        out_quat = np.array([hw * w - hz * qz, hw * qx - hz * qy, hw * qy + hz * qx, hw * qz + hz * w])
-        return out_pos, out_quat
+        """Position (3,) [m] and quaternion (4,) (w, x, y, z) of a mocap pose in the surface frame."""
+        return rotate_z(pos, self.yaw) + np.asarray(self.translation), quat_multiply(yaw_quat(self.yaw), quat)
 
 
 @dataclass(frozen=True)
@@ -104,8 +110,7 @@ class Calibration:
 
     def module_leg(self, index: int) -> tuple[tuple[int, int], int]:
         """Module (ix, iy) and leg k of controller index ``index``."""
-        k, leg = divmod(int(index), LEGS_PER_MODULE)
-        return divmod(k, self.rows), leg
+        return servo_place(index, self.rows)
 
     def describe_index(self, index: int, with_id: bool = True) -> str:
         """E.g. ``"servo id 14 (module (1, 1), leg 1)"``."""
@@ -173,15 +178,13 @@ class Calibration:
             leg = int(entry["leg"])
             if not (0 <= ix < cols and 0 <= iy < rows and 0 <= leg < LEGS_PER_MODULE):
                 raise ValueError(f"{source}: entry {entry} names a module/leg outside the {rows} x {cols} grid")
-            i = LEGS_PER_MODULE * (rows * ix + iy) + leg
+            i = servo_index(ix, iy, leg, rows)
             if seen[i]:
                 raise ValueError(f"{source}: module ({ix}, {iy}), leg {leg} is listed twice")
             seen[i] = True
             ids[i], zero[i], direction[i] = int(entry["id"]), float(entry["zero"]), int(entry["direction"])
         if not seen.all():
-            i = int(np.flatnonzero(~seen)[0])
-            k, leg = divmod(i, LEGS_PER_MODULE)
-            ix, iy = divmod(k, rows)
+            (ix, iy), leg = servo_place(int(np.flatnonzero(~seen)[0]), rows)
             raise ValueError(f"{source}: no servo for module ({ix}, {iy}), leg {leg} ({int((~seen).sum())} missing)")
         pt = spec.get("pose_transform", {})
         transform = PoseTransform(tuple(float(v) for v in pt.get("translation", (0.0, 0.0, 0.0))), float(pt.get("yaw", 0.0)))
