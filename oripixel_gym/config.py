@@ -109,12 +109,15 @@ class SurfaceConfig:
     rows: int = setting(C.GRID_ROWS, "modules along y", kind=int, low=1, high=50)
     cols: int = setting(C.GRID_COLS, "modules along x", kind=int, low=1, high=50)
     pitch: float = setting(C.GRID_PITCH, "module centre spacing", unit="m", low=C.TOP_PLATE_SIZE[0], high=1.0)
+    # Ranges: beyond them no trial stays healthy (measured with the published sets, README Simulation
+    # health: servo_kp 100 diverges within 0.05 s and 1000 in the settle, joint_stiffness 100 in the
+    # settle, joint_damping 0 throws the object at 1.7 m/s). Inside them each trial is checked.
     servo_kp: float = setting(C.SERVO_KP, "servo position gain (the paper states 5)", unit="N m/rad",
-                              low=1e-6, high=1e4)
+                              low=0.01, high=50.0)
     joint_stiffness: float = setting(C.JOINT_STIFFNESS, "spring of every linkage hinge", unit="N m/rad",
-                                     low=0.0, high=1e3)
+                                     low=0.0, high=10.0)
     joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
-                                   low=0.0, high=1e3)
+                                   low=0.01, high=10.0)
     friction: float = setting(C.FRICTION, "sliding friction plate/object", low=0.0, high=10.0)
     physics: str = setting("paper", "physics preset: paper (Euler, 0.5 ms) or fast (discrete, 5 ms)", kind=str,
                            choices=tuple(PHYSICS_PRESETS))

@@ -68,20 +68,30 @@ def parameter_bounds(sigma_sign: int | None) -> tuple[np.ndarray, np.ndarray]:
     return np.array([bounds[n][0] for n in PARAM_NAMES]), np.array([bounds[n][1] for n in PARAM_NAMES])
 
 
+# Rounding a bound may not make an action invalid: values this close outside a bound (relative to
+# the bound's magnitude; a float32 cast moves a value by up to 6e-8 of it, an affine rescaling by
+# a few float64 ulps) are clipped onto it.
+BOUND_TOLERANCE = 1e-6
+
+
 def validate_params(params: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-    """Check a parameter vector; raise ``ValueError`` naming the first bad parameter and its range."""
+    """Check a parameter vector; raise ``ValueError`` naming the first bad parameter and its range.
+
+    A value outside its range by rounding noise only (:data:`BOUND_TOLERANCE`) is clipped onto the bound.
+    """
     arr = np.asarray(params, dtype=float).reshape(-1)
     if arr.shape != (N_PARAMS,):
         raise ValueError(f"action must have {N_PARAMS} parameters {PARAM_NAMES}, got shape {np.shape(params)}")
+    slack = BOUND_TOLERANCE * np.maximum(np.maximum(np.abs(low), np.abs(high)), 1e-3)
     for i, name in enumerate(PARAM_NAMES):
         value = arr[i]
-        if not np.isfinite(value) or not (low[i] <= value <= high[i]):
+        if not np.isfinite(value) or not (low[i] - slack[i] <= value <= high[i] + slack[i]):
             hint = SIGMA_HINT if name == "sigma" else ""
             raise ValueError(
                 f"parameter {name} = {value!r} {PARAM_UNITS[i]} is outside its valid range "
                 f"[{low[i]:.6g}, {high[i]:.6g}]{hint}"
             )
-    return arr
+    return np.clip(arr, low, high)
 
 
 def cpg_height_inclination(params: np.ndarray, t: np.ndarray, group_phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

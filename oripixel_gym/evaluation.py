@@ -32,7 +32,7 @@ def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.nd
         return infeasible_result(settings, params)
     record = sim.run_trial(params, settings)
     return score_trial(settings, sim.config, params, record.trajectory, record.start_pos, record.start_quat,
-                       record.active)
+                       record.active, record.problem, record.health.figures())
 
 
 class BatchEvaluator:

@@ -2,8 +2,8 @@
 
     python -m oripixel_gym.fidelity --out runs/fidelity [--random 30] [--objects i ii iv] [--workers 2]
 
-Every case (a published set, or a random feasible parameter set of one of the six tasks, on one
-object) runs as a 5 s trial under the reference (the paper's Euler integrator at 0.1 ms, where a
+Every case (a published set on each object, or a random feasible parameter set of one of the six
+tasks on one of the objects in turn) runs as a 5 s trial under the reference (the paper's Euler integrator at 0.1 ms, where a
 convergence study shows the motion no longer changes), under the ``paper`` preset and under each
 candidate preset. Per case and variant it records the final object position, speed along the
 task, yaw change and max roll / pitch / z, and prints the distance of each variant from the
@@ -60,15 +60,16 @@ def random_feasible_sets(n: int, seed: int) -> list[tuple[str, np.ndarray]]:
 
 
 def cases(n_random: int, objects: list[str], seed: int) -> list[dict[str, Any]]:
-    """Every (parameter set, object) case of the gate."""
+    """The gate's cases: every published set on every object, and the random sets spread over the objects."""
     out = []
     for obj in objects:
         for (mode, label), params in PUBLISHED_PARAMS.items():
             out.append({"case": f"published {mode} {label} obj {obj}", "kind": "published", "task": PUBLISHED_TASK[label],
                         "mode": mode, "obj": obj, "params": params.tolist()})
-        for k, (task, params) in enumerate(random_feasible_sets(n_random, seed)):
-            out.append({"case": f"random {k} {task} obj {obj}", "kind": "random", "task": task, "mode": None,
-                        "obj": obj, "params": params.tolist()})
+    for k, (task, params) in enumerate(random_feasible_sets(n_random, seed)):
+        obj = objects[k % len(objects)]
+        out.append({"case": f"random {k} {task} obj {obj}", "kind": "random", "task": task, "mode": None,
+                    "obj": obj, "params": params.tolist()})
     return out
 
 

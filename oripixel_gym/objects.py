@@ -8,6 +8,20 @@ import numpy as np
 
 from .coverage import disc_box_area, polygon_box_area, rectangle_corners
 
+MAX_LENGTH = 5.0  # m, any object dimension
+MAX_MASS = 100.0  # kg
+
+
+def _check_lengths(name: str, values, n: int, high: float = MAX_LENGTH, unit: str = "m") -> None:
+    """``values``: ``n`` finite numbers in (0, high]; ``ValueError`` naming ``name`` otherwise."""
+    try:
+        arr = np.asarray(values, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        arr = np.array([np.nan])
+    if arr.shape != (n,) or not np.all(np.isfinite(arr)) or np.any(arr <= 0.0) or np.any(arr > high):
+        what = f"{n} lengths" if n > 1 else "a number"
+        raise ValueError(f"object {name} must be {what} in (0, {high:g}] {unit}, got {values!r}")
+
 
 @dataclass(frozen=True)
 class BoxObject:
@@ -18,10 +32,9 @@ class BoxObject:
     name: str = "box"
 
     def __post_init__(self):
-        if len(self.size) != 3 or min(self.size) <= 0.0:
-            raise ValueError(f"object size must be three positive lengths in m, got {self.size}")
-        if not self.mass > 0.0:
-            raise ValueError(f"object mass must be positive (kg), got {self.mass}")
+        _check_lengths("size", self.size, 3)
+        object.__setattr__(self, "size", tuple(float(v) for v in self.size))
+        _check_lengths("mass", self.mass, 1, MAX_MASS, "kg")
 
     @property
     def footprint_xy(self) -> tuple[float, float]:
@@ -47,8 +60,9 @@ class CylinderObject:
     name: str = "cylinder"
 
     def __post_init__(self):
-        if not (self.radius > 0.0 and self.length > 0.0 and self.mass > 0.0):
-            raise ValueError("cylinder radius [m], length [m] and mass [kg] must be positive")
+        _check_lengths("radius", self.radius, 1)
+        _check_lengths("length", self.length, 1)
+        _check_lengths("mass", self.mass, 1, MAX_MASS, "kg")
 
     @property
     def footprint_xy(self) -> tuple[float, float]:

@@ -4,12 +4,15 @@ The CPG is open loop in time, so every servo target of a trial is computed up fr
 vectorised IK pass over all roles and instants. Module activation is closed loop: at each control
 tick (``control_rate`` Hz) the object's pose gives every module's contact ratio, and the chunk of
 physics steps up to the next tick is driven with the precomputed targets of the active modules.
-The settled state of an object start pose is computed once per simulator and reused.
+The settled state of an object start pose is computed once per simulator and reused. Every
+trial is checked for simulation health (:mod:`oripixel_gym.health`); a trial that went
+non-physical carries the reason in :attr:`TrialRecord.problem`.
 """
 
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Callable
 
@@ -20,6 +23,7 @@ from . import constants as C
 from .controller import REST, CPGController, SurfaceLayout, module_targets
 from .config import SurfaceConfig
 from .geometry import yaw_of, yaw_quat
+from .health import ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
 from .metrics import Trajectory
 from .model import build_model, object_spawn_z
 from .objects import SurfaceObject
@@ -37,6 +41,12 @@ class TrialRecord:
     start_quat: np.ndarray  # (4,)
     roles: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
     steps_per_tick: int
+    health: TrialHealth | None = None  # what the physics did (oripixel_gym.health)
+
+    @property
+    def problem(self) -> str | None:
+        """Why the simulation is not healthy, or None."""
+        return None if self.health is None else self.health.problem()
 
     @property
     def active(self) -> np.ndarray:
@@ -52,22 +62,46 @@ class TrialRecord:
         return np.concatenate(chunks).reshape(n_steps, -1)
 
 
-class SettleCache:
-    """Settled simulator states keyed by object start pose; shared by simulators of one model."""
+@dataclass(frozen=True)
+class SettledState:
+    """A settled simulator state and, if the settle went wrong, why."""
 
-    def __init__(self):
-        self._states: dict[tuple, np.ndarray] = {}
+    state: np.ndarray
+    problem: str | None
+
+
+class SettleCache:
+    """Settled states keyed by object start pose, shared by the simulators of one model.
+
+    Holds at most ``capacity`` start poses (the least recently used is dropped; one costs about
+    32 KB and, recomputed, one settle). Pickles without its lock.
+    """
+
+    def __init__(self, capacity: int = 64):
+        self.capacity = int(capacity)
+        self._states: OrderedDict[tuple, SettledState] = OrderedDict()
         self._lock = threading.Lock()
 
-    def get_or_compute(self, key: tuple, compute: Callable[[], np.ndarray]) -> np.ndarray:
+    def get_or_compute(self, key: tuple, compute: Callable[[], SettledState]) -> SettledState:
         """The state stored under ``key``; computed (once, other threads wait) on first use."""
         with self._lock:
-            if key not in self._states:
+            if key in self._states:
+                self._states.move_to_end(key)
+            else:
                 self._states[key] = compute()
+                while len(self._states) > self.capacity:
+                    self._states.popitem(last=False)
             return self._states[key]
 
     def __len__(self) -> int:
         return len(self._states)
+
+    def __getstate__(self) -> dict:
+        return {"capacity": self.capacity, "_states": self._states}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._lock = threading.Lock()
 
 
 class SurfaceSimulator:
@@ -92,9 +126,10 @@ class SurfaceSimulator:
         return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
 
     # --- settling --------------------------------------------------------------------------------
-    def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> np.ndarray:
+    def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> SettledState:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
+        warnings_before = warning_counts(d)
         d.qpos[self._object_qpos:self._object_qpos + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
         d.qpos[self._object_qpos + 3:self._object_qpos + 7] = yaw_quat(start_yaw)
         d.ctrl[:] = C.SETTLE_LEG_ANGLE
@@ -105,14 +140,21 @@ class SurfaceSimulator:
             mujoco.mj_forward(m, d)
         state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
         mujoco.mj_getState(m, d, state, STATE_SPEC)
-        return state
+        pos, quat = self.object_pose()
+        problem = warning_problem(warnings_before, warning_counts(d)) or settle_problem(
+            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height)
+        return SettledState(state, problem)
 
-    def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> None:
-        """Put the simulator in the settled state of this start pose (computed on first use)."""
+    def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> str | None:
+        """Put the simulator in the settled state of this start pose (computed on first use).
+
+        Returns why the settle is not healthy, or None.
+        """
         key = (float(start_xy[0]), float(start_xy[1]), float(start_yaw), float(settle_duration))
-        state = self.settle_cache.get_or_compute(key, lambda: self._settle(start_xy, start_yaw, settle_duration))
-        mujoco.mj_setState(self.model, self.data, state, STATE_SPEC)
+        settled = self.settle_cache.get_or_compute(key, lambda: self._settle(start_xy, start_yaw, settle_duration))
+        mujoco.mj_setState(self.model, self.data, settled.state, STATE_SPEC)
         mujoco.mj_forward(self.model, self.data)
+        return settled.problem
 
     # --- one trial -------------------------------------------------------------------------------
     def run_trial(
@@ -128,7 +170,9 @@ class SurfaceSimulator:
         ``frame_callback(data)`` is called at ``frame_rate`` Hz (for video) if given.
         """
         m, d = self.model, self.data
-        self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+        settle_problem_found = self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+        warnings_before = warning_counts(d)
+        constraints = ConstraintMonitor()
         dt = m.opt.timestep
         n_steps = int(round(settings.duration / dt))
         steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
@@ -144,6 +188,7 @@ class SurfaceSimulator:
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
+            constraints.observe(d)
             roles = controller.module_roles(centre[:2], yaw_of(q))
             roles_log[tick] = roles
             controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
@@ -154,4 +199,6 @@ class SurfaceSimulator:
                 quat[k] = d.sensordata[3:7]
                 if frame_callback is not None and k % steps_per_frame == 0:
                     frame_callback(d)
-        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick)
+        health = TrialHealth.measure(pos, quat, start_pos[2], dt, constraints,
+                                     warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health)

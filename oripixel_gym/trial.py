@@ -94,17 +94,29 @@ def infeasible_result(settings: TrialSettings, params: np.ndarray) -> TrialResul
     """The answer to a parameter set whose CPG leaves the IK workspace: nothing runs, J = INFEASIBLE_COST."""
     metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
     terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
-    return _result(settings, params, metrics, C.INFEASIBLE_COST, terms,
-                   feasible=False, object_left_surface=False, mean_active_modules=0.0)
+    return _result(settings, params, metrics, C.INFEASIBLE_COST, terms, feasible=False, healthy=True,
+                   unhealthy_reason=None, health={}, object_left_surface=False, mean_active_modules=0.0)
 
 
 def score_trial(settings: TrialSettings, surface: SurfaceConfig, params: np.ndarray, trajectory: Trajectory,
-                start_pos: np.ndarray, start_quat: np.ndarray, active: np.ndarray) -> TrialResult:
+                start_pos: np.ndarray, start_quat: np.ndarray, active: np.ndarray,
+                problem: str | None = None, health: dict[str, float] | None = None) -> TrialResult:
     """Reward and ``info`` of a trial that ran, from the object trajectory and the activation log
-    (``active``: (n_ticks, n_modules) bool)."""
+    (``active``: (n_ticks, n_modules) bool).
+
+    A trial whose simulation was not healthy (``problem``: why) is never scored: it gets
+    ``J = INFEASIBLE_COST`` (every reward term 0) with ``info["healthy"] = False`` and the reason in
+    ``info["unhealthy_reason"]``; its metrics stay in ``info`` as measured, for diagnosis.
+    ``health``: the figures the check measured (``info["health"]``; empty where none were).
+    """
     metrics = trajectory_metrics(settings.task, trajectory, start_pos, start_quat, settings.duration)
     terms = cost_terms(metrics, settings.weights)
-    result = _result(settings, params, metrics, float(sum(terms.values())), terms, feasible=True,
+    cost = float(sum(terms.values()))
+    if problem is not None:
+        terms = {name: 0.0 for name in terms}
+        cost = C.INFEASIBLE_COST
+    result = _result(settings, params, metrics, cost, terms, feasible=True, healthy=problem is None,
+                     unhealthy_reason=problem, health=dict(health or {}),
                      object_left_surface=object_left_surface(surface, trajectory.pos),
                      mean_active_modules=float(active.sum(axis=1).mean()))
     if settings.record_trajectory:

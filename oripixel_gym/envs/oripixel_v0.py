@@ -14,12 +14,14 @@ from ..evaluation import evaluate_trial
 from ..simulation import SurfaceSimulator
 from ..trial import TrialSettings, context_observation, trial_spaces
 
-def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float) -> tuple[float, float]:
-    """Domain randomisation of the start pose: Gaussian offset of std ``noise`` [m] per axis."""
+def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float,
+                    extent: np.ndarray) -> tuple[float, float]:
+    """Domain randomisation of the start pose: Gaussian offset of std ``noise`` [m] per axis,
+    clipped onto the span of the module centres (``extent`` (2,) [m]) so a start is always valid."""
     if noise <= 0.0:
         return nominal_xy
-    offset = rng.normal(0.0, noise, size=2)
-    return float(nominal_xy[0] + offset[0]), float(nominal_xy[1] + offset[1])
+    start = np.clip(np.asarray(nominal_xy) + rng.normal(0.0, noise, size=2), 0.0, extent)
+    return float(start[0]), float(start[1])
 
 
 class OriPixelEnv(gym.Env):
@@ -62,8 +64,11 @@ class OriPixelEnv(gym.Env):
 
     ## Info
     ``v, speed, omega, max_roll, max_pitch, max_z, z_std, displacement_x, displacement_y, yaw_change,
-    J, reward_terms, weights, feasible, object_left_surface, params, task`` and, with
-    ``record_trajectory=True``, ``trajectory`` (object pose every physics step, activation log).
+    J, reward_terms, weights, feasible, object_left_surface, params, task``; ``healthy``,
+    ``unhealthy_reason`` and ``health`` (the simulation-health figures: peak object speed [m/s],
+    rise [m], penetration [m], weld error): a trial whose physics went non-physical is scored like an
+    infeasible one (J = 1) with ``healthy=False`` and the reason; with ``record_trajectory=True``,
+    ``trajectory`` (object pose every physics step, activation log).
 
     ## Arguments
     Every argument and its default is defined once in :mod:`oripixel_gym.config`
@@ -74,7 +79,8 @@ class OriPixelEnv(gym.Env):
     centre modules for rotation), ``start_yaw`` [rad], ``start_noise`` [m] (std of a random start
     offset drawn from the reset seed), ``control_rate`` [Hz] (activation updates), ``record_trajectory``,
     physics: ``rows``, ``cols``, ``pitch`` [m], ``servo_kp`` [N m/rad] (default 1, the paper states 5),
-    ``joint_stiffness`` [N m/rad], ``joint_damping`` [N m s/rad], ``friction``, ``timestep`` [s],
+    ``joint_stiffness`` [N m/rad], ``joint_damping`` [N m s/rad], ``friction``, ``physics`` ("paper":
+    Euler at 0.5 ms, the reference; "fast": MuJoCo's discrete integrator at 5 ms), ``timestep`` [s],
     ``plate_on_leg`` (reduced linkage, about 1.4x faster, object trajectory within 6 mm of the full model);
     rendering: ``render_mode`` ("rgb_array"), ``width``, ``height`` [px].
     """
@@ -105,7 +111,7 @@ class OriPixelEnv(gym.Env):
         super().reset(seed=seed)
         options = options or {}
         nominal = validate_start_xy(options.get("start_xy", self._nominal_start), self.config)
-        start_xy = validate_start_xy(randomize_start(self.np_random, nominal, self.start_noise), self.config)
+        start_xy = randomize_start(self.np_random, nominal, self.start_noise, self.config.extent)
         start_yaw = check_setting("start_yaw", options.get("start_yaw", self.settings.start_yaw))
         self.settings = replace(self.settings, start_xy=start_xy, start_yaw=start_yaw)
         self.simulator.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
