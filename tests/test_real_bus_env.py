@@ -9,6 +9,7 @@ from __future__ import annotations
 import _thread
 import json
 import math
+import re
 import socket
 import threading
 import time
@@ -196,9 +197,12 @@ def test_read_faults_end_in_named_errors_in_bounded_time(rig, faults, error, mes
         assert caught.value.servo_id in (10, 27) and caught.value.leg == (caught.value.servo_id - 1) % 3
 
 
+SERVO_12 = "servo id 12 (module (1, 0), leg 2)"
+
+
 def test_occasional_corruption_is_retried(rig):
     servos, server = rig(Faults(corrupt={12: 0.05}, corrupt_probability=0.3))
-    bus = ServoBus(server.path, CALIB)
+    bus = ServoBus(server.path, CALIB, retries=5)  # 0.3 ** 6: a read that fails every try is very unlikely
     try:
         bus.verify()
         bus.torque_on()
@@ -207,7 +211,27 @@ def test_occasional_corruption_is_retried(rig):
             goals = REST_RAW + k
             bus.write_goals(goals)
             np.testing.assert_array_equal(bus.read_positions(), goals)
-        assert bus.stats.retries == servos.corrupted_out > 0
+        # each corrupted status packet costs one retry, named after its servo; a timeout on a loaded
+        # machine may add retries of its own, under its own cause
+        causes = bus.stats.retry_causes
+        assert causes[f"{SERVO_12}: sync read of present positions: Incorrect status packet!"] == servos.corrupted_out > 0
+        assert sum(causes.values()) == bus.stats.retries
+    finally:
+        bus.close()
+
+
+def test_every_exchange_retries_then_names_the_port_and_the_servo(rig):
+    """Torque enable goes through the same retry loop as the sync read: its retries are counted
+    with their cause and the last failure names the exchange, the port and the servo."""
+    servos, server = rig(Faults(corrupt={12: 0.0}))  # corrupt from its torque-on
+    bus = ServoBus(server.path, CALIB, retries=2)
+    try:
+        bus.verify()
+        with pytest.raises(BusError, match=rf"torque enable on '{server.path}' failed after 3 tries: "
+                                           rf"{re.escape(SERVO_12)}: Incorrect status packet"):
+            bus.torque_on()
+        assert bus.stats.retries == 2
+        assert bus.stats.retry_causes == {f"{SERVO_12}: torque enable: Incorrect status packet!": 2}
     finally:
         bus.close()
 
@@ -263,6 +287,15 @@ def test_episode_tick_log_and_log_file(real_env, tmp_path):
     saved = np.load(hw["log_file"])
     np.testing.assert_array_equal(saved["commanded_raw"], log["commanded_raw"])
     assert saved["timing_n_ticks"] == 20 and saved["stream_pos"].shape[1] == 3
+
+
+def test_bus_retry_causes_reach_info(real_env):
+    env, servos, _ = real_env(Faults(corrupt={12: 0.0}, corrupt_probability=0.3), bus_retries=5, duration=0.5)
+    env.reset()
+    hw = env.step(PARAMS)[-1][HARDWARE_INFO_KEY]
+    causes = hw["bus_retry_causes"]
+    assert causes[f"{SERVO_12}: sync read of present positions: Incorrect status packet!"] > 0
+    assert sum(causes.values()) == hw["bus_retries"]
 
 
 def test_invalid_action_and_step_without_reset(real_env):

@@ -53,8 +53,9 @@ class OriPixelRealEnv(gym.Env):
     * the trajectory is the streamed poses received during the episode (receive time, monotonic
       clock, from the first tick), and the CPG is sampled at the 20 Hz ticks;
     * ``info["hardware"]`` (the one extra key) holds the tick timing summary, the tick log
-      (commanded and read-back positions, poses used, activation), bus retries, pose-stream
-      statistics and the log file written (with ``log_dir``).
+      (commanded and read-back positions, poses used, activation), bus retries and their causes
+      (``bus_retry_causes``: "servo ...: exchange: SDK result" -> count, since the env was made),
+      pose-stream statistics and the log file written (with ``log_dir``).
 
     Arguments: ``port`` (serial device of the bus), ``pose_source`` (``udp://HOST:PORT``,
     ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`), ``calibration`` (JSON
@@ -187,6 +188,7 @@ class OriPixelRealEnv(gym.Env):
             "timing": log.summary() if log is not None else {},
             "log": log.as_arrays(self.calibration) if log is not None else {},
             "bus_retries": self.bus.stats.retries,
+            "bus_retry_causes": dict(self.bus.stats.retry_causes),
             "pose_rejected": self.poses.rejected,
             "pose_source": self.poses.name,
             "log_file": str(self._log_path()) if (self.log_dir is not None and log is not None) else None,
