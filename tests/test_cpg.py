@@ -17,26 +17,45 @@ from oripixel_gym.tasks import AXIS_AZIMUTH, default_start_xy, make_task
 PARAMS = np.array([0.01, 0.5, 0.7, 0.03, 0.05, 1.2, 2.0, 0.2])
 
 
+# f = 0.5 Hz puts t = 0, 0.5, 1, 1.5 s at phases 0, pi/2, pi, 3 pi/2; sigma = pi/2, phi = pi.
+EQ_PARAMS = np.array([0.01, 0.5, 0.5, 0.03, 0.05, math.pi / 2, math.pi, 0.2])
+EQ_T = np.array([0.0, 0.5, 1.0, 1.5, 1.0 / 3.0])
+
+
 def test_height_and_inclination_follow_eqs_2_and_3():
-    t = np.array([0.0, 0.1, 0.37])
-    for group_phase in (0.0, PARAMS[6]):
-        h, psi = cpg_height_inclination(PARAMS, t, np.array([group_phase]))
-        w = 2 * math.pi * PARAMS[2] * t + group_phase
-        np.testing.assert_allclose(h[:, 0], PARAMS[0] * np.sin(w) + PARAMS[3])
-        np.testing.assert_allclose(psi[:, 0], PARAMS[1] * np.sin(w + PARAMS[5]) + PARAMS[4])
+    """H = h_0 + h_amp sin(2 pi f t + g), psi = psi_0 + psi_amp sin(2 pi f t + g + sigma), by hand."""
+    h, psi = cpg_height_inclination(EQ_PARAMS, EQ_T, np.array([0.0, math.pi]))
+    assert h.shape == psi.shape == (5, 2)
+    # group 0 (g = 0): H = 30 + 10 sin(pi t) mm, psi = 0.05 + 0.5 cos(pi t) rad; at t = 1/3: sin = sqrt(3) / 2
+    np.testing.assert_allclose(h[:, 0], [0.03, 0.04, 0.03, 0.02, 0.0386602540378444], atol=1e-15)
+    np.testing.assert_allclose(psi[:, 0], [0.55, 0.05, -0.45, 0.05, 0.30], atol=1e-15)
+    # group 1 (g = phi = pi): both sines change sign
+    np.testing.assert_allclose(h[:, 1], [0.03, 0.02, 0.03, 0.04, 0.0213397459621556], atol=1e-15)
+    np.testing.assert_allclose(psi[:, 1], [-0.45, 0.05, 0.55, 0.05, -0.20], atol=1e-15)
 
 
 def test_translation_plan_is_a_checkerboard_with_phase_phi():
     task = make_task("x+")
-    layout = SurfaceLayout.from_config(SurfaceConfig())
+    layout = SurfaceLayout.from_config(SurfaceConfig(rows=2, cols=3))  # module k = 2 ix + iy
     roles = task.plan.assign_roles(layout.grid_index, layout.module_xy, np.zeros(2))
-    np.testing.assert_array_equal(roles, layout.grid_index.sum(axis=1) % 2)
+    np.testing.assert_array_equal(roles, [0, 1, 1, 0, 0, 1])  # (ix, iy) = (0,0) (0,1) (1,0) (1,1) (2,0) (2,1)
+    full = SurfaceLayout.from_config(SurfaceConfig())
+    np.testing.assert_array_equal(task.plan.assign_roles(full.grid_index, full.module_xy, np.zeros(2)).reshape(5, 5),
+                                  [[0, 1, 0, 1, 0], [1, 0, 1, 0, 1], [0, 1, 0, 1, 0], [1, 0, 1, 0, 1], [0, 1, 0, 1, 0]])
     assert [r.group for r in task.plan.roles] == [0, 1]
     assert all(r.azimuth == AXIS_AZIMUTH["x"] for r in task.plan.roles)
-    ctrl = CPGController(PARAMS, task, layout, OBJECTS["i"])
-    targets = ctrl.role_targets(np.array([0.3]))
-    h, psi = cpg_height_inclination(PARAMS, np.array([0.3]), np.array([0.0, PARAMS[6]]))
-    np.testing.assert_allclose(targets[0], canfield_ik(h[0], psi[0], AXIS_AZIMUTH["x"])[0])
+    # psi_0 = 0: at t = 0.5 s both groups are level, group 0 at H = 40 mm, group 1 (phase pi) at 20 mm,
+    # so every leg is at asin(H / 2 l): asin(2/3) and asin(1/3)
+    level = EQ_PARAMS.copy()
+    level[4] = 0.0
+    targets = CPGController(level, task, layout, OBJECTS["ii"]).role_targets(np.array([0.0, 0.5]))
+    assert targets.shape == (2, 2, 3)
+    np.testing.assert_allclose(targets[1, 0], [0.7297276562269663] * 3, rtol=1e-12)
+    np.testing.assert_allclose(targets[1, 1], [0.3398369094541219] * 3, rtol=1e-12)
+    # at t = 0 both are at H = 30 mm tilted 0.5 rad, group 1 the other way (psi = -0.5) along the X azimuth
+    np.testing.assert_allclose(targets[0, 0], canfield_ik(0.03, 0.5, AXIS_AZIMUTH["x"])[0], rtol=1e-12)
+    np.testing.assert_allclose(targets[0, 1], canfield_ik(0.03, 0.5, AXIS_AZIMUTH["x"] + math.pi)[0], rtol=1e-12)
+    assert not np.allclose(targets[0, 0], targets[0, 1])
 
 
 def test_sigma_interval_follows_the_direction():
@@ -83,6 +102,34 @@ def test_published_sets_are_feasible_and_extremes_are_not():
         assert cpg_feasible(params, task.plan.roles), (mode, label)
     too_high = np.array([0.04, 0.79, 0.5, 0.04, 0.26, 1.0, math.pi, 0.2])
     assert not cpg_feasible(too_high, make_task("x+").plan.roles)
+
+
+def _dense_cycle_feasible(params, roles, fraction=1.0, n=512):
+    """Independent check of many sets (N, 8) at once: Eqs. 2-3 at n instants of ``fraction`` of a
+    cycle, every role (group phase 0 or phi), then the IK. Returns (N,) bool."""
+    h_amp, psi_amp, _, h_0, psi_0, sigma, phi, _ = (params[:, i, None] for i in range(8))
+    w = 2.0 * math.pi * fraction * np.arange(n) / n  # phase, whatever f is
+    ok = np.ones(len(params), bool)
+    for role in roles:
+        g = phi if role.group else 0.0
+        _, inside = canfield_ik(h_amp * np.sin(w + g) + h_0, psi_amp * np.sin(w + g + sigma) + psi_0, role.azimuth)
+        ok &= inside.all(axis=1)
+    return ok
+
+
+@pytest.mark.parametrize("task, seed", [("x+", 0), ("y+", 1), ("cw", 2)])
+def test_feasibility_holds_over_the_whole_cycle_of_every_group(task, seed):
+    """Random sets of Table I's box with phi free: cpg_feasible agrees with a dense full-cycle IK
+    of every role. The sample holds sets that look feasible over half a cycle only."""
+    plan = make_task(task).plan
+    lo, hi = parameter_bounds(plan.sigma_sign)
+    params = np.random.default_rng(seed).uniform(lo, hi, (800, len(lo)))
+    checked = np.array([cpg_feasible(p, plan.roles) for p in params])
+    full = _dense_cycle_feasible(params, plan.roles)
+    half = _dense_cycle_feasible(params, plan.roles, fraction=0.5, n=256)
+    assert 20 < full.sum() < 200  # about 5-12 % of the box is feasible
+    assert (half & ~full).sum() >= 20  # the sample can tell half a cycle from a full one
+    np.testing.assert_array_equal(checked, full)
 
 
 @pytest.mark.parametrize("index, value", [(0, float("nan")), (2, float("inf")), (3, 0.1), (5, 4.0), (7, 0.05)])
