@@ -5,7 +5,7 @@ asks a *command* for every leg angle (the CPG of :mod:`oripixel_gym.controller`,
 pose), clamps the angles to the servo range, sends them in one sync write and reads the present
 positions back. A tick that has not finished by the next deadline is an *overrun*; deadlines
 missed entirely are skipped (the CPG time stays the wall-clock time of the tick) and counted.
-Everything is logged in a :class:`TickLog`.
+Each tick is a :class:`TickRecord` appended to the run's :class:`TickLog`.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from ..controller import REST, CPGController, module_targets
 from ..geometry import yaw_of
 from .bus import ServoBus
 from .calibration import Calibration
+from .errors import PoseStreamError
 from .pose import PoseSample, PoseSource
 
 # command(t [s since the loop started], latest pose or None) -> (leg angles (M, 3) [rad], active (M,))
@@ -51,30 +52,49 @@ def cpg_command(controller: CPGController, rate: float, duration: float) -> Comm
     return command
 
 
+@dataclass(frozen=True)
+class TickRecord:
+    """What one tick did; times [s] from the loop start (tick 0's deadline), monotonic clock."""
+
+    index: int  # tick number; skipped ticks leave gaps
+    scheduled: float  # its deadline, index * period
+    start: float  # when it began: in [scheduled, scheduled + period)
+    end: float  # when its read-back was in
+    commanded_theta: np.ndarray  # (n_servos,) leg angles [rad] asked for, before clamping
+    commanded_raw: np.ndarray  # (n_servos,) goal positions sent [raw]
+    clamped: int  # targets clamped to the servo range
+    present_raw: np.ndarray  # (n_servos,) present positions read back [raw]
+    pose: PoseSample | None  # the object pose the command used (None: none was needed or there)
+    pose_age: float  # how old that pose was at the tick's start [s] (NaN: no pose)
+    active: np.ndarray  # (M,) bool, modules driven by the CPG
+
+
 @dataclass
 class TickLog:
-    """What every tick did; times [s] relative to the loop start on the monotonic clock."""
+    """Every tick of one run of the loop, and its timing faults."""
 
-    period: float
-    t0: float = 0.0  # monotonic time of tick 0's deadline
-    index: list[int] = field(default_factory=list)  # tick index (skipped ticks leave gaps)
-    scheduled: list[float] = field(default_factory=list)
-    start: list[float] = field(default_factory=list)
-    end: list[float] = field(default_factory=list)
-    commanded_raw: list[np.ndarray] = field(default_factory=list)  # (n_servos,) sent goal positions
-    commanded_theta: list[np.ndarray] = field(default_factory=list)  # (n_servos,) rad, before clamping
-    clamped: list[int] = field(default_factory=list)  # targets clamped to the servo range
-    present_raw: list[np.ndarray] = field(default_factory=list)  # (n_servos,) read back
-    pose_age: list[float] = field(default_factory=list)  # age of the pose used [s] (NaN: none)
-    pose_pos: list[np.ndarray] = field(default_factory=list)
-    pose_quat: list[np.ndarray] = field(default_factory=list)
-    active: list[np.ndarray] = field(default_factory=list)  # (M,) bool
-    skipped: int = 0
-    overruns: int = 0
+    period: float  # s
+    t0: float = 0.0  # monotonic time [s] of tick 0's deadline
+    ticks: list[TickRecord] = field(default_factory=list)
+    skipped: int = 0  # ticks whose whole period passed before they could start
+    overruns: int = 0  # ticks that ended after the next deadline, plus the skipped ones
+
+    def append(self, tick: TickRecord) -> None:
+        self.ticks.append(tick)
+        if tick.end > tick.scheduled + self.period:
+            self.overruns += 1
+
+    def _column(self, name: str) -> np.ndarray:
+        return np.array([getattr(tick, name) for tick in self.ticks])
+
+    @property
+    def active(self) -> np.ndarray:
+        """(n_ticks, M) bool: which modules each tick drove."""
+        return np.array([tick.active for tick in self.ticks], bool)
 
     def summary(self) -> dict[str, float]:
         """Timing: tick count, mean period, max jitter (|start - deadline|), period deviation, overruns."""
-        start, scheduled = np.asarray(self.start), np.asarray(self.scheduled)
+        start, scheduled = self._column("start"), self._column("scheduled")
         periods = np.diff(start)
         late = start - scheduled
         return {
@@ -83,7 +103,7 @@ class TickLog:
             "max_period_error": float(np.abs(periods - self.period).max()) if periods.size else float("nan"),
             "max_jitter": float(np.abs(late).max()) if late.size else float("nan"),
             "mean_jitter": float(np.abs(late).mean()) if late.size else float("nan"),
-            "max_tick_duration": float((np.asarray(self.end) - start).max()) if start.size else float("nan"),
+            "max_tick_duration": float((self._column("end") - start).max()) if start.size else float("nan"),
             "overruns": int(self.overruns),
             "skipped": int(self.skipped),
         }
@@ -91,15 +111,18 @@ class TickLog:
     def as_arrays(self, calibration: Calibration) -> dict[str, np.ndarray]:
         """The log as arrays (ticks first), read-back positions also as leg angles [rad]."""
         n = calibration.n_servos
-        present = np.array(self.present_raw, float).reshape(-1, n)
+        present = self._column("present_raw").astype(float).reshape(-1, n)
+        poses = [tick.pose for tick in self.ticks]
         return {
-            "tick": np.array(self.index, int), "scheduled": np.array(self.scheduled), "start": np.array(self.start),
-            "end": np.array(self.end), "commanded_raw": np.array(self.commanded_raw, int).reshape(-1, n),
-            "commanded_theta": np.array(self.commanded_theta).reshape(-1, n),
-            "clamped": np.array(self.clamped, int), "present_raw": present.astype(int),
-            "present_theta": calibration.raw_to_theta(present), "pose_age": np.array(self.pose_age),
-            "pose_pos": np.array(self.pose_pos).reshape(-1, 3), "pose_quat": np.array(self.pose_quat).reshape(-1, 4),
-            "active": np.array(self.active, bool), "servo_ids": np.array(calibration.ids),
+            "tick": self._column("index").astype(int), "scheduled": self._column("scheduled"),
+            "start": self._column("start"), "end": self._column("end"),
+            "commanded_raw": self._column("commanded_raw").astype(int).reshape(-1, n),
+            "commanded_theta": self._column("commanded_theta").reshape(-1, n),
+            "clamped": self._column("clamped").astype(int), "present_raw": present.astype(int),
+            "present_theta": calibration.raw_to_theta(present), "pose_age": self._column("pose_age"),
+            "pose_pos": np.array([p.pos if p is not None else np.full(3, np.nan) for p in poses]).reshape(-1, 3),
+            "pose_quat": np.array([p.quat if p is not None else np.full(4, np.nan) for p in poses]).reshape(-1, 4),
+            "active": self.active, "servo_ids": np.array(calibration.ids),
         }
 
 
@@ -115,53 +138,49 @@ class ControlLoop:
 
     def run(self, command: Command, n_ticks: int, require_pose: bool = True) -> TickLog:
         """Run ``n_ticks`` ticks of ``command``; a stale pose stream raises when ``require_pose``."""
-        period = 1.0 / self.rate
-        log = self.log = TickLog(period)
-        t0 = log.t0 = time.monotonic()
-        i = 0
-        while i < n_ticks:
-            deadline = t0 + i * period
-            now = time.monotonic()
-            if now < deadline:
-                time.sleep(deadline - now)
-            elif now >= deadline + period:  # deadlines missed entirely: skip to the current tick
-                missed = int((now - t0) // period) - i
-                log.skipped += missed
-                log.overruns += missed
-                i += missed
-                if i >= n_ticks:
-                    break
-                deadline = t0 + i * period
-            start = time.monotonic()
-            if require_pose:
-                pose = self.poses.latest()
-            else:
-                try:
-                    pose = self.poses.latest()
-                except Exception:  # the rest pose does not need the object
-                    pose = None
-            theta, active = command(i * period, pose)
+        log = self.log = TickLog(1.0 / self.rate, t0=time.monotonic())
+        tick, start = self._due_tick(log, 0, n_ticks)
+        while tick < n_ticks:
+            pose = self._pose(require_pose)
+            theta, active = command(tick * log.period, pose)
             theta = np.asarray(theta, float).reshape(-1)
             raw, clamped = self.calibration.command(theta)
             self.bus.write_goals(raw)
             present = self.bus.read_positions()
-            end = time.monotonic()
-            if end > deadline + period:
-                log.overruns += 1
-            log.index.append(i)
-            log.scheduled.append(deadline - t0)
-            log.start.append(start - t0)
-            log.end.append(end - t0)
-            log.commanded_raw.append(raw)
-            log.commanded_theta.append(theta)
-            log.clamped.append(int(clamped.sum()))
-            log.present_raw.append(present)
-            log.pose_age.append(start - pose.t if pose is not None else float("nan"))
-            log.pose_pos.append(pose.pos if pose is not None else np.full(3, np.nan))
-            log.pose_quat.append(pose.quat if pose is not None else np.full(4, np.nan))
-            log.active.append(np.asarray(active, bool))
-            i += 1
+            log.append(TickRecord(
+                tick, tick * log.period, start - log.t0, time.monotonic() - log.t0, theta, raw, int(clamped.sum()),
+                present, pose, start - pose.t if pose is not None else float("nan"), np.asarray(active, bool)))
+            tick, start = self._due_tick(log, tick + 1, n_ticks)
         return log
+
+    @staticmethod
+    def _due_tick(log: TickLog, tick: int, n_ticks: int) -> tuple[int, float]:
+        """Sleep until ``tick`` is due; the tick to run and its start [s, monotonic clock].
+
+        When a whole period has passed since ``tick``'s deadline, the ticks missed are skipped
+        (counted in ``skipped`` and ``overruns``, at most up to ``n_ticks``) and the tick due now
+        runs: every tick starts within one period of its deadline.
+        """
+        now = time.monotonic()
+        delay = log.t0 + tick * log.period - now
+        if delay > 0.0:
+            time.sleep(delay)
+            now = time.monotonic()
+        missed = min(int((now - log.t0) // log.period) - tick, n_ticks - tick)
+        if missed > 0:
+            log.skipped += missed
+            log.overruns += missed
+            tick += missed
+        return tick, now
+
+    def _pose(self, require_pose: bool) -> PoseSample | None:
+        """The latest pose; without ``require_pose`` (the rest pose) None when the stream has none."""
+        if require_pose:
+            return self.poses.latest()
+        try:
+            return self.poses.latest()
+        except PoseStreamError:
+            return None
 
     def hold_rest(self, n_modules: int, seconds: float) -> None:
         """Best-effort rest pose: sync writes only (no read-back, no pose) for ``seconds``."""

@@ -178,7 +178,7 @@ class OriPixelRealEnv(gym.Env):
             traj = Trajectory(np.array([s.t - log.t0 for s in samples]), np.array([s.pos for s in samples]),
                               np.array([s.quat for s in samples]))
             result = score_trial(settings, self.config, params, traj, start.pos, start.quat,
-                                 np.array(log.active, bool))
+                                 log.active)
         info = result.info
         info[HARDWARE_INFO_KEY] = self._hardware_info(log)
         return self._observation(), result.reward, True, False, info
