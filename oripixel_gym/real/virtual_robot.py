@@ -36,7 +36,7 @@ import mujoco
 import numpy as np
 
 from .. import constants as C
-from ..config import TRIAL_PARTS, EnvConfig
+from ..config import TRIAL_PARTS, EnvConfig, add_arguments, given_arguments
 from ..simulation import SurfaceSimulator
 from ..trial import TrialSettings
 from .calibration import Calibration, resolve_calibration
@@ -65,9 +65,7 @@ class VirtualOriPixel:
         env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
         self.config, self.obj = env_config.surface, env_config.trial.obj
         self.settings = TrialSettings.from_config(env_config)
-        self.calibration = calibration or resolve_calibration(None, self.config.rows, self.config.cols)
-        if (self.calibration.rows, self.calibration.cols) != (self.config.rows, self.config.cols):
-            raise ValueError("calibration grid differs from the simulated grid")
+        self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
         self.sim = SurfaceSimulator(self.config, self.obj)
         self.sim.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
         m = self.sim.model
@@ -143,12 +141,11 @@ class VirtualOriPixel:
             if behind < chunk * dt:
                 time.sleep(chunk * dt - behind)
                 continue
-            n = chunk
             self._apply_goals()
             t = time.perf_counter()
-            mujoco.mj_step(m, d, nstep=n)
+            mujoco.mj_step(m, d, nstep=chunk)
             stepping += time.perf_counter() - t
-            self.sim_time += n * dt
+            self.sim_time += chunk * dt
             self._update_present()
             if self.sim_time >= next_pose:
                 self._publish_pose()
@@ -190,18 +187,16 @@ def _host_port(text: str) -> tuple[str, int]:
     return host, int(port)
 
 
+# OriPixel-v0 settings of the simulated surface and object: options, defaults and ranges from
+# oripixel_gym.config (the same as OriPixel-v0's and the env's).
+ENV_OPTIONS = ("rows", "cols", "timestep", "obj", "task", "start_xy", "start_yaw", "settle", "friction")
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="oripixel-virtual-robot", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--rows", type=int, default=C.GRID_ROWS)
-    p.add_argument("--cols", type=int, default=C.GRID_COLS)
-    p.add_argument("--timestep", type=float, default=C.TIMESTEP, help="physics step [s] (1e-3 is lighter)")
-    p.add_argument("--obj", default="i", help="Table II object index (i .. iv)")
-    p.add_argument("--task", default="y+", help="start pose of this task's OriPixel-v0 episodes")
-    p.add_argument("--start-xy", type=float, nargs=2, metavar=("X", "Y"), help="object start [m]")
-    p.add_argument("--start-yaw", type=float, default=0.0, help="object start yaw [rad]")
-    p.add_argument("--settle", type=float, default=C.SETTLE_DURATION, help="settling before serving [s]")
-    p.add_argument("--friction", type=float, default=C.FRICTION)
+    add_arguments(p.add_argument_group("simulated surface and object (OriPixel-v0 settings; the object starts "
+                                       "settled where an OriPixel-v0 episode of --task starts)"), ENV_OPTIONS)
     p.add_argument("--calibration", help="calibration JSON (default: the default calibration)")
     p.add_argument("--pose-to", type=_host_port, default=("127.0.0.1", 51001), metavar="HOST:PORT")
     p.add_argument("--pose-rate", type=float, default=100.0, help="pose messages per second [Hz]")
@@ -217,16 +212,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    env_kwargs = given_arguments(args, ENV_OPTIONS)
+    try:
+        EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
+    except ValueError as exc:
+        parser.error(str(exc))
     faults = Faults.from_specs(args.silent, args.corrupt, args.hw_error, args.corrupt_probability)
-    kwargs = dict(task=args.task, obj=args.obj, start_yaw=args.start_yaw, settle=args.settle, rows=args.rows,
-                  cols=args.cols, timestep=args.timestep, friction=args.friction)
-    if args.start_xy is not None:
-        kwargs["start_xy"] = tuple(args.start_xy)
     calibration = Calibration.load(args.calibration) if args.calibration else None
     robot = VirtualOriPixel(calibration, faults, pose_to=args.pose_to, pose_rate=args.pose_rate,
-                            seed=args.seed, **kwargs)
-    grid = f"{args.rows} x {args.cols} grid, object {args.obj}, timestep {args.timestep:g} s"
+                            seed=args.seed, **env_kwargs)
+    grid = (f"{robot.config.rows} x {robot.config.cols} grid, object {robot.obj.name}, "
+            f"timestep {robot.config.timestep:g} s")
     if args.benchmark is not None:
         rtf = robot.benchmark(args.benchmark)
         print(f"BENCHMARK {grid}: real-time factor {rtf:.3f} (unthrottled, one core)", flush=True)
