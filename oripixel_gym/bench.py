@@ -1,17 +1,19 @@
-"""Benchmark: what an ``OriPixel-v0`` episode costs against the physics engine's floor.
+"""Benchmark: what a trial costs per physics preset and grid size, and how batches scale.
 
-    python -m oripixel_gym.bench [--json] [--duration 5] [--episodes 4]
+    python -m oripixel_gym.bench [--json] [--duration 5] [--presets paper fast] [--grids 3 5 10]
 
-Figures (all on the default 5 x 5 model with object i):
+Per preset and grid (object i, fast X+ published set, task x+):
 
-* ``bare_mj_step_ms``: MuJoCo alone, ``mujoco.rollout`` replaying the exact control sequence
-  of an env episode from the same settled state (same physics work, no Python in the loop);
-* ``env_ms_per_step``: a full env episode (settled state cached) per physics step;
-* ``overhead_ratio``: their ratio;
-* ``episodes_per_s_1`` / ``episodes_per_s_all``: :class:`BatchEvaluator` throughput with 1 worker
-  and with ``workers`` (all cores), and ``scaling``, their ratio;
-* ``settle_s``, ``first_episode_s``, ``later_episode_s``: the settle is paid once;
-* ``peak_rss_mb``: peak resident memory of a process holding N envs that each ran one episode.
+* ``ms_per_step``: one env episode's wall time per physics step (settled state cached);
+* ``trial_s`` and ``trials_per_hour_per_core``: one trial of ``--duration`` s on one core;
+* ``scaling_threads`` / ``scaling_processes``: :class:`BatchEvaluator` throughput over
+  ``--workers`` (all cores) against one worker, median of ``--repeats`` runs, threads and
+  processes side by side in the same run;
+* ``peak_rss_mb``: peak resident memory of a fresh process that built the env and ran one trial.
+
+On the paper preset's 5 x 5 grid it also reports ``bare_mj_step_ms``, MuJoCo alone
+(``mujoco.rollout`` replaying the exact control sequence of an env episode from the same
+settled state), and ``overhead_ratio``, the env's cost over it.
 """
 
 from __future__ import annotations
@@ -19,9 +21,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import time
+from typing import Any
 
 import gymnasium as gym
 import mujoco
@@ -37,12 +41,16 @@ PARAMS = PUBLISHED_PARAMS["fast", LABEL]
 TASK = PUBLISHED_TASK[LABEL]
 
 
+def env_kwargs(physics: str, grid: int, duration: float) -> dict[str, Any]:
+    return {"task": TASK, "physics": physics, "rows": grid, "cols": grid, "duration": duration}
+
+
 def episode_controls(env) -> np.ndarray:
     """Run one episode of ``PARAMS`` and return the servo targets applied at every physics step."""
     base = env.unwrapped
-    sim, s = base.simulator, base.settings
-    record = sim.run_trial(PARAMS, s)
-    return record.controls(CPGController(PARAMS, s.task, sim.layout, sim.obj), sim.model.opt.timestep)
+    sim = base.simulator
+    record = sim.run_trial(PARAMS, base.settings)
+    return record.controls(CPGController(PARAMS, base.settings.task, sim.layout, sim.obj), sim.model.opt.timestep)
 
 
 def bare_step_ms(env, controls: np.ndarray) -> float:
@@ -59,77 +67,85 @@ def bare_step_ms(env, controls: np.ndarray) -> float:
     return (time.perf_counter() - start) * 1e3 / len(controls)
 
 
-def throughput(workers: int, episodes: int, duration: float) -> float:
-    """Episodes per second of a batch of ``episodes`` identical parameter sets (settle excluded)."""
-    with BatchEvaluator(workers=workers, task=TASK, duration=duration) as batch:
-        batch.evaluate([PARAMS] * workers)  # settle and warm every worker
-        start = time.perf_counter()
-        batch.evaluate([PARAMS] * episodes)
-        return episodes / (time.perf_counter() - start)
+def throughput(kwargs: dict[str, Any], workers: int, parallel: str, episodes: int, repeats: int) -> float:
+    """Median episodes per second of batches of ``episodes`` identical sets (start-up and settle excluded)."""
+    rates = []
+    with BatchEvaluator(workers=workers, parallel=parallel, **kwargs) as batch:
+        batch.evaluate([PARAMS] * workers)  # start and settle every worker
+        for _ in range(repeats):
+            start = time.perf_counter()
+            batch.evaluate([PARAMS] * episodes)
+            rates.append(episodes / (time.perf_counter() - start))
+    return statistics.median(rates)
 
 
-def peak_rss_mb(n_envs: int, duration: float) -> float:
-    """Peak RSS [MB] of a fresh process holding ``n_envs`` envs that each ran one episode."""
+def peak_rss_mb(kwargs: dict[str, Any]) -> float:
+    """Peak RSS [MB] of a fresh process that built the env of ``kwargs`` and ran one trial."""
     code = (
         "import gymnasium as gym, oripixel_gym\n"
-        f"envs = [gym.make('OriPixel-v0', task={TASK!r}, duration={duration}) for _ in range({n_envs})]\n"
-        "for e in envs:\n"
-        "    e.reset(seed=0); e.step(oripixel_gym.PUBLISHED_PARAMS['fast', " + repr(LABEL) + "])\n"
+        f"env = gym.make('OriPixel-v0', **{kwargs!r})\n"
+        "env.reset(seed=0); env.step(oripixel_gym.PUBLISHED_PARAMS['fast', " + repr(LABEL) + "])\n"
         "print([l for l in open('/proc/self/status') if l.startswith('VmHWM')][0].split()[1])\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return int(out.stdout.strip()) / 1024.0
 
 
-def run(duration: float, episodes: int, workers: int, memory_envs: tuple[int, ...]) -> dict:
-    env = gym.make("OriPixel-v0", task=TASK, duration=duration)
-    start = time.perf_counter()
+def measure(physics: str, grid: int, duration: float, workers: int, repeats: int, bare: bool) -> dict[str, Any]:
+    """Every figure of one preset on one grid."""
+    kwargs = env_kwargs(physics, grid, duration)
+    env = gym.make("OriPixel-v0", **kwargs)
     env.reset(seed=0)
-    settle_s = time.perf_counter() - start
+    env.step(PARAMS)  # settle and warm up
     n_steps = int(round(duration / env.unwrapped.simulator.model.opt.timestep))
     start = time.perf_counter()
     env.step(PARAMS)
-    later_s = time.perf_counter() - start
-    controls = episode_controls(env)
-    bare_ms = bare_step_ms(env, controls)
-    start = time.perf_counter()
-    env.step(PARAMS)
-    env_ms = (time.perf_counter() - start) * 1e3 / n_steps
-    eps_1 = throughput(1, max(1, episodes // workers), duration)
-    eps_all = throughput(workers, episodes, duration)
-    return {
-        "bare_mj_step_ms": bare_ms,
-        "env_ms_per_step": env_ms,
-        "overhead_ratio": env_ms / bare_ms,
-        "episodes_per_s_1": eps_1,
-        "episodes_per_s_all": eps_all,
-        "workers": workers,
-        "scaling": eps_all / eps_1,
-        "settle_s": settle_s,
-        "first_episode_s": settle_s + later_s,
-        "later_episode_s": later_s,
-        "physics_steps_per_episode": n_steps,
-        "peak_rss_mb": {str(n): peak_rss_mb(n, duration) for n in memory_envs},
-        "duration_s": duration,
-    }
+    trial_s = time.perf_counter() - start
+    row: dict[str, Any] = {"physics": physics, "grid": f"{grid}x{grid}", "timestep_s": env.unwrapped.config.timestep,
+                           "steps_per_trial": n_steps, "ms_per_step": trial_s * 1e3 / n_steps, "trial_s": trial_s,
+                           "trials_per_hour_per_core": 3600.0 / trial_s}
+    if bare:
+        row["bare_mj_step_ms"] = bare_step_ms(env, episode_controls(env))
+        row["overhead_ratio"] = row["ms_per_step"] / row["bare_mj_step_ms"]
+    one = throughput(kwargs, 1, "threads", 2, repeats)
+    for parallel in ("threads", "processes"):
+        row[f"scaling_{parallel}"] = throughput(kwargs, workers, parallel, 2 * workers, repeats) / one
+    row["workers"] = workers
+    row["peak_rss_mb"] = peak_rss_mb(kwargs)
+    env.close()
+    return row
+
+
+def format_table(rows: list[dict[str, Any]]) -> str:
+    head = (f"{'physics':8s} {'grid':6s} {'step s':>8s} {'ms/step':>8s} {'trial s':>8s} {'trials/h/core':>14s} "
+            f"{'scal thr':>9s} {'scal proc':>9s} {'RSS MB':>7s}")
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        lines.append(f"{r['physics']:8s} {r['grid']:6s} {r['timestep_s']:8.1e} {r['ms_per_step']:8.3f} {r['trial_s']:8.2f} "
+                     f"{r['trials_per_hour_per_core']:14.0f} {r['scaling_threads']:9.2f} {r['scaling_processes']:9.2f} "
+                     f"{r['peak_rss_mb']:7.0f}")
+        if "bare_mj_step_ms" in r:
+            lines.append(f"{'':15s} bare mj_step {r['bare_mj_step_ms']:.3f} ms/step, overhead ratio {r['overhead_ratio']:.3f}")
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Benchmark OriPixel-v0 against bare MuJoCo stepping.")
-    parser.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
-    parser.add_argument("--duration", type=float, default=5.0, help="trial length [s]")
-    parser.add_argument("--episodes", type=int, default=4, help="episodes per throughput measurement")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="threads for the all-cores figure")
-    parser.add_argument("--memory-envs", type=int, nargs="*", default=[1, 2, 4], help="env counts for peak RSS")
+    parser = argparse.ArgumentParser(description="Benchmark OriPixel-v0 per physics preset and grid size.")
+    parser.add_argument("--json", action="store_true", help="print one JSON list instead of a table")
+    parser.add_argument("--duration", type=float, default=5.0, help="trial length [s] (default 5)")
+    parser.add_argument("--presets", nargs="+", default=["paper", "fast"], choices=["paper", "fast"])
+    parser.add_argument("--grids", nargs="+", type=int, default=[3, 5, 10], help="grid sizes N (N x N modules)")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="workers for the scaling figures")
+    parser.add_argument("--repeats", type=int, default=3, help="runs per throughput figure (median)")
     args = parser.parse_args(argv)
-    if args.duration <= 0 or args.episodes < 1 or args.workers < 1:
-        parser.error("--duration must be > 0 s, --episodes and --workers >= 1")
-    result = run(args.duration, args.episodes, args.workers, tuple(args.memory_envs))
+    if args.duration <= 0 or args.workers < 1 or args.repeats < 1 or min(args.grids) < 1:
+        parser.error("--duration must be > 0 s; --workers, --repeats and --grids >= 1")
+    rows = [measure(physics, grid, args.duration, args.workers, args.repeats, bare=(physics == "paper" and grid == 5))
+            for physics in args.presets for grid in args.grids]
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(json.dumps(rows, indent=2))
     else:
-        for key, value in result.items():
-            print(f"{key:28s} {value:.4g}" if isinstance(value, float) else f"{key:28s} {value}")
+        print(format_table(rows))
     return 0
 
 

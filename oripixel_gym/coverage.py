@@ -26,7 +26,8 @@ def _polygon_quadrant_area(vertices: np.ndarray, corner_x: np.ndarray, corner_y:
     the integral of min(x, X) dy over the part of the edge below Y.
     """
     xa, ya = vertices[:, 0], vertices[:, 1]
-    xb, yb = np.roll(xa, -1), np.roll(ya, -1)
+    following = np.arange(1, len(vertices) + 1) % len(vertices)
+    xb, yb = xa[following], ya[following]
     big_x, big_y = corner_x[..., None], corner_y[..., None]
     u0, u1 = np.minimum(ya, big_y), np.minimum(yb, big_y)
     dy_edge = yb - ya
@@ -50,13 +51,11 @@ def polygon_box_area(vertices: np.ndarray, box_min: np.ndarray, box_max: np.ndar
         vertices: (V, 2) polygon corners, counter-clockwise.
         box_min, box_max: (..., 2) lower and upper corners of the boxes.
     """
-    a = _polygon_quadrant_area
-    return (
-        a(vertices, box_max[..., 0], box_max[..., 1])
-        - a(vertices, box_min[..., 0], box_max[..., 1])
-        - a(vertices, box_max[..., 0], box_min[..., 1])
-        + a(vertices, box_min[..., 0], box_min[..., 1])
-    )
+    # the four corners of every box in one pass: (max, max), (min, max), (max, min), (min, min)
+    corner_x = np.stack(np.broadcast_arrays(box_max[..., 0], box_min[..., 0], box_max[..., 0], box_min[..., 0]))
+    corner_y = np.stack(np.broadcast_arrays(box_max[..., 1], box_max[..., 1], box_min[..., 1], box_min[..., 1]))
+    a = _polygon_quadrant_area(vertices, corner_x, corner_y)
+    return a[0] - a[1] - a[2] + a[3]
 
 
 def _disc_strip_area(x0: np.ndarray, x1: np.ndarray, h: np.ndarray, radius: float) -> np.ndarray:

@@ -8,10 +8,11 @@ sequential episodes.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import threading
-from concurrent.futures import ThreadPoolExecutor
-from typing import Iterable, Sequence
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 
@@ -35,12 +36,35 @@ def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.nd
                        record.active, record.problem, record.health.figures())
 
 
+PARALLEL_MODES = ("threads", "processes")
+
+# The simulator of a worker process of a BatchEvaluator(parallel="processes"), built once.
+_WORKER: tuple[SurfaceSimulator, TrialSettings] | None = None
+
+
+def _start_worker(env_kwargs: dict[str, Any]) -> None:
+    global _WORKER
+    config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
+    _WORKER = (SurfaceSimulator(config.surface, config.trial.obj), TrialSettings.from_config(config))
+
+
+def _evaluate_in_worker(action: np.ndarray) -> TrialResult:
+    sim, settings = _WORKER
+    return evaluate_trial(sim, settings, action)
+
+
 class BatchEvaluator:
-    """Evaluate many parameter sets at once on ``workers`` threads, one ``MjData`` each.
+    """Evaluate many parameter sets at once on ``workers`` threads or processes.
 
     Takes the trial and surface keyword arguments of ``OriPixel-v0`` (:mod:`oripixel_gym.config`:
     all but ``start_noise`` and rendering). Results equal those of sequential
     ``env.step`` calls bit for bit (same model, same settled state, deterministic physics).
+
+    ``parallel="threads"`` (default): one ``MjData`` per thread on one shared model; MuJoCo
+    releases the GIL while it steps, but the per-tick Python (activation, targets) does not, and
+    the threads share one settle. ``parallel="processes"``: one simulator per worker process
+    (started once, about 1-2 s each; every process settles each start pose once), which scales
+    better over cores (``python -m oripixel_gym.bench`` measures both).
 
     Example::
 
@@ -49,18 +73,26 @@ class BatchEvaluator:
         rewards = [r.reward for r in results]
     """
 
-    def __init__(self, workers: int | None = None, **env_kwargs):
+    def __init__(self, workers: int | None = None, parallel: str = "threads", **env_kwargs):
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
         self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         self.settings = TrialSettings.from_config(self.env_config)
         self.mode = self.env_config.trial.resolved_weights()[1]
-        self.workers = int(workers or os.cpu_count() or 1)
-        if self.workers < 1:
-            raise ValueError(f"workers must be >= 1, got {workers}")
-        first = SurfaceSimulator(self.config, self.obj)
-        self._free = [first] + [first.clone() for _ in range(self.workers - 1)]
-        self._lock = threading.Lock()
-        self._pool = ThreadPoolExecutor(max_workers=self.workers, thread_name_prefix="oripixel")
+        self.workers = os.cpu_count() or 1 if workers is None else workers
+        if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1:
+            raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+        if parallel not in PARALLEL_MODES:
+            raise ValueError(f"parallel must be one of {PARALLEL_MODES}, got {parallel!r}")
+        self.parallel = parallel
+        if parallel == "threads":
+            first = SurfaceSimulator(self.config, self.obj)
+            self._free = [first] + [first.clone() for _ in range(self.workers - 1)]
+            self._lock = threading.Lock()
+            self._pool = ThreadPoolExecutor(max_workers=self.workers, thread_name_prefix="oripixel")
+        else:
+            context = multiprocessing.get_context("forkserver")
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=context, initializer=_start_worker,
+                                             initargs=(env_kwargs,))
 
     def _run(self, action: np.ndarray) -> TrialResult:
         with self._lock:
@@ -79,7 +111,8 @@ class BatchEvaluator:
     def evaluate(self, actions: Sequence[np.ndarray]) -> list[TrialResult]:
         """Score every parameter set; results come back in input order."""
         params = self.validate(actions)
-        return list(self._pool.map(self._run, params))
+        run = self._run if self.parallel == "threads" else _evaluate_in_worker
+        return list(self._pool.map(run, params))
 
     def close(self) -> None:
         self._pool.shutdown(wait=True)
