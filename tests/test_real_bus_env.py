@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 from oripixel_gym import constants as C
 from oripixel_gym.envs.oripixel_v0 import OriPixelEnv
@@ -27,10 +28,10 @@ from oripixel_gym.real.env import HARDWARE_INFO_KEY, OriPixelRealEnv
 from oripixel_gym.real.errors import BusError, MissingServoError, PoseStreamError, ServoHardwareError
 from oripixel_gym.real.virtual_servos import Faults, PtyServer, ServoArray
 
-ROWS = COLS = 3
+ROWS, COLS = SMALL_SURFACE["rows"], SMALL_SURFACE["cols"]  # 3 x 3: the servo names below assume it
 CALIB = Calibration.default(ROWS, COLS)
 PARAMS = PUBLISHED_PARAMS[("fast", "Y-")]  # drives task y+ in our model
-ENV_KW = dict(task="y+", obj="ii", rows=ROWS, cols=COLS, duration=1.0, settle=0.1)
+ENV_KW = dict(task="y+", **SMALL_SURFACE, duration=1.0, settle=0.1)
 INFEASIBLE = np.array([0.04, 0.5, 0.5, 0.04, 0.0, 4.0, math.pi, 0.2])  # H up to 80 mm > 2 l
 REST_RAW = CALIB.command(np.full(CALIB.n_servos, C.SETTLE_LEG_ANGLE))[0]
 

@@ -1,7 +1,7 @@
 """End to end: the virtual Ori-Pixel in a subprocess (pty + MuJoCo + UDP poses) and OriPixelReal-v0.
 
-A 3 x 3 grid with the 200 mm plate (object ii) keeps up with real time on this machine's shared
-cores (the full 5 x 5 model runs at about real time on one core: see docs/hardware.md).
+The small surface of small_envs.py (3 x 3 grid, the 200 mm plate, object ii) keeps up with real
+time on this machine's shared cores (the full 5 x 5 model runs at about real time on one core: see docs/hardware.md).
 """
 
 from __future__ import annotations
@@ -14,7 +14,9 @@ import time
 import gymnasium as gym
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE, cli_arguments
 
+import oripixel_gym  # noqa: F401 (the import registers OriPixelReal-v0)
 from oripixel_gym.metrics import Trajectory, cost_terms, trajectory_metrics
 from oripixel_gym.published import PUBLISHED_PARAMS
 from oripixel_gym.real import xl320
@@ -24,11 +26,12 @@ from oripixel_gym.real.env import HARDWARE_INFO_KEY
 from oripixel_gym.real.errors import ServoHardwareError
 
 ENV_ID = "OriPixelReal-v0"
-GRID = ["--rows", "3", "--cols", "3", "--obj", "ii", "--settle", "0.5"]
-ENV_KW = dict(task="y+", mode="fast", obj="ii", rows=3, cols=3, duration=2.0, settle=0.5, record_trajectory=True)
+GRID = cli_arguments({**SMALL_SURFACE, "settle": 0.5})
+ENV_KW = dict(task="y+", mode="fast", **SMALL_SURFACE, duration=2.0, settle=0.5, record_trajectory=True)
 
-if ENV_ID not in gym.registry:  # oripixel_gym/__init__.py registers it once merged
-    gym.register(id=ENV_ID, entry_point="oripixel_gym.real.env:OriPixelRealEnv")
+
+def test_importing_the_package_registers_the_real_env():
+    assert gym.spec(ENV_ID).entry_point == "oripixel_gym.real.env:OriPixelRealEnv"
 
 
 def free_udp_port() -> int:
@@ -112,7 +115,8 @@ def test_episode_on_the_virtual_robot_moves_the_object_at_20_hz():
     assert timing["max_jitter"] < 0.025 and timing["mean_jitter"] < 0.005, timing
     assert timing["max_tick_duration"] < 0.05, timing
     log = info[HARDWARE_INFO_KEY]["log"]
-    assert log["commanded_raw"].shape == log["present_raw"].shape == (40, 27)
+    n_servos = 3 * SMALL_SURFACE["rows"] * SMALL_SURFACE["cols"]
+    assert log["commanded_raw"].shape == log["present_raw"].shape == (40, n_servos)
     moving = log["active"][-1].repeat(3)
     assert np.ptp(log["present_raw"][:, moving], axis=0).min() > 5  # the active legs followed the CPG
     assert info[HARDWARE_INFO_KEY]["bus_retries"] == 0
@@ -130,7 +134,7 @@ def test_injected_hardware_error_ends_in_a_named_error_with_torque_off():
         finally:
             env.close()
         # read the servos' torque flags back over the same pseudo-terminal
-        bus = ServoBus(robot.path, Calibration.default(3, 3))
+        bus = ServoBus(robot.path, Calibration.default(SMALL_SURFACE["rows"], SMALL_SURFACE["cols"]))
         try:
             torque = [bus.ph.read1ByteTxRx(bus.port, int(sid), xl320.TORQUE_ENABLE[0]) for sid in bus.ids]
         finally:
