@@ -36,16 +36,20 @@ INFEASIBLE = np.array([0.04, 0.5, 0.5, 0.04, 0.0, 4.0, math.pi, 0.2])  # H up to
 REST_RAW = CALIB.command(np.full(CALIB.n_servos, C.SETTLE_LEG_ANGLE))[0]
 
 
-class PosePublisher:
-    """Publishes a fixed object pose as JSON over UDP at 100 Hz until stopped."""
+START_POSE = {"pos": [0.12, 0.12, 0.09], "quat": [1.0, 0.0, 0.0, 0.0]}  # over the centre module
 
-    def __init__(self, pos=(0.12, 0.12, 0.09)):
+
+class PosePublisher:
+    """Publishes object poses as JSON over UDP at 100 Hz until stopped: ``messages`` in turn
+    (dicts, or bytes sent as they are), by default the fixed :data:`START_POSE`."""
+
+    def __init__(self, messages=(START_POSE,)):
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         probe.bind(("127.0.0.1", 0))
         self.address = probe.getsockname()
         probe.close()
-        self.message = json.dumps({"pos": list(pos), "quat": [1.0, 0.0, 0.0, 0.0]}).encode()
+        self.messages = [m if isinstance(m, bytes) else json.dumps(m).encode() for m in messages]
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
@@ -55,8 +59,10 @@ class PosePublisher:
         return f"udp://{self.address[0]}:{self.address[1]}"
 
     def _run(self):
+        sent = 0
         while not self._stop.wait(0.01):
-            self.sock.sendto(self.message, self.address)
+            self.sock.sendto(self.messages[sent % len(self.messages)], self.address)
+            sent += 1
 
     def stop(self):
         self._stop.set()
@@ -85,9 +91,9 @@ def real_env(rig):
     """Factory of (env, servos, publisher) on a fresh virtual bus; closed afterwards."""
     made = []
 
-    def make(faults: Faults | None = None, **kwargs):
+    def make(faults: Faults | None = None, messages=(START_POSE,), **kwargs):
         servos, server = rig(faults)
-        publisher = PosePublisher()
+        publisher = PosePublisher(messages)
         env = OriPixelRealEnv(port=server.path, pose_source=publisher.url, **{**ENV_KW, **kwargs})
         made.append((env, publisher))
         return env, servos, publisher
@@ -297,6 +303,20 @@ def test_bus_retry_causes_reach_info(real_env):
     causes = hw["bus_retry_causes"]
     assert causes[f"{SERVO_12}: sync read of present positions: Incorrect status packet!"] > 0
     assert sum(causes.values()) == hw["bus_retries"]
+
+
+def test_impossible_poses_and_garbage_never_reach_the_reward(real_env):
+    """Poses 5 m off the surface interleaved at 100 Hz, and a datagram that makes json.loads raise
+    RecursionError: the episode scores the real (static) pose, and the stream keeps working."""
+    impossible = {"pos": [0.12, 5.0, 0.1], "quat": [1.0, 0.0, 0.0, 0.0]}
+    env, _, _ = real_env(messages=[START_POSE, impossible, START_POSE, b"[" * 60_000], record_trajectory=True)
+    env.reset()
+    _, reward, _, _, info = env.step(PARAMS)
+    traj, hw = info["trajectory"], info[HARDWARE_INFO_KEY]
+    np.testing.assert_allclose(traj["pos"], np.tile(START_POSE["pos"], (len(traj["pos"]), 1)))
+    assert reward == pytest.approx(0.0, abs=1e-9) and info["v"] == pytest.approx(0.0, abs=1e-9)
+    assert hw["pose_rejected"] > len(traj["t"]) / 2  # half the messages, during the reset too
+    env.reset()  # the receiver is alive: the next episode starts
 
 
 def test_invalid_action_and_step_without_reset(real_env):

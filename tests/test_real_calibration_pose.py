@@ -16,7 +16,7 @@ from oripixel_gym.geometry import module_index
 from oripixel_gym.real.calibration import (DEFAULT_CALIBRATION_PATH, Calibration, PoseTransform, resolve_calibration,
                                            servo_index, servo_place)
 from oripixel_gym.real.errors import PoseStreamError
-from oripixel_gym.real.pose import UdpPoseSource, make_pose_source
+from oripixel_gym.real.pose import PoseGate, PoseSample, UdpPoseSource, make_pose_source
 from oripixel_gym.real.xl320 import DEG_PER_UNIT, describe_hardware_error
 
 
@@ -180,9 +180,83 @@ def test_udp_source_counts_malformed_messages_and_reports_them():
         send(source.address, b"not json")
         send(source.address, {"pos": [0.0, 0.0], "quat": [1, 0, 0, 0]})
         send(source.address, {"pos": [0.0, 0.0, float("nan")], "quat": [1, 0, 0, 0]})
-        with pytest.raises(PoseStreamError, match=r"waited 0\.3 s .*3 malformed message\(s\)"):
+        with pytest.raises(PoseStreamError, match=r"waited 0\.3 s .*3 rejected message\(s\)"):
             source.wait_fresh(0.3)
         assert source.rejected == 3
+    finally:
+        source.close()
+
+
+GOOD_POSE = {"pos": [0.12, 0.12, 0.09], "quat": [1.0, 0.0, 0.0, 0.0]}
+NETWORK_GARBAGE = [
+    b"[" * 60_000,  # json.loads raises RecursionError, not ValueError
+    b"{" * 60_000, b"", b"\xff\xfe\x00", b"[]", b"null", b'"pos"', b"a" * 65_000,
+    b'{"pos": {"x": 1}, "quat": [1, 0, 0, 0]}', b'{"pos": [1, 2, 3], "quat": "abcd"}',
+    b'{"pos": [1e999, 0, 0], "quat": [1, 0, 0, 0]}', b'{"pos": [0, 0, 0], "quat": [0, 0, 0, 0]}',
+    b'{"pos": [0, 0, 0, 0], "quat": [1, 0, 0, 0]}', b'{"quat": [1, 0, 0, 0]}',
+    b"[" * 60_000,
+]
+
+
+def test_udp_receiver_survives_anything_the_network_sends():
+    source = UdpPoseSource("127.0.0.1", 0, stale_after=0.15)
+    try:
+        for count, message in enumerate(NETWORK_GARBAGE, start=1):
+            send(source.address, message)
+            deadline = time.monotonic() + 2.0  # one at a time: a burst of 60 kB datagrams overflows the socket buffer
+            while source.rejected < count and time.monotonic() < deadline:
+                time.sleep(0.002)
+            assert source.rejected == count, (message[:20], source.last_rejection)
+        t0 = time.monotonic()
+        send(source.address, GOOD_POSE)
+        np.testing.assert_allclose(source.wait_fresh(2.0, since=t0).pos, GOOD_POSE["pos"])  # still receiving
+        assert source.rejected == len(NETWORK_GARBAGE)
+        assert source.last_rejection.startswith("RecursionError: maximum recursion depth exceeded")
+        time.sleep(0.2)
+        with pytest.raises(PoseStreamError, match=rf"is stale: .*; {len(NETWORK_GARBAGE)} rejected message\(s\), "
+                                                  r"last: RecursionError"):
+            source.latest()  # the cause is in the error
+    finally:
+        source.close()
+
+
+def test_pose_gate_bounds_the_workspace_and_the_speed():
+    gate = PoseGate.for_surface(3, 3, 0.12, object_height=0.01)
+    np.testing.assert_allclose(gate.low, (-0.15, -0.15, -0.1))  # plates 50 mm past the end centres, 0.1 m margin
+    np.testing.assert_allclose(gate.high, (0.39, 0.39, 0.04 + 0.06 + 0.004 + 0.01 + 0.1))
+    last = PoseSample(10.0, np.array([0.12, 0.12, 0.09]), np.array([1.0, 0.0, 0.0, 0.0]))
+    assert gate.problem(np.array([0.12, 5.0, 0.1]), 10.01, last) == \
+        "pose outside the surface's workspace: y = 5.000 m not in [-0.150, 0.390]"
+    assert "z = -0.500 m not in [-0.100, 0.214]" in gate.problem(np.array([0.1, 0.1, -0.5]), 10.01, None)
+    assert gate.problem(np.array([0.30, 0.12, 0.09]), 10.01, last) == \
+        "pose jumped 0.180 m in 0.010 s since the last accepted one (at most 0.020 m: 1 m/s + 0.01 m)"
+    assert gate.problem(np.array([0.30, 0.12, 0.09]), 10.5, last) is None  # 0.18 m in 0.5 s is possible
+    assert gate.problem(np.array([0.125, 0.12, 0.09]), 10.0, last) is None  # mocap noise, same instant
+    assert gate.problem(np.array([0.12, 0.12, 0.09]), 10.0, None) is None
+    with pytest.raises(ValueError, match="low < high"):
+        PoseGate((0.0, 0.0, 0.0), (0.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match=r"max_speed must be a positive speed \[m/s\], got 0"):
+        PoseGate((0.0, 0.0, 0.0), (1.0, 1.0, 1.0), max_speed=0)
+
+
+def test_udp_source_rejects_impossible_poses_interleaved_with_real_ones():
+    gate = PoseGate.for_surface(3, 3, 0.12, object_height=0.01)
+    source = UdpPoseSource("127.0.0.1", 0, stale_after=0.5, gate=gate)
+    outside = {"pos": [0.12, 5.0, 0.1], "quat": [1, 0, 0, 0]}
+    ghost = {"pos": [0.30, 0.12, 0.09], "quat": [1, 0, 0, 0]}  # over the surface, but 0.18 m away
+    try:
+        t0 = time.monotonic()
+        send(source.address, GOOD_POSE)
+        source.wait_fresh(2.0, since=t0)
+        for _ in range(20):
+            for message in (outside, GOOD_POSE, ghost):
+                send(source.address, message)
+        t1 = time.monotonic()
+        send(source.address, GOOD_POSE)
+        source.wait_fresh(2.0, since=t1)
+        accepted = source.between(t0, time.monotonic())
+        assert len(accepted) == 22 and all(np.allclose(s.pos, GOOD_POSE["pos"]) for s in accepted)
+        assert source.rejected == 40 and source.last_rejection.startswith("pose jumped 0.180 m")
     finally:
         source.close()
 

@@ -29,7 +29,7 @@ from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
 from .errors import PoseStreamError
-from .pose import DEFAULT_STALE_AFTER, PoseSource, make_pose_source
+from .pose import DEFAULT_STALE_AFTER, PoseGate, PoseSource, make_pose_source
 
 logger = logging.getLogger(__name__)
 
@@ -57,8 +57,13 @@ class OriPixelRealEnv(gym.Env):
       (``bus_retry_causes``: "servo ...: exchange: SDK result" -> count, since the env was made),
       pose-stream statistics and the log file written (with ``log_dir``).
 
+    Poses pass a :class:`~.pose.PoseGate` of this surface and object: a pose outside the
+    surface's workspace or farther from the last one than the object can move (1 m/s) is
+    rejected (counted in ``info["hardware"]["pose_rejected"]``), so it never reaches the reward.
+
     Arguments: ``port`` (serial device of the bus), ``pose_source`` (``udp://HOST:PORT``,
-    ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`), ``calibration`` (JSON
+    ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`, given this surface's gate
+    unless it has one), ``calibration`` (JSON
     file, a :class:`~.calibration.Calibration`, or None for the default), ``stale_after`` [s]
     (pose age that stops an episode), ``pose_timeout`` [s] (wait for the object at reset),
     ``rest_time`` [s] (rest pose held before torque off on errors and close), ``bus_retries``,
@@ -88,8 +93,13 @@ class OriPixelRealEnv(gym.Env):
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self._episode = 0
         self._ready = False
-        self.poses = pose_source if isinstance(pose_source, PoseSource) else \
-            make_pose_source(pose_source, stale_after, self.calibration.pose_transform)
+        gate = PoseGate.for_surface(self.config.rows, self.config.cols, self.config.pitch, self.obj.height)
+        if isinstance(pose_source, PoseSource):
+            self.poses = pose_source
+            if self.poses.gate is None:  # a source given with a gate of its own keeps it
+                self.poses.gate = gate
+        else:
+            self.poses = make_pose_source(pose_source, stale_after, self.calibration.pose_transform, gate)
         try:
             self.bus = ServoBus(port, self.calibration, bus_retries)
         except BaseException:
