@@ -6,8 +6,9 @@ import pytest
 
 import oripixel_gym
 from oripixel_gym import PUBLISHED_PARAMS
+from small_envs import SMALL_SURFACE
 
-SMALL = dict(task="y-", rows=3, cols=3, obj="ii", duration=0.4, settle=0.2)
+SMALL = dict(task="y-", **SMALL_SURFACE, duration=0.4, settle=0.2)
 
 
 def _actions():

@@ -5,16 +5,19 @@ import os
 import subprocess
 import sys
 import textwrap
+from concurrent.futures import ThreadPoolExecutor
 
 import gymnasium as gym
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 import oripixel_gym
 from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK
 from oripixel_gym.metrics import METRIC_NAMES
+from small_envs import SMALL_SURFACE
 
-SMALL = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.2)  # a 200 mm plate on 3 x 3 modules
+SMALL = dict(**SMALL_SURFACE, duration=0.3, settle=0.2)  # a 200 mm plate on 3 x 3 modules
 Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y in our model
 
 
@@ -32,7 +35,7 @@ def test_check_env_and_headless_rendering(tmp_path):
         import gymnasium as gym, numpy as np, oripixel_gym
         from gymnasium.utils.env_checker import check_env
         from oripixel_gym.render import record_episode_video
-        env = gym.make("OriPixel-v0", task="y-", rows=3, cols=3, obj="ii", duration=0.05, settle=0.05, render_mode="rgb_array",
+        env = gym.make("OriPixel-v0", task="y-", **{SMALL_SURFACE!r}, duration=0.05, settle=0.05, render_mode="rgb_array",
                        width=160, height=120)
         check_env(env.unwrapped, skip_render_check=False)
         env.reset(seed=0)
@@ -52,9 +55,36 @@ def test_step_is_one_terminated_trial_with_every_info_term():
     assert terminated and not truncated
     for key in (*METRIC_NAMES, "J", "weights", "feasible", "reward_terms", "object_left_surface"):
         assert key in info
-    assert info["feasible"] and reward == pytest.approx(-info["J"])
-    assert sum(info["reward_terms"].values()) == pytest.approx(reward)
+    assert info["feasible"] and reward == -info["J"]
     assert info["weights"] == (-1.0, 0.0, 0.0, 0.0)
+    assert info["J"] == -info["v"]  # fast mode: J = -v
+
+
+def test_reward_is_eq_4_recomputed_from_the_trajectory():
+    """Every metric from the recorded poses (scipy's Euler angles, own unwrapping), then J with all
+    four weights non-zero: an independent recomputation, not a sum of the env's own terms. The start
+    is turned 0.1 rad so that the object turns and tilts both ways."""
+    weights = (-0.7, 0.4, 0.3, 2.0)
+    env = gym.make("OriPixel-v0", task="y-", weights=weights, start_yaw=0.1, record_trajectory=True, **SMALL)
+    env.reset(seed=0)
+    _, reward, *_, info = env.step(Y_SET)
+    traj = info["trajectory"]
+    quat = np.vstack([traj["start_quat"], traj["quat"]])  # (w, x, y, z), the start pose first
+    yaw, pitch, roll = Rotation.from_quat(quat[:, [1, 2, 3, 0]]).as_euler("ZYX").T
+    moved = traj["pos"][-1] - traj["start_pos"]
+    v = -moved[1] / SMALL["duration"]  # task y-: along world -Y
+    omega = abs(np.unwrap(yaw)[-1] - yaw[0]) / SMALL["duration"]
+    max_roll, max_pitch = np.abs(roll).max(), np.abs(pitch).max()
+    max_z = np.abs(traj["pos"][:, 2] - traj["start_pos"][2]).max()
+    for name, value in (("v", v), ("omega", omega), ("max_roll", max_roll), ("max_pitch", max_pitch),
+                        ("max_z", max_z)):
+        assert info[name] == pytest.approx(value, rel=1e-9, abs=1e-15), name
+        assert abs(value) > 1e-6, f"{name} is too small to test its weight"
+    terms = {"alpha_v": -0.7 * v, "beta_omega": 0.4 * omega, "gamma_tilt": 0.3 * (max_roll + max_pitch),
+             "varsigma_z": 2.0 * max_z}
+    assert info["J"] == pytest.approx(sum(terms.values()), rel=1e-9)
+    assert reward == pytest.approx(-sum(terms.values()), rel=1e-9)
+    assert info["reward_terms"] == pytest.approx({k: -t for k, t in terms.items()}, rel=1e-9)
 
 
 def test_spaces_follow_table_1_and_the_task_direction():
@@ -103,8 +133,28 @@ def test_same_seed_and_action_give_identical_results():
     (_, r1, *_, i1), (_, r2, *_, i2) = results
     assert r1 == r2
     np.testing.assert_array_equal(i1["trajectory"]["pos"], i2["trajectory"]["pos"])
-    env.reset(seed=124)
-    assert env.unwrapped.settings.start_xy != results[0][4]["trajectory"]["start_pos"][:2].tolist()
+
+
+def test_start_noise_draws_the_start_from_the_reset_seed():
+    """start_noise = 5 mm: each seed its own start near the nominal (0.12, 0.12) m, the object
+    settled there; the same seed, the same start."""
+    env = gym.make("OriPixel-v0", task="y-", start_noise=0.005, **SMALL).unwrapped
+    starts = {}
+    for seed in (1, 2, 3, 1):
+        obs, info = env.reset(seed=seed)
+        start = np.array(info["start_xy"])
+        np.testing.assert_array_equal(obs[4:6], start)
+        np.testing.assert_allclose(env.simulator.object_pose()[0][:2], start, atol=1e-3)  # settled there
+        if seed in starts:
+            np.testing.assert_array_equal(start, starts[seed])
+        starts[seed] = start
+    offsets = np.array([starts[seed] - (0.12, 0.12) for seed in (1, 2, 3)])
+    assert (np.abs(offsets) < 0.025).all()  # within 5 standard deviations
+    assert (np.linalg.norm(offsets, axis=1) > 1e-4).all()  # not the nominal
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        assert np.linalg.norm(offsets[a] - offsets[b]) > 1e-4, "two seeds drew the same start"
+    quiet = gym.make("OriPixel-v0", task="y-", **SMALL).unwrapped  # start_noise 0: the nominal start
+    assert quiet.reset(seed=1)[1]["start_xy"] == (0.12, 0.12)
 
 
 def test_settled_state_is_reused_by_later_episodes():
@@ -118,25 +168,40 @@ def test_settled_state_is_reused_by_later_episodes():
     assert len(cache) == 1 and r1 == r2
 
 
+# README, "Directions and the published parameters": mm/s, object i, 5 x 5, defaults, 5 s trials
+README_SPEEDS = {0.5: {"X+": 24.35, "X-": 17.07, "Y+": 20.85, "Y-": 17.20},
+                 0.4: {"X+": 24.3, "X-": 17.1, "Y+": 20.8, "Y-": 17.2}}
+
+
 @pytest.mark.parametrize("friction", [0.5, 0.4])
-def test_published_fast_sets_move_object_i_steadily_along_one_axis(friction):
-    """Full 5 x 5 surface, object i, 5 s trials: at least 10 mm/s along the set's world axis."""
-    for label in ("X+", "X-", "Y+", "Y-"):
+def test_published_fast_sets_move_object_i_at_the_readme_speeds(friction):
+    """Full 5 x 5 surface, object i, 5 s trials: the README's speed within 2 % along the set's world
+    axis, little across it, progress in both halves of the trial. The four sets (four tasks, one
+    evaluator each) run on two threads."""
+    labels = tuple(README_SPEEDS[friction])
+    batches = {label: oripixel_gym.BatchEvaluator(workers=1, task=PUBLISHED_TASK[label], mode="fast",
+                                                  friction=friction, record_trajectory=True) for label in labels}
+    try:
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            infos = dict(zip(labels, pool.map(
+                lambda label: batches[label].evaluate([PUBLISHED_PARAMS["fast", label]])[0].info, labels)))
+    finally:
+        for batch in batches.values():
+            batch.close()
+    speeds = {label: info["v"] * 1e3 for label, info in infos.items()}
+    assert speeds == pytest.approx(README_SPEEDS[friction], rel=0.02), speeds
+    for label, info in infos.items():
         task = PUBLISHED_TASK[label]
-        batch = oripixel_gym.BatchEvaluator(workers=1, task=task, mode="fast", friction=friction, record_trajectory=True)
-        info = batch.evaluate([PUBLISHED_PARAMS["fast", label]])[0].info
-        batch.close()
-        axis = "xy".index(task[0])
-        along = info[f"displacement_{'xy'[axis]}"] * (1 if task[1] == "+" else -1)
+        axis, sign = "xy".index(task[0]), (1 if task[1] == "+" else -1)
+        along = info[f"displacement_{'xy'[axis]}"] * sign
         across = info[f"displacement_{'xy'[1 - axis]}"]
-        assert info["v"] >= 0.010, (label, info["v"])
-        assert abs(across) < 0.1 * along
+        assert along == pytest.approx(info["v"] * 5.0, rel=1e-9)
+        assert abs(across) < 0.1 * along, label
         pos = info["trajectory"]["pos"]
         half = len(pos) // 2  # steady: both halves of the trial make progress
-        d1 = (pos[half, axis] - pos[0, axis]) * (1 if task[1] == "+" else -1)
-        d2 = (pos[-1, axis] - pos[half, axis]) * (1 if task[1] == "+" else -1)
-        assert d1 > 0.2 * along and d2 > 0.2 * along
-        assert not info["object_left_surface"]
+        assert (pos[half, axis] - pos[0, axis]) * sign > 0.2 * along, label
+        assert (pos[-1, axis] - pos[half, axis]) * sign > 0.2 * along, label
+        assert not info["object_left_surface"], label
 
 
 def test_smooth_y_set_shakes_less_than_fast_y_set():
