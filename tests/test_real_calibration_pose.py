@@ -76,14 +76,40 @@ def test_reversed_direction_and_offsets_round_trip(tmp_path):
     (lambda s: s["servos"][1].update(direction=0), r"servo id 2 \(module \(0, 0\), leg 1\): direction must be"),
     (lambda s: s.update(format="v0"), r"format must be"),
     (lambda s: s.update(baudrate=12345), r"baudrate must be one of"),
+    # non-finite values, non-integers and wrong types: refused, naming the field (never truncated)
+    (lambda s: s["pose_transform"].update(yaw=float("nan")), r"pose_transform yaw must be a finite angle \[rad\], got nan"),
+    (lambda s: s["pose_transform"].update(translation=[0.0, float("inf"), 0.0]),
+     r"pose_transform translation must be three finite lengths \(x, y, z\) \[m\], got \(0.0, inf, 0.0\)"),
+    (lambda s: s["pose_transform"].update(translation=[0.0, 0.0]), r"pose_transform translation must be three"),
+    (lambda s: s["servos"][1].update(direction=1.5), r"servo id 2 \(module \(0, 0\), leg 1\): direction must be \+1 or -1, got 1.5"),
+    (lambda s: s["servos"][0].update(id=1.7), r"module \(0, 0\), leg 0: id must be an integer in \[0, 252\], got 1.7"),
+    (lambda s: s["servos"][0].update(id=300), r"module \(0, 0\), leg 0: id must be an integer in \[0, 252\], got 300"),
+    (lambda s: s["servos"][0].update(id=True), r"module \(0, 0\), leg 0: id must be a number, got True"),
+    (lambda s: s["servos"][4].update(zero=float("nan")), r"servo id 5 \(module \(0, 1\), leg 1\): zero must be a finite raw"),
+    (lambda s: s["servos"][4].update(module=[0.5, 0]), r"servos\[4\]: module must be an integer, got 0.5"),
+    (lambda s: s["servos"][4].pop("zero"), r"servos\[4\]: 'zero' is missing"),
+    (lambda s: s["servos"].append([0, 0]), r"servos\[6\] must be an object"),
+    (lambda s: s.update(rows="2"), r"rows must be an integer in \[1, 50\], got '2'"),
+    (lambda s: s.update(servos={}), r"servos must be a list"),
+    (lambda s: [s], r"bad.json: a calibration file holds one JSON object .* got a list"),
 ])
 def test_invalid_calibration_names_the_servo(tmp_path, edit, message):
     spec = Calibration.default(2, 1).to_dict()
-    edit(spec)
+    edited = edit(spec)
     path = tmp_path / "bad.json"
-    path.write_text(json.dumps(spec))
+    path.write_text(json.dumps(spec if not isinstance(edited, list) else edited))
     with pytest.raises(ValueError, match=message):
         Calibration.load(path)
+
+
+def test_calibration_arrays_are_checked_as_files_are():
+    calib = Calibration.default(1, 1)
+    with pytest.raises(ValueError, match=r"module \(0, 0\), leg 2: id must be an integer in \[0, 252\], got 3.5"):
+        Calibration(1, 1, np.array([1.0, 2.0, 3.5]), calib.zero, calib.direction)
+    with pytest.raises(ValueError, match="pose_transform yaw must be a finite angle"):
+        PoseTransform((0.0, 0.0, 0.0), float("inf"))
+    again = Calibration(1, 1, np.array([1.0, 2.0, 3.0]), calib.zero, np.array([1.0, -1.0, 1.0]))
+    assert again.ids.dtype == again.direction.dtype == np.int64
 
 
 def test_resolve_calibration_checks_the_grid(tmp_path):

@@ -27,10 +27,12 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from .. import constants as C
+from ..config import check_setting
 from ..geometry import LEGS_PER_MODULE, module_index, module_position, quat_multiply, rotate_z, yaw_quat
 from ..kinematics import servo_calibration_deg, servo_calibration_inverse
 from . import xl320
@@ -38,6 +40,28 @@ from . import xl320
 FORMAT = "oripixel-calibration/1"
 DEFAULT_CALIBRATION_PATH = Path(__file__).resolve().parents[2] / "envs_assets" / "default_calibration.json"
 DEFAULT_ZERO = 512.0  # raw position at map angle 0 deg in the default calibration (servo centre)
+MAX_SERVO_ID = 252  # highest Dynamixel ID (253.. are reserved, 254 is broadcast)
+
+
+def _field(spec: dict, name: str, where: str) -> Any:
+    if name not in spec:
+        raise ValueError(f"{where}: {name!r} is missing")
+    return spec[name]
+
+
+def _json_number(value: Any, what: str) -> float:
+    """``value`` of a JSON file as a float (NaN and infinities pass: the checks of the dataclasses
+    name them); ``ValueError`` naming ``what`` for anything but a number."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{what} must be a number, got {value!r}")
+    return float(value)
+
+
+def _json_integer(value: Any, what: str) -> int:
+    """``value`` of a JSON file as an int (1.0 passes, 1.5 does not)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not float(value).is_integer():
+        raise ValueError(f"{what} must be an integer, got {value!r}")
+    return int(value)
 
 
 def servo_index(ix: int, iy: int, leg: int, rows: int) -> int:
@@ -58,6 +82,16 @@ class PoseTransform:
 
     translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
     yaw: float = 0.0
+
+    def __post_init__(self):
+        translation = np.asarray(self.translation, float)
+        if translation.shape != (3,) or not np.isfinite(translation).all():
+            raise ValueError(f"pose_transform translation must be three finite lengths (x, y, z) [m], "
+                             f"got {self.translation!r}")
+        if not np.isfinite(self.yaw):
+            raise ValueError(f"pose_transform yaw must be a finite angle [rad], got {self.yaw!r}")
+        object.__setattr__(self, "translation", tuple(float(v) for v in translation))
+        object.__setattr__(self, "yaw", float(self.yaw))
 
     def apply(self, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Position (3,) [m] and quaternion (4,) (w, x, y, z) of a mocap pose in the surface frame."""
@@ -81,19 +115,24 @@ class Calibration:
         for name in ("ids", "zero", "direction"):
             if np.shape(getattr(self, name)) != (n,):
                 raise ValueError(f"calibration {name} must have {n} entries ({self.rows} x {self.cols} modules x 3 legs)")
+            object.__setattr__(self, name, np.asarray(getattr(self, name), float))
         for i, sid in enumerate(self.ids):
-            if not 0 <= sid <= 252:
-                raise ValueError(f"{self.describe_index(i, with_id=False)}: id {sid} is outside [0, 252]")
+            if not (float(sid).is_integer() and 0 <= sid <= MAX_SERVO_ID):
+                raise ValueError(f"{self.describe_index(i, with_id=False)}: id must be an integer in "
+                                 f"[0, {MAX_SERVO_ID}], got {sid:g}")
+        object.__setattr__(self, "ids", self.ids.astype(np.int64))
+        for i, value in enumerate(self.direction):
+            if value not in (-1, 1):
+                raise ValueError(f"{self.describe_index(i)}: direction must be +1 or -1, got {value:g}")
+        object.__setattr__(self, "direction", self.direction.astype(np.int64))
         ids, counts = np.unique(self.ids, return_counts=True)
         if (counts > 1).any():
             dup = int(ids[counts > 1][0])
             where = ", ".join(self.describe_index(int(i), with_id=False) for i in np.flatnonzero(self.ids == dup))
             raise ValueError(f"servo id {dup} is assigned twice: {where}")
         for i in range(n):
-            if self.direction[i] not in (-1, 1):
-                raise ValueError(f"{self.describe_index(i)}: direction must be +1 or -1, got {self.direction[i]}")
             if not np.isfinite(self.zero[i]):
-                raise ValueError(f"{self.describe_index(i)}: zero must be a finite raw position")
+                raise ValueError(f"{self.describe_index(i)}: zero must be a finite raw position, got {self.zero[i]:g}")
         lo, hi = np.sort(self.theta_to_raw(np.array(C.SERVO_CTRL_RANGE)[:, None]), axis=0)
         bad = np.flatnonzero((lo < 0) | (hi > xl320.POSITION_MAX))
         if bad.size:
@@ -166,41 +205,70 @@ class Calibration:
         return path
 
     @classmethod
-    def from_dict(cls, spec: dict, source: str = "calibration") -> "Calibration":
+    def from_dict(cls, spec: Any, source: str = "calibration") -> "Calibration":
+        """The calibration of a parsed file; every error is a ``ValueError`` naming ``source`` and the field."""
+        if not isinstance(spec, dict):
+            raise ValueError(f"{source}: a calibration file holds one JSON object "
+                             f'{{"format": {json.dumps(FORMAT)}, "rows": ..., "servos": [...]}}, got a {type(spec).__name__}')
         if spec.get("format") != FORMAT:
             raise ValueError(f"{source}: format must be {FORMAT!r}, got {spec.get('format')!r}")
-        rows, cols = int(spec["rows"]), int(spec["cols"])
+        try:
+            rows, cols = (check_setting(name, _field(spec, name, source)) for name in ("rows", "cols"))
+        except ValueError as exc:
+            raise ValueError(f"{source}: {exc}") from None
         n = LEGS_PER_MODULE * rows * cols
-        ids, zero, direction = np.full(n, -1), np.zeros(n), np.zeros(n, int)
+        ids, zero, direction = np.full(n, -1.0), np.zeros(n), np.zeros(n)
         seen = np.zeros(n, bool)
-        for entry in spec["servos"]:
-            ix, iy = (int(v) for v in entry["module"])
-            leg = int(entry["leg"])
+        servos = _field(spec, "servos", source)
+        if not isinstance(servos, list):
+            raise ValueError(f"{source}: servos must be a list of entries, got {type(servos).__name__}")
+        for number, entry in enumerate(servos):
+            where = f"{source}: servos[{number}]"
+            if not isinstance(entry, dict):
+                raise ValueError(f'{where} must be an object {{"module": [ix, iy], "leg": k, "id": ..., "zero": ..., '
+                                 f'"direction": ...}}, got {entry!r}')
+            module = _field(entry, "module", where)
+            if not (isinstance(module, list) and len(module) == 2):
+                raise ValueError(f"{where}: module must be [ix, iy], got {module!r}")
+            ix, iy = (_json_integer(v, f"{where}: module") for v in module)
+            leg = _json_integer(_field(entry, "leg", where), f"{where}: leg")
             if not (0 <= ix < cols and 0 <= iy < rows and 0 <= leg < LEGS_PER_MODULE):
-                raise ValueError(f"{source}: entry {entry} names a module/leg outside the {rows} x {cols} grid")
+                raise ValueError(f"{where} names module ({ix}, {iy}), leg {leg}, outside the {rows} x {cols} grid "
+                                 f"(ix in [0, {cols - 1}], iy in [0, {rows - 1}], leg in [0, {LEGS_PER_MODULE - 1}])")
             i = servo_index(ix, iy, leg, rows)
             if seen[i]:
                 raise ValueError(f"{source}: module ({ix}, {iy}), leg {leg} is listed twice")
             seen[i] = True
-            ids[i], zero[i], direction[i] = int(entry["id"]), float(entry["zero"]), int(entry["direction"])
+            place = f"{source}: module ({ix}, {iy}), leg {leg}"
+            ids[i], zero[i], direction[i] = (_json_number(_field(entry, name, where), f"{place}: {name}")
+                                             for name in ("id", "zero", "direction"))
         if not seen.all():
             (ix, iy), leg = servo_place(int(np.flatnonzero(~seen)[0]), rows)
             raise ValueError(f"{source}: no servo for module ({ix}, {iy}), leg {leg} ({int((~seen).sum())} missing)")
         pt = spec.get("pose_transform", {})
-        transform = PoseTransform(tuple(float(v) for v in pt.get("translation", (0.0, 0.0, 0.0))), float(pt.get("yaw", 0.0)))
-        return cls(rows, cols, ids, zero, direction, int(spec.get("baudrate", xl320.DEFAULT_BAUDRATE)), transform)
+        if not isinstance(pt, dict):
+            raise ValueError(f'{source}: pose_transform must be an object {{"translation": [x, y, z], "yaw": rad}}, '
+                             f"got {pt!r}")
+        translation = pt.get("translation", [0.0, 0.0, 0.0])
+        if not isinstance(translation, list):
+            raise ValueError(f"{source}: pose_transform translation must be [x, y, z] [m], got {translation!r}")
+        baudrate = _json_integer(spec.get("baudrate", xl320.DEFAULT_BAUDRATE), f"{source}: baudrate")
+        try:
+            transform = PoseTransform(tuple(_json_number(v, "pose_transform translation") for v in translation),
+                                      _json_number(pt.get("yaw", 0.0), "pose_transform yaw"))
+            return cls(rows, cols, ids, zero, direction, baudrate, transform)
+        except ValueError as exc:
+            raise ValueError(f"{source}: {exc}") from None
 
     @classmethod
     def load(cls, path: str | Path) -> "Calibration":
+        """The calibration of a JSON file; ``ValueError`` naming the file and the field if it is not one."""
         path = Path(path)
         try:
             spec = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError) as exc:
+        except (OSError, ValueError, RecursionError) as exc:  # JSONDecodeError and UnicodeDecodeError are ValueErrors
             raise ValueError(f"cannot read calibration file {path}: {exc}") from exc
-        try:
-            return cls.from_dict(spec, str(path))
-        except (KeyError, TypeError) as exc:
-            raise ValueError(f"{path}: malformed calibration entry ({exc!r})") from exc
+        return cls.from_dict(spec, str(path))
 
     @classmethod
     def default(cls, rows: int = C.GRID_ROWS, cols: int = C.GRID_COLS) -> "Calibration":
