@@ -11,11 +11,13 @@ import json
 import math
 import re
 import socket
+import termios
 import threading
 import time
 
 import numpy as np
 import pytest
+import serial
 from small_envs import SMALL_SURFACE
 
 from oripixel_gym import constants as C
@@ -243,6 +245,64 @@ def test_every_exchange_retries_then_names_the_port_and_the_servo(rig):
         bus.close()
 
 
+class SerialFailure:
+    """Replaces one method of the bus's serial port (a ``serial.Serial``) by one that raises ``error``."""
+
+    def __init__(self, bus: ServoBus, method: str, error: BaseException, times: int = 1_000_000):
+        self.original, self.error, self.times = getattr(bus.port.ser, method), error, times
+        setattr(bus.port.ser, method, self)
+
+    def __call__(self, *args, **kwargs):
+        if self.times > 0:
+            self.times -= 1
+            raise self.error
+        return self.original(*args, **kwargs)
+
+
+@pytest.mark.parametrize("error", [serial.SerialException("device reports readiness to read but returned no data"),
+                                   OSError(5, "Input/output error"), termios.error(5, "Input/output error")])
+def test_every_bus_primitive_raises_bus_error_whatever_the_serial_port_raises(rig, error):
+    _, server = rig()
+    bus = ServoBus(server.path, CALIB)
+    port = re.escape(repr(server.path))
+    text = re.escape(str(error))
+    try:
+        bus.verify()
+        SerialFailure(bus, "read", error)
+        with pytest.raises(BusError, match=rf"sync read of present positions on {port} failed: .*{text}"):
+            bus.read_positions()
+        with pytest.raises(BusError, match=rf"servo id 1 \(module \(0, 0\), leg 0\): torque enable on {port} failed: "
+                                           rf"the serial port raised .*{text}"):
+            bus.torque_on()
+        SerialFailure(bus, "write", error)
+        with pytest.raises(BusError, match=rf"sync write of goal positions on {port} failed: .*{text}"):
+            bus.write_goals(REST_RAW)
+        with pytest.raises(BusError, match=rf"broadcast torque off on {port} failed: .*{text}"):
+            bus.torque_off()
+    finally:
+        bus.close()
+
+
+def test_a_failed_exchange_leaves_the_port_usable(rig):
+    """The SDK marks the port in use for the length of an exchange; an exception inside one
+    (a serial error, Ctrl-C) must not leave that mark, or the rest pose and the torque-off that
+    follow would be refused ("Port is in use!") and the servos stay powered."""
+    servos, server = rig()
+    bus = ServoBus(server.path, CALIB)
+    try:
+        bus.verify()
+        bus.torque_on()
+        SerialFailure(bus, "read", KeyboardInterrupt(), times=1)
+        with pytest.raises(KeyboardInterrupt):
+            bus.read_positions()
+        bus.write_goals(REST_RAW)
+        np.testing.assert_array_equal(bus.read_positions(), REST_RAW)
+        bus.torque_off()
+        assert_safe(servos)
+    finally:
+        bus.close()
+
+
 # --- env: interface equal to OriPixel-v0 ---------------------------------------------------------
 def test_spaces_and_info_keys_equal_oripixel_v0(real_env):
     env, _, _ = real_env(record_trajectory=True, duration=0.5)
@@ -348,6 +408,23 @@ def test_fault_mid_episode_stops_with_torque_off(real_env, faults, error, messag
     assert 0.2 < elapsed < 2.0  # the fault comes ~0.35 s into the episode; rest pose 0.2 s
     assert env.loop.log.summary()["n_ticks"] < 20
     assert_safe(servos, skip=set(faults.hardware_error))  # the faulty servo shut down at its last goal
+
+
+def test_robot_gone_mid_episode_ends_in_a_bus_error_with_the_port(rig):
+    """The virtual robot's pseudo-terminal closes mid-episode, as when its process is killed:
+    pyserial raises SerialException / termios.error, the env a BusError naming the port."""
+    _, server = rig()
+    publisher = PosePublisher()
+    env = OriPixelRealEnv(port=server.path, pose_source=publisher.url, **{**ENV_KW, "rest_time": 0.1})
+    try:
+        env.reset()
+        threading.Timer(0.3, server.close).start()
+        with pytest.raises(BusError, match=rf"on {re.escape(repr(server.path))} failed: the serial port raised "
+                                               r"(serial\.serialutil\.SerialException|OSError|termios\.error)"):
+            env.step(PARAMS)
+    finally:
+        env.close()
+        publisher.stop()
 
 
 def test_stale_pose_stream_stops_the_episode(real_env):

@@ -87,6 +87,12 @@ class Reply:
         return self.result == COMM_SUCCESS
 
 
+def exception_name(exc: BaseException) -> str:
+    """``OSError``, ``termios.error``, ``serial.serialutil.SerialException``: where it comes from."""
+    cls = type(exc)
+    return cls.__qualname__ if cls.__module__ == "builtins" else f"{cls.__module__}.{cls.__qualname__}"
+
+
 def value_reply(answer: tuple[Any, int, int]) -> Reply:
     """The :class:`Reply` of an SDK read or ping, which return ``(value, result, error)``."""
     value, result, error = answer
@@ -151,14 +157,29 @@ class ServoBus:
         late bytes of the failed exchange are not read as the next one's answer. After the last
         failed try: :class:`~.errors.BusError` naming the port, the servo and the SDK's result
         if ``required``, else that failed reply is returned.
+
+        Whatever the serial layer raises (pyserial's ``SerialException``, ``OSError``,
+        ``termios.error`` when the adapter or the virtual robot is gone) becomes a
+        :class:`~.errors.BusError` naming the port and the servo, at once. On any exception
+        (``KeyboardInterrupt`` included) the SDK's in-use mark of the port is cleared first: left
+        set, it would refuse the rest pose and torque-off writes that follow ("Port is in use!").
         """
         tries = self.retries + 1 if tries is None else tries
         for n_try in range(1, tries + 1):
-            reply = attempt()
-            if reply.ok:
-                return reply
-            time.sleep(RETRY_PAUSE)
-            self.port.clearPort()
+            try:
+                reply = attempt()
+                if reply.ok:
+                    return reply
+                time.sleep(RETRY_PAUSE)
+                self.port.clearPort()
+            except Exception as exc:
+                self.port.is_using = False
+                subject = "" if servo_id is None else f"{self._describe(servo_id)}: "
+                raise BusError(f"{subject}{what} on {self.port_name!r} failed: the serial port raised "
+                               f"{exception_name(exc)}: {exc}") from exc
+            except BaseException:
+                self.port.is_using = False
+                raise
             failed_id = reply.servo_id if reply.servo_id is not None else servo_id
             subject = "" if failed_id is None else f"{self._describe(failed_id)}: "
             if n_try < tries:
@@ -275,5 +296,9 @@ class ServoBus:
         return raw
 
     def close(self) -> None:
+        """Close the port (idempotent); :class:`~.errors.BusError` if the serial layer fails to."""
         if self.port.is_open:
-            self.port.closePort()
+            try:
+                self.port.closePort()
+            except Exception as exc:
+                raise BusError(f"closing servo port {self.port_name!r} failed: {exception_name(exc)}: {exc}") from exc

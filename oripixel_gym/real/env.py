@@ -227,5 +227,7 @@ class OriPixelRealEnv(gym.Env):
         try:
             self._safe_stop()
         finally:
-            self.bus.close()
-            self.poses.close()
+            try:
+                self.bus.close()
+            finally:
+                self.poses.close()
