@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import numbers
 import signal
 import socket
 import sys
@@ -39,12 +40,37 @@ from .. import constants as C
 from ..config import TRIAL_PARTS, EnvConfig, add_arguments, given_arguments
 from ..simulation import SurfaceSimulator
 from ..trial import TrialSettings
-from .calibration import Calibration, resolve_calibration
 from . import xl320
+from .calibration import Calibration, resolve_calibration
 from .virtual_servos import Faults, PtyServer, ServoArray
 
 CHUNK_TIME = 0.005  # s of simulation per mj_step call between servo updates (200 Hz)
 MAX_LAG = 0.05  # s the simulation may fall behind the wall clock before the lag is dropped
+MAX_POSE_RATE = 1.0 / CHUNK_TIME  # Hz: at most one pose per chunk of simulation
+
+
+def check_positive(name: str, value: float, unit: str, high: float = math.inf) -> float:
+    """``value`` if it is a number in (0, ``high``]; else ``ValueError`` naming ``name`` and that range."""
+    if isinstance(value, bool) or not (isinstance(value, numbers.Real) and math.isfinite(value) and 0.0 < value <= high):
+        upper = f"{high:g}]" if math.isfinite(high) else "inf)"
+        raise ValueError(f"{name} = {value!r} {unit} is outside its valid range (0, {upper} {unit}")
+    return float(value)
+
+
+def check_pose_rate(rate: float) -> float:
+    """The pose rate [Hz] if it is one the robot can publish: in (0, :data:`MAX_POSE_RATE`]."""
+    return check_positive("pose_rate", rate, "Hz", MAX_POSE_RATE)
+
+
+def _positive_option(name: str, unit: str, high: float = math.inf):
+    """An argparse type: a number in (0, ``high``] (see :func:`check_positive`), else an error."""
+    def parse(text: str) -> float:
+        try:
+            return check_positive(name, float(text), unit, high)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    parse.__name__ = name  # argparse names the type in some errors
+    return parse
 
 
 class VirtualOriPixel:
@@ -54,7 +80,7 @@ class VirtualOriPixel:
         calibration: servo map (defaults to the default calibration of the grid).
         faults: injected bus faults.
         pose_to: (host, port) the object's pose is sent to, or None.
-        pose_rate: poses per second [Hz] (of simulated time).
+        pose_rate: poses per second [Hz] (of simulated time), in (0, :data:`MAX_POSE_RATE`].
         env_kwargs: ``OriPixel-v0`` arguments: ``task``, ``obj``, ``start_xy``, ``start_yaw``,
             ``settle``, ``rows``, ``cols``, ``timestep`` and the other physics arguments.
     """
@@ -62,24 +88,24 @@ class VirtualOriPixel:
     def __init__(self, calibration: Calibration | None = None, faults: Faults | None = None,
                  pose_to: tuple[str, int] | None = ("127.0.0.1", 51001), pose_rate: float = 100.0,
                  seed: int = 0, **env_kwargs):
+        self.pose_to, self.pose_rate = pose_to, check_pose_rate(pose_rate)
         env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
         self.config, self.obj = env_config.surface, env_config.trial.obj
         self.settings = TrialSettings.from_config(env_config)
         self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
+        self.ids = [int(i) for i in self.calibration.ids]
+        self.servos = ServoArray(self.ids, faults, seed=seed)  # checks the faults' ids before the slow part
         self.sim = SurfaceSimulator(self.config, self.obj)
         self.sim.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
         m = self.sim.model
-        self.ids = [int(i) for i in self.calibration.ids]
         self._joint_qpos = m.jnt_qposadr[m.actuator_trnid[:, 0]]
         self._kp = m.actuator_gainprm[:, 0].copy()
         self._kv = m.actuator_biasprm[:, 2].copy()
-        self.servos = ServoArray(self.ids, faults, seed=seed)
         self._update_present()
         goal, _ = self.calibration.command(self.sim.data.qpos[self._joint_qpos])
         for sid, value in zip(self.ids, goal):
             self.servos.servos[sid].set(xl320.GOAL_POSITION, int(value))
         self._apply_torque(np.zeros(len(self.ids), bool))  # servos power up limp
-        self.pose_to, self.pose_rate = pose_to, float(pose_rate)
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM) if pose_to else None
         self.server: PtyServer | None = None
         self.sim_time = 0.0
@@ -182,8 +208,8 @@ class VirtualOriPixel:
 
 def _host_port(text: str) -> tuple[str, int]:
     host, _, port = text.rpartition(":")
-    if not host or not port.isdigit():
-        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    if not host or not port.isdigit() or not 1 <= int(port) <= 65535:
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT with PORT in [1, 65535], got {text!r}")
     return host, int(port)
 
 
@@ -199,13 +225,18 @@ def build_parser() -> argparse.ArgumentParser:
                                        "settled where an OriPixel-v0 episode of --task starts)"), ENV_OPTIONS)
     p.add_argument("--calibration", help="calibration JSON (default: the default calibration)")
     p.add_argument("--pose-to", type=_host_port, default=("127.0.0.1", 51001), metavar="HOST:PORT")
-    p.add_argument("--pose-rate", type=float, default=100.0, help="pose messages per second [Hz]")
-    p.add_argument("--report-every", type=float, default=2.0, help="real-time factor report period [s]")
-    p.add_argument("--duration", type=float, help="exit after this many seconds of wall time")
-    p.add_argument("--benchmark", type=float, metavar="SECONDS", help="print the unthrottled real-time factor and exit")
+    p.add_argument("--pose-rate", type=_positive_option("pose_rate", "Hz", MAX_POSE_RATE), default=100.0,
+                   help=f"pose messages per second, in (0, {MAX_POSE_RATE:g}] Hz (default: 100)")
+    p.add_argument("--report-every", type=_positive_option("report_every", "s"), default=2.0,
+                   help="real-time factor report period [s] (default: 2)")
+    p.add_argument("--duration", type=_positive_option("duration", "s"),
+                   help="exit after this many seconds of wall time")
+    p.add_argument("--benchmark", type=_positive_option("benchmark", "s"), metavar="SECONDS",
+                   help="print the unthrottled real-time factor over SECONDS of simulation and exit")
     p.add_argument("--silent", action="append", default=[], metavar="ID[@T]", help="servo that stops answering")
     p.add_argument("--corrupt", action="append", default=[], metavar="ID[@T]", help="servo whose status packets get a bad CRC")
-    p.add_argument("--corrupt-probability", type=float, default=1.0)
+    p.add_argument("--corrupt-probability", type=float, default=1.0,
+                   help="chance in [0, 1] that a --corrupt servo's status packet is corrupted (default: 1)")
     p.add_argument("--hw-error", action="append", default=[], metavar="ID[:BITS][@T]", help="servo raising a hardware error")
     p.add_argument("--seed", type=int, default=0)
     return p
@@ -215,12 +246,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     env_kwargs = given_arguments(args, ENV_OPTIONS)
-    try:
-        EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
+    try:  # every refusal before the model is built, as an argparse error (exit status 2)
+        surface = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs).surface
+        calibration = resolve_calibration(args.calibration, surface.rows, surface.cols)
+        faults = Faults.from_specs(args.silent, args.corrupt, args.hw_error, args.corrupt_probability)
+        faults.check_ids(calibration.ids)
     except ValueError as exc:
         parser.error(str(exc))
-    faults = Faults.from_specs(args.silent, args.corrupt, args.hw_error, args.corrupt_probability)
-    calibration = Calibration.load(args.calibration) if args.calibration else None
     robot = VirtualOriPixel(calibration, faults, pose_to=args.pose_to, pose_rate=args.pose_rate,
                             seed=args.seed, **env_kwargs)
     grid = (f"{robot.config.rows} x {robot.config.cols} grid, object {robot.obj.name}, "

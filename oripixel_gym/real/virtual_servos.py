@@ -47,6 +47,17 @@ def parse_fault(spec: str) -> tuple[int, float | None, int | None]:
         raise ValueError(f"fault spec must be ID, ID@SECONDS or ID:BITS@SECONDS, got {spec!r}") from exc
 
 
+# The command-line option of each kind of fault (oripixel-virtual-robot), named in errors.
+FAULT_OPTIONS = {"silent": "--silent", "corrupt": "--corrupt", "hardware_error": "--hw-error"}
+
+
+def describe_ids(ids) -> str:
+    """``"1..27"`` for consecutive ids, else the sorted list."""
+    ids = sorted(int(i) for i in ids)
+    consecutive = bool(ids) and ids == list(range(ids[0], ids[-1] + 1))
+    return f"{ids[0]}..{ids[-1]}" if consecutive else ", ".join(map(str, ids))
+
+
 @dataclass
 class Faults:
     """Injected faults: servo id -> seconds after its first torque-on (None: from the start)."""
@@ -65,13 +76,25 @@ class Faults:
 
     @classmethod
     def from_specs(cls, silent=(), corrupt=(), hardware_error=(), corrupt_probability: float = 1.0) -> "Faults":
-        """Faults from CLI-style specs (see :func:`parse_fault`)."""
-        hw = {}
-        for spec in hardware_error:
-            sid, after, bits = parse_fault(spec)
-            hw[sid] = (bits if bits is not None else 0x01, after)
-        return cls({parse_fault(s)[0]: parse_fault(s)[1] for s in silent},
-                   {parse_fault(s)[0]: parse_fault(s)[1] for s in corrupt}, corrupt_probability, hw)
+        """Faults from CLI-style specs (see :func:`parse_fault`); errors name the option."""
+        parsed = {}
+        for kind, specs in (("silent", silent), ("corrupt", corrupt), ("hardware_error", hardware_error)):
+            try:
+                parsed[kind] = [parse_fault(spec) for spec in specs]
+            except ValueError as exc:
+                raise ValueError(f"{FAULT_OPTIONS[kind]}: {exc}") from None
+        return cls({sid: after for sid, after, _ in parsed["silent"]},
+                   {sid: after for sid, after, _ in parsed["corrupt"]}, corrupt_probability,
+                   {sid: (bits if bits is not None else 0x01, after) for sid, after, bits in parsed["hardware_error"]})
+
+    def check_ids(self, ids) -> None:
+        """``ValueError`` naming the option and the bus's ids for a fault on a servo not in ``ids``."""
+        on_bus = {int(i) for i in ids}
+        for kind in FAULT_OPTIONS:
+            for sid in getattr(self, kind):
+                if sid not in on_bus:
+                    raise ValueError(f"{FAULT_OPTIONS[kind]} {sid}: servo id {sid} is not on the bus "
+                                     f"(its ids: {describe_ids(on_bus)})")
 
 
 class VirtualServo:
@@ -141,6 +164,7 @@ class ServoArray:
         self.servos = {int(i): VirtualServo(int(i)) for i in ids}
         self.order = sorted(self.servos)
         self.faults = faults or Faults()
+        self.faults.check_ids(self.order)
         self.ideal_tracking = ideal_tracking
         self.clock = clock
         self.lock = threading.Lock()
