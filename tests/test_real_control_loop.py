@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from oripixel_gym import constants as C
 from oripixel_gym.real import control_loop
 from oripixel_gym.real.calibration import Calibration
 from oripixel_gym.real.control_loop import ControlLoop, TickRecord, rest_command
@@ -96,3 +97,28 @@ def test_the_rest_pose_runs_without_a_pose_and_logs_none(clock):
     assert np.isnan(log.as_arrays(CALIB)["pose_pos"]).all() and np.isnan(log.as_arrays(CALIB)["pose_age"]).all()
     with pytest.raises(PoseStreamError, match="no pose received"):
         loop.run(rest_command(2), n_ticks=3)
+
+
+class CountingBus(Bus):
+    def __init__(self, clock: Clock):
+        super().__init__(clock, {})
+        self.writes: list[float] = []
+
+    def write_goals(self, raw):
+        self.writes.append(self.clock.now)
+        super().write_goals(raw)
+
+
+def test_the_rest_pose_is_held_for_the_whole_rest_time(clock):
+    """One write per period, and back only ``seconds`` after the first: torque goes off after the
+    surface had the whole rest time to get there (it used to return after the last write)."""
+    bus = CountingBus(clock)
+    loop = ControlLoop(bus, Poses(clock), CALIB, rate=1.0 / PERIOD)
+    t0 = clock.now
+    loop.hold_rest(2, 0.2)
+    assert np.allclose(np.array(bus.writes) - t0, [0.0, 0.05, 0.10, 0.15])
+    assert clock.now - t0 == pytest.approx(0.2)
+    np.testing.assert_array_equal(bus.goals, CALIB.command(np.full(6, C.SETTLE_LEG_ANGLE))[0])
+    bus.writes.clear()
+    loop.hold_rest(2, 0.0)
+    assert len(bus.writes) == 1  # even without a rest time, the rest pose is sent once

@@ -10,6 +10,7 @@ Each tick is a :class:`TickRecord` appended to the run's :class:`TickLog`.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -18,7 +19,7 @@ import numpy as np
 
 from .. import constants as C
 from ..controller import REST, CPGController, module_targets
-from ..geometry import yaw_of
+from ..geometry import LEGS_PER_MODULE, yaw_of
 from .bus import ServoBus
 from .calibration import Calibration
 from .errors import PoseStreamError
@@ -30,7 +31,7 @@ Command = Callable[[float, "PoseSample | None"], tuple[np.ndarray, np.ndarray]]
 
 def rest_command(n_modules: int, angle: float = C.SETTLE_LEG_ANGLE) -> Command:
     """Every leg at ``angle`` [rad] (default: the assembled rest pose of the model, 45 deg)."""
-    theta = np.full((n_modules, 3), angle)
+    theta = np.full((n_modules, LEGS_PER_MODULE), angle)
     inactive = np.zeros(n_modules, bool)
     return lambda t, pose: (theta, inactive)
 
@@ -161,11 +162,8 @@ class ControlLoop:
         (counted in ``skipped`` and ``overruns``, at most up to ``n_ticks``) and the tick due now
         runs: every tick starts within one period of its deadline.
         """
+        _sleep_until(log.t0 + tick * log.period)
         now = time.monotonic()
-        delay = log.t0 + tick * log.period - now
-        if delay > 0.0:
-            time.sleep(delay)
-            now = time.monotonic()
         missed = min(int((now - log.t0) // log.period) - tick, n_ticks - tick)
         if missed > 0:
             log.skipped += missed
@@ -183,12 +181,19 @@ class ControlLoop:
             return None
 
     def hold_rest(self, n_modules: int, seconds: float) -> None:
-        """Best-effort rest pose: sync writes only (no read-back, no pose) for ``seconds``."""
-        raw, _ = self.calibration.command(np.full(3 * n_modules, C.SETTLE_LEG_ANGLE))
+        """Best-effort rest pose: sync writes only (no read-back, no pose), one per period, and
+        returns ``seconds`` after the first (at least one write, even for 0 s)."""
+        raw, _ = self.calibration.command(np.full(LEGS_PER_MODULE * n_modules, C.SETTLE_LEG_ANGLE))
         period = 1.0 / self.rate
         t0 = time.monotonic()
-        for i in range(max(1, int(round(seconds * self.rate)))):
-            delay = t0 + i * period - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
+        for i in range(max(1, math.ceil(seconds * self.rate - 1e-9))):
+            _sleep_until(t0 + i * period)
             self.bus.write_goals(raw)
+        _sleep_until(t0 + seconds)
+
+
+def _sleep_until(instant: float) -> None:
+    """Sleep until ``instant`` [s] on the monotonic clock (at once if it has passed)."""
+    delay = instant - time.monotonic()
+    if delay > 0.0:
+        time.sleep(delay)
