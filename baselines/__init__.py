@@ -8,10 +8,11 @@ Python API (the ``oripixel-optimize`` command runs the same)::
     result = resume("runs/x")                    # continue an interrupted run
 
 Lower level: :class:`SearchSpace` (the env's action space narrowed per mode), the optimisers'
-ask/tell interface (:func:`make_optimizer`, :class:`HEBOAgent`) and the run journal.
+ask/tell interface (:class:`Optimizer`, :func:`make_optimizer`, :class:`HEBOAgent`) and the run journal.
 """
 
-from .optimizers import OPTIMIZER_NAMES, CMAES, Optimizer, RandomSearch, make_optimizer
+from .optimizer_base import Optimizer
+from .optimizers import OPTIMIZER_NAMES, CMAES, RandomSearch, make_optimizer
 from .runner import OptimizationResult, RunConfig, create_run, optimize, resume
 from .space import SearchSpace
 

@@ -24,7 +24,7 @@ PymooConfig.warnings["not_compiled"] = False  # HEBO's acquisition search runs p
 from hebo.design_space.design_space import DesignSpace  # noqa: E402
 from hebo.optimizers.hebo import HEBO  # noqa: E402
 
-from .optimizers import Optimizer, derived_seed  # noqa: E402
+from .optimizer_base import Optimizer, derived_seed  # noqa: E402
 from .space import SearchSpace  # noqa: E402
 
 

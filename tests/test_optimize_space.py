@@ -10,11 +10,12 @@ import pytest
 
 import oripixel_gym  # noqa: F401  (registers OriPixel-v0)
 from baselines.hebo_agent import HEBOAgent, design_space
-from baselines.optimizers import CMAES, RandomSearch, make_optimizer
+from baselines.optimizers import CMAES, PrivateNumpyStream, RandomSearch, make_optimizer
 from baselines.space import SearchSpace, action_space
 from oripixel_gym.cpg import PARAM_NAMES
+from small_envs import SMALL_SURFACE
 
-TINY = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.1)
+TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 
 
 def test_fast_mode_fixes_phi_at_pi_and_sigma_follows_direction():
@@ -146,6 +147,22 @@ def test_optimizers_leave_the_global_random_state_alone():
     drive(CMAES(space, 0, 4), space, 2, 4)
     drive(HEBOAgent(space, 0, 4), space, 1, 4)
     assert np.random.rand() == expected
+
+
+def test_a_private_numpy_stream_is_its_own():
+    """Two streams of one seed give the same draws, each continues where it stopped, and the
+    process's global state is left as it was."""
+    np.random.seed(5)
+    a, b = PrivateNumpyStream(3), PrivateNumpyStream(3)
+    with a.active():
+        first = np.random.rand(2)
+    with b.active():
+        other = np.random.rand(2)
+    with a.active():
+        second = np.random.rand(2)
+    np.testing.assert_array_equal(np.concatenate([first, second]), np.random.RandomState(3).rand(4))
+    np.testing.assert_array_equal(other, first)
+    assert np.random.rand() == np.random.RandomState(5).rand()
 
 
 def test_cmaes_needs_a_population_and_rejects_oversized_asks():
