@@ -13,7 +13,8 @@ ask/tell interface (:class:`Optimizer`, :func:`make_optimizer`, :class:`HEBOAgen
 
 from .optimizer_base import Optimizer
 from .optimizers import OPTIMIZER_NAMES, CMAES, RandomSearch, make_optimizer
-from .runner import OptimizationResult, RunConfig, create_run, optimize, resume
+from .run_config import RunConfig
+from .runner import OptimizationResult, create_run, optimize, resume
 from .space import SearchSpace
 
 __all__ = ["CMAES", "HEBOAgent", "OPTIMIZER_NAMES", "OptimizationResult", "Optimizer", "RandomSearch", "RunConfig",

@@ -19,6 +19,7 @@ from oripixel_gym.evaluation import BatchEvaluator
 from oripixel_gym.trial import TrialResult
 
 BACKEND_NAMES = ("local", "ray")
+DEFAULT_BACKEND = "local"  # this machine's threads
 
 
 class Backend(Protocol):

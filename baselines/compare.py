@@ -24,11 +24,17 @@ import numpy as np
 from oripixel_gym.evaluation import BatchEvaluator
 from oripixel_gym.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 
-from .cli import DEFAULTS, add_budget_options, add_env_options, add_execution_options, cli_message, env_arguments
+from oripixel_gym.config import given_arguments
+
+from .cli import add_env_options, add_execution_options, add_run_options, cli_message
 from .journal import RUN_FILE, JournalError, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
-from .runner import OptimizationResult, RunConfig, create_run, load_run, resume, validate_execution
+from .run_config import RunConfig, validate_execution
+from .runner import OptimizationResult, create_run, load_run, resume
+
+# The run options one comparison shares across its runs (each run has its own optimizer and seed).
+SHARED_RUN_OPTIONS = ("budget", "batch", "early_stop")
 
 PUBLISHED_FILE = "published.json"
 
@@ -117,9 +123,10 @@ def build_compare_parser() -> argparse.ArgumentParser:
                                 description="Run several optimisers over several seeds on one task and "
                                             "compare them with the published parameter set.")
     p.add_argument("--out", required=True, type=Path, help="folder of the comparison (one run folder per run)")
-    p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=["hebo", "random", "cmaes"])
-    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
-    add_budget_options(p)
+    p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=list(OPTIMIZER_NAMES),
+                   help=f"optimisers to compare (default: all, {' '.join(OPTIMIZER_NAMES)})")
+    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
+    add_run_options(p, SHARED_RUN_OPTIONS)
     add_execution_options(p)
     add_env_options(p)
     return p
@@ -130,10 +137,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if len(set(args.seeds)) != len(args.seeds) or len(set(args.optimizers)) != len(args.optimizers):
         parser.error("--seeds and --optimizers must not repeat a value")
-    env = env_arguments(args)
-    run = {name: DEFAULTS[name] if getattr(args, name) is None else getattr(args, name)
-           for name in ("budget", "batch", "early_stop")}
-    configs = {(name, seed): RunConfig(env=env, optimizer=name, seed=seed, **run)
+    env, shared = given_arguments(args), given_arguments(args, SHARED_RUN_OPTIONS)
+    configs = {(name, seed): RunConfig(env=env, optimizer=name, seed=seed, **shared)
                for name in args.optimizers for seed in args.seeds}
     try:
         workers = validate_execution(args.workers, args.backend, args.address)
@@ -148,6 +153,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 create_run(folder, config)
     except (ValueError, OSError) as exc:
         parser.error(cli_message(str(exc)))
+    first = next(iter(configs.values()))  # the env and the budget are every run's
+    env_resolved, budget = first.env, first.budget
     results: dict[str, list[OptimizationResult]] = {name: [] for name in args.optimizers}
     try:
         for seed in args.seeds:
@@ -160,11 +167,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\ninterrupted; run the same command again to continue", file=sys.stderr)
         return 130
-    env_resolved = next(iter(configs.values())).env
     published = published_reward(env_resolved, args.out)
-    summary = summarize(results, run["budget"], published)
+    summary = summarize(results, budget, published)
     write_json_atomic(args.out / "summary.json", summary)
-    plot_median_curves({n: np.array([curve(r, run["budget"]) for r in rs]) for n, rs in results.items()},
+    plot_median_curves({n: np.array([curve(r, budget) for r in rs]) for n, rs in results.items()},
                        args.out / "comparison.png",
                        f"task {env_resolved['task']}, {env_resolved.get('mode', 'custom')} mode, "
                        f"{len(args.seeds)} seeds",

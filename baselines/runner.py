@@ -19,111 +19,29 @@ brought back to where it was (:meth:`baselines.optimizers.Optimizer.restore`).
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import os
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from tqdm import tqdm
 
+from oripixel_gym.config import TrialConfig
 from oripixel_gym.cpg import PARAM_NAMES
-from oripixel_gym.config import TRIAL_PARTS, EnvConfig, iter_settings
 
-from .backends import BACKEND_NAMES, make_backend
+from .backends import DEFAULT_BACKEND, make_backend
 from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
                       PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_journal, read_json,
                       write_csv, write_json_atomic)
-from .optimizers import OPTIMIZER_NAMES, make_optimizer
+from .optimizers import make_optimizer
 from .plots import plot_convergence
+from .run_config import RunConfig, validate_execution
 from .space import SearchSpace
 
 RUN_FORMAT = 1
-# OriPixel-v0 arguments a run may set: a trial's settings (what BatchEvaluator takes) but the
-# recording of trajectories; objects by their Table II name.
-ENV_ARGUMENTS = tuple(name for name, _, _ in iter_settings(TRIAL_PARTS) if name != "record_trajectory")
-
-
-@dataclass(frozen=True)
-class RunConfig:
-    """What defines a run (and so what ``--resume`` must not change).
-
-    ``env``: ``OriPixel-v0`` keyword arguments (task, mode, obj, duration [s], settle [s],
-    friction, servo_kp [N m/rad], rows, cols, control_rate [Hz], ...); ``budget``: evaluations;
-    ``batch``: suggestions evaluated in parallel per optimiser step; ``seed``: the optimiser's;
-    ``early_stop``: stop when the best reward did not improve over this many evaluations (None: never).
-    """
-
-    env: dict[str, Any]
-    optimizer: str = "hebo"
-    budget: int = 200
-    batch: int = 8
-    seed: int = 0
-    early_stop: int | None = None
-
-    def validated(self) -> "RunConfig":
-        """This config checked (``ValueError`` naming the argument and its valid range) and
-        normalised: the env's mode resolved, every value a plain JSON type. Starts no simulation."""
-        unknown = sorted(set(self.env) - set(ENV_ARGUMENTS))
-        if unknown:
-            raise ValueError(f"unknown env argument(s) {unknown}; a run takes {list(ENV_ARGUMENTS)}")
-        if not isinstance(self.env.get("obj", "i"), str):
-            raise ValueError("obj must be an object name from Table II ('i'..'iv') so the run can be journaled")
-        env = {k: v for k, v in self.env.items() if v is not None}
-        for key in ("weights", "start_xy"):
-            if key in env:
-                env[key] = [float(v) for v in np.asarray(env[key], float).reshape(-1)]
-        mode = EnvConfig.from_kwargs(TRIAL_PARTS, **env).trial.resolved_weights()[1]  # ValueError / TypeError if bad
-        if mode != "custom":
-            env["mode"] = mode
-        if self.optimizer not in OPTIMIZER_NAMES:
-            raise ValueError(f"optimizer must be one of {OPTIMIZER_NAMES}, got {self.optimizer!r}")
-        _check_int("budget", self.budget, 1)
-        _check_int("batch", self.batch, 2 if self.optimizer == "cmaes" else 1,
-                   "cmaes: the batch is its population size" if self.optimizer == "cmaes" else "")
-        _check_int("seed", self.seed, 0)
-        if self.early_stop is not None:
-            _check_int("early_stop", self.early_stop, 1)
-        return replace(self, env=env, budget=int(self.budget), batch=int(self.batch), seed=int(self.seed),
-                       early_stop=None if self.early_stop is None else int(self.early_stop))
-
-    def batch_size(self, k: int) -> int:
-        """Number of evaluations in batch ``k`` (the last one is cut by the budget)."""
-        return min(self.batch, self.budget - k * self.batch)
-
-    @property
-    def n_batches(self) -> int:
-        return math.ceil(self.budget / self.batch)
-
-    def to_json(self) -> dict[str, Any]:
-        return asdict(self)
-
-    @classmethod
-    def from_json(cls, data: dict[str, Any]) -> "RunConfig":
-        return cls(env=dict(data["env"]), optimizer=data["optimizer"], budget=data["budget"], batch=data["batch"],
-                   seed=data["seed"], early_stop=data["early_stop"])
-
-
-def _check_int(name: str, value: Any, low: int, why: str = "") -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise ValueError(f"{name} must be an integer >= {low}{f' ({why})' if why else ''}, got {value!r}")
-
-
-def validate_execution(workers: int | None, backend: str, address: str | None) -> int:
-    """Check how a run is executed; returns the number of workers (default: this machine's CPUs)."""
-    if workers is None:
-        workers = os.cpu_count() or 1
-    _check_int("workers", workers, 1)
-    if backend not in BACKEND_NAMES:
-        raise ValueError(f"backend must be one of {BACKEND_NAMES}, got {backend!r}")
-    if backend == "local" and address is not None:
-        raise ValueError("address is only used by the ray backend (backend='ray')")
-    if backend == "ray" and importlib.util.find_spec("ray") is None:
-        raise ValueError("backend 'ray' needs Ray installed: pip install 'oripixel-gym[ray]'")
-    return int(workers)
 
 
 def early_stopped(rewards: np.ndarray, window: int | None) -> bool:
@@ -215,10 +133,11 @@ def create_run(out: str | os.PathLike, config: RunConfig) -> Path:
     return run_dir
 
 
-def optimize(task: str = "y+", mode: str | None = None, *, out: str | os.PathLike, budget: int = 200,
-             batch: int = 8, optimizer: str = "hebo", seed: int = 0, early_stop: int | None = None,
-             workers: int | None = None, backend: str = "local", address: str | None = None,
-             progress: bool = True, **env_kwargs: Any) -> OptimizationResult:
+def optimize(task: str = TrialConfig.task, mode: str | None = TrialConfig.mode, *, out: str | os.PathLike,
+             budget: int = RunConfig.budget, batch: int = RunConfig.batch, optimizer: str = RunConfig.optimizer,
+             seed: int = RunConfig.seed, early_stop: int | None = RunConfig.early_stop, workers: int | None = None,
+             backend: str = DEFAULT_BACKEND, address: str | None = None, progress: bool = True,
+             **env_kwargs: Any) -> OptimizationResult:
     """Optimise the 8 CPG parameters for ``task`` and ``mode`` in a new run folder ``out``.
 
     Example (from a notebook)::
@@ -227,10 +146,12 @@ def optimize(task: str = "y+", mode: str | None = None, *, out: str | os.PathLik
         result = optimize(task="x+", mode="fast", budget=50, batch=8, out="runs/x", seed=0)
         result.best_reward, result.best_params
 
-    ``env_kwargs`` go to ``OriPixel-v0`` (obj, duration [s], settle [s], friction, servo_kp,
-    rows, cols, control_rate [Hz], ...). Everything is checked before any simulation
-    (``ValueError`` naming the bad argument). ``workers``: parallel evaluations (default: CPUs);
-    ``backend``: "local" threads or "ray" tasks on the cluster at ``address``. Interrupting
+    The run options (``budget``, ``batch``, ``optimizer``, ``seed``, ``early_stop``) are
+    :class:`RunConfig`'s, with its defaults. ``env_kwargs`` go to ``OriPixel-v0``: any setting of a
+    trial in :mod:`oripixel_gym.config` (obj, duration [s], settle [s], friction, servo_kp, rows,
+    cols, control_rate [Hz], ...). Everything is checked before any simulation (``ValueError``
+    naming the bad argument). ``workers``: parallel evaluations (default: CPUs); ``backend``:
+    "local" threads or "ray" tasks on the cluster at ``address``. Interrupting
     (``KeyboardInterrupt``) keeps every finished evaluation; :func:`resume` continues.
     """
     config = RunConfig(env={"task": task, "mode": mode, **env_kwargs}, optimizer=optimizer, budget=budget,
@@ -240,8 +161,8 @@ def optimize(task: str = "y+", mode: str | None = None, *, out: str | os.PathLik
     return resume(run_dir, workers=workers, backend=backend, address=address, progress=progress)
 
 
-def resume(out: str | os.PathLike, *, workers: int | None = None, backend: str = "local", address: str | None = None,
-           progress: bool = True) -> OptimizationResult:
+def resume(out: str | os.PathLike, *, workers: int | None = None, backend: str = DEFAULT_BACKEND,
+           address: str | None = None, progress: bool = True) -> OptimizationResult:
     """Run, or continue, the run in ``out``: its ``run.json`` fixes everything but how it is executed.
 
     A complete run is not evaluated again; its output files are rewritten from the journal.

@@ -11,14 +11,17 @@ import time
 from pathlib import Path
 
 import pytest
+from small_envs import SMALL_SURFACE, cli_arguments
 
-from baselines.cli import main
+from baselines.cli import build_parser, main, resume_conflicts
 from baselines.journal import JOURNAL_FILE, PENDING_FILE, RUN_FILE
+from baselines.run_config import RunConfig, run_option_fields
+from baselines.runner import create_run, load_run, optimize
+from oripixel_gym.config import TrialConfig, cli_setting_names, iter_settings
 from oripixel_gym.simulation import SurfaceSimulator
 
 REPO = Path(__file__).resolve().parents[1]
-TINY = ["--task", "y+", "--rows", "3", "--cols", "3", "--obj", "ii", "--settle", "0.1", "--workers", "1",
-        "--no-progress"]
+TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--workers", "1", "--no-progress"]
 
 
 @pytest.fixture
@@ -29,6 +32,50 @@ def no_simulation(monkeypatch):
 
     monkeypatch.setattr(SurfaceSimulator, "run_trial", refuse)
     monkeypatch.setattr(SurfaceSimulator, "reset_to_settled", refuse)
+
+
+def test_env_options_are_every_command_line_setting_of_a_trial():
+    """Every setting config.py offers on a command line is an option, with its help and real default,
+    and defaults to None (not given); nothing in baselines/ lists them."""
+    actions = {a.dest: a for a in build_parser()._actions}
+    env_group = next(g for g in build_parser()._action_groups if g.title.startswith("environment"))
+    assert {a.dest for a in env_group._group_actions} == set(cli_setting_names())
+    assert {"pitch", "start_yaw", "weights", "plate_on_leg", "joint_stiffness"} <= set(cli_setting_names())
+    for name, default, meta in iter_settings():
+        if name in cli_setting_names():
+            assert actions[name].default is None
+            assert meta["doc"] in actions[name].help
+            if default is not None:
+                assert f"(default: {default}" in actions[name].help
+
+
+def test_run_options_come_from_runconfig():
+    """The run options, their defaults and help are RunConfig's fields; optimize() shares the defaults."""
+    import inspect
+
+    actions = {a.dest: a for a in build_parser()._actions}
+    signature = inspect.signature(optimize).parameters
+    for name, f in run_option_fields().items():
+        assert actions[name].default is None and f.metadata["doc"] in actions[name].help
+        assert f.default is None or f"(default: {f.default})" in actions[name].help
+        assert signature[name].default == f.default
+    assert signature["task"].default == TrialConfig().task
+
+
+def test_resume_compares_every_setting_with_the_stored_run(tmp_path):
+    out = tmp_path / "run"
+    create_run(out, RunConfig(env={"task": "y+", **SMALL_SURFACE, "pitch": 0.13, "plate_on_leg": True},
+                              optimizer="random", budget=4, batch=2))
+    config = load_run(out)
+
+    def conflicts(*argv):
+        return resume_conflicts(build_parser().parse_args(["--out", str(out), "--resume", *argv]), config)
+
+    assert conflicts("--pitch", "0.13", "--mode", "fast", "--timestep", "0.0005", "--budget", "4",
+                     "--task", "y+", "--plate-on-leg") == []  # the stored, resolved or default values
+    assert conflicts("--pitch", "0.14", "--no-plate-on-leg", "--weights", "1", "0", "0", "0") == [
+        "--weights 1.0 0.0 0.0 0.0 (the run has None)", "--pitch 0.14 (the run has 0.13)",
+        "--plate-on-leg False (the run has True)"]  # in the order of the settings
 
 
 def exit_code_and_error(argv, capsys) -> tuple[int, str]:
@@ -80,11 +127,8 @@ def test_unwritable_or_used_output_folder(tmp_path, capsys, no_simulation):
 
 
 def test_resume_refuses_conflicting_options(tmp_path, capsys, no_simulation):
-    from baselines.runner import RunConfig, create_run
-
     out = tmp_path / "run"
-    create_run(out, RunConfig(env={"task": "y+", "rows": 3, "cols": 3, "obj": "ii"}, optimizer="random", budget=8,
-                              batch=4))
+    create_run(out, RunConfig(env={"task": "y+", **SMALL_SURFACE}, optimizer="random", budget=8, batch=4))
     code, err = exit_code_and_error(["--out", str(out), "--resume", "--budget", "20", "--task", "x+"], capsys)
     assert code == 2
     assert "--budget 20 (the run has 8)" in err and "--task x+ (the run has y+)" in err

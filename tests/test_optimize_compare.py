@@ -7,11 +7,13 @@ import json
 import numpy as np
 import pytest
 
+from small_envs import SMALL_SURFACE, cli_arguments
+
 from baselines.compare import checkpoints, main, published_label
 from baselines.journal import JOURNAL_FILE
 
-ARGS = ["--task", "x+", "--mode", "fast", "--rows", "3", "--cols", "3", "--obj", "ii", "--duration", "0.3",
-        "--settle", "0.1", "--budget", "4", "--batch", "2", "--seeds", "0", "1", "--workers", "2", "--no-progress"]
+ARGS = ["--task", "x+", "--mode", "fast", *cli_arguments(SMALL_SURFACE), "--duration", "0.3", "--settle", "0.1",
+        "--budget", "4", "--batch", "2", "--seeds", "0", "1", "--workers", "2", "--no-progress"]
 
 
 def test_published_label_follows_published_task():

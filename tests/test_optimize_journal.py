@@ -7,6 +7,7 @@ import json
 
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import baselines.runner as runner
 from baselines import optimize, resume
@@ -17,7 +18,7 @@ from oripixel_gym.cpg import PARAM_NAMES
 from oripixel_gym.metrics import METRIC_NAMES
 from oripixel_gym.simulation import SurfaceSimulator
 
-TINY = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.1)
+TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")
 
 

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import pytest
+from small_envs import SMALL_SURFACE, cli_arguments
 
 from baselines import optimize
 from baselines.cli import main
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'oripixel-gym[ray]')")
 
-TINY = dict(rows=3, cols=3, obj="ii", duration=0.3, settle=0.1)
+TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "v", "max_z")
 
 
@@ -26,7 +27,7 @@ def test_cli_ray_backend_on_an_existing_instance(tmp_path, capsys):
     ray.init(num_cpus=1, include_dashboard=False)
     try:
         code = main(["--out", str(tmp_path / "run"), "--backend", "ray", "--optimizer", "random", "--budget", "2",
-                     "--batch", "2", "--task", "y+", "--rows", "3", "--cols", "3", "--obj", "ii", "--duration", "0.3",
+                     "--batch", "2", "--task", "y+", *cli_arguments(SMALL_SURFACE), "--duration", "0.3",
                      "--settle", "0.1", "--no-progress"])
         assert ray.is_initialized()  # connected to, not owned: left running
     finally:
