@@ -14,7 +14,7 @@ region is, and the budget bounds the number of suggestions (and so the optimiser
 Resume guarantees every index 0..budget-1 is evaluated exactly once: the batch being evaluated
 is saved (``pending_batch.json``) before its first evaluation starts, so a resumed run finishes
 that batch with the same parameter sets instead of asking again, after the optimiser has been
-brought back to where it was (:meth:`baselines.optimizers.Optimizer.restore`).
+brought back to where it was (:meth:`baselines.optimizer_base.Optimizer.restore`).
 """
 
 from __future__ import annotations
@@ -24,18 +24,20 @@ import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 from tqdm import tqdm
 
 from oripixel_gym.config import TrialConfig
 from oripixel_gym.cpg import PARAM_NAMES
+from oripixel_gym.trial import TrialResult
 
-from .backends import DEFAULT_BACKEND, make_backend
+from .backends import DEFAULT_BACKEND, Backend, make_backend
 from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_journal, read_json,
-                      write_csv, write_json_atomic)
+                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_journal,
+                      read_json, write_csv, write_json_atomic)
+from .optimizer_base import Optimizer
 from .optimizers import make_optimizer
 from .plots import plot_convergence
 from .run_config import RunConfig, validate_execution
@@ -226,70 +228,122 @@ def _write_outputs(run_dir: Path, config: RunConfig, records: list[dict[str, Any
     plot_convergence(records, run_dir / PLOT_FILE, title)
 
 
+class RunLoop:
+    """The batches of one run, each in steps: :meth:`ask` a batch, :meth:`evaluate` it,
+    :meth:`record` each evaluation in the journal as it finishes, :meth:`tell` the optimiser.
+
+    Built from the run folder, it starts where the journal and ``pending_batch.json`` say the run
+    stopped: the optimiser restored, an interrupted batch taken up again (:func:`resume_plan`).
+    ``complete`` and ``stopped_early`` say whether the run is over.
+    """
+
+    def __init__(self, run_dir: Path, config: RunConfig, space: SearchSpace, journal: Journal):
+        self.config, self.space, self.journal = config, space, journal
+        self.pending_path = run_dir / PENDING_FILE
+        pending = PendingBatch.from_json(read_json(self.pending_path)) if self.pending_path.exists() else None
+        self.told, self.current = resume_plan(config, journal.records, pending)
+        self.optimizer: Optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
+        self.complete, self.stopped_early = self._status(at_batch_end=self.current is None)
+        if not self.complete and (self.told or self.current is not None):
+            if pending is None:
+                raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
+            self.optimizer.restore(self.told, None if self.current is None else self.current.coords, pending.state)
+
+    def _status(self, at_batch_end: bool) -> tuple[bool, bool]:
+        """(complete, stopped early); early stopping is decided at batch ends only."""
+        rewards = np.array([r["reward"] for r in self.journal.records], dtype=float)
+        stopped = (at_batch_end and len(rewards) < self.config.budget
+                   and early_stopped(rewards, self.config.early_stop))
+        return len(rewards) >= self.config.budget or stopped, stopped
+
+    def ask(self) -> PendingBatch:
+        """The batch to evaluate: the interrupted one, or a new one asked and saved before any evaluation."""
+        if self.current is None:
+            k = len(self.told)
+            coords = self.optimizer.ask(self.config.batch_size(k))
+            self.current = PendingBatch(k, k * self.config.batch, coords, self.optimizer.state())
+            write_json_atomic(self.pending_path, self.current.to_json())
+        return self.current
+
+    def evaluate(self, batch: PendingBatch, backend: Backend) -> Iterator[tuple[int, TrialResult, float]]:
+        """Evaluate the batch's suggestions not journaled yet on ``backend``; yields (position in the
+        batch, result, wall time [s]) as each finishes."""
+        todo = [j for j in range(len(batch.coords)) if batch.start + j not in self.journal]
+        for pos, result, wall in backend.evaluate([self._params(batch, j) for j in todo]):
+            yield todo[pos], result, wall
+
+    def record(self, batch: PendingBatch, j: int, result: TrialResult, wall: float) -> dict[str, Any]:
+        """Journal evaluation ``j`` of ``batch`` (durable when this returns); returns its journal line."""
+        record = evaluation_record(batch.start + j, batch.batch, self._params(batch, j), batch.coords[j], result,
+                                   self.config.seed, wall)
+        self.journal.append(record)
+        return record
+
+    def tell(self, batch: PendingBatch) -> None:
+        """Tell the optimiser the costs of the fully journaled ``batch``; decide whether the run is over."""
+        self.told.append(_batch_coords([r for r in self.journal.records if r["batch"] == batch.batch]))
+        self.optimizer.tell(*self.told[-1])
+        self.current = None
+        self.complete, self.stopped_early = self._status(at_batch_end=True)
+
+    def _params(self, batch: PendingBatch, j: int) -> np.ndarray:
+        """The env's 8 parameters of suggestion ``j`` of ``batch``."""
+        return self.space.to_params(self.optimizer.decode(batch.coords[j:j + 1])[0])
+
+
+class ProgressBar:
+    """Evaluations done out of the budget, with the best reward so far (silent if not ``enabled``)."""
+
+    def __init__(self, config: RunConfig, records: list[dict[str, Any]], enabled: bool):
+        self._bar = tqdm(total=config.budget, initial=len(records), unit="eval", disable=not enabled,
+                         desc=f"{config.optimizer} {config.env['task']}", dynamic_ncols=True)
+        self._best: dict[str, Any] | None = None
+        self._show_best(best_record(records))
+
+    def _show_best(self, record: dict[str, Any] | None) -> None:
+        if record is not None and (self._best is None or record["reward"] > self._best["reward"]):
+            self._best = record
+            self._bar.set_postfix_str(f"best reward {record['reward']:.5g}")
+
+    def add(self, record: dict[str, Any]) -> None:
+        """One more evaluation done."""
+        self._show_best(record)
+        self._bar.update(1)
+
+    def close(self) -> None:
+        self._bar.close()
+
+
 def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int, backend_name: str,
              address: str | None, progress: bool) -> OptimizationResult:
     journal = Journal(run_dir / JOURNAL_FILE)
     try:
-        complete, stopped = _run_batches(run_dir, config, space, journal, workers, backend_name, address, progress)
+        loop = RunLoop(run_dir, config, space, journal)
+        _run_batches(run_dir, loop, workers, backend_name, address, progress)
     finally:
         journal.close()
-    pending_path = run_dir / PENDING_FILE
-    if complete and pending_path.exists():
-        pending_path.unlink()
-    return OptimizationResult(run_dir, config, journal.records, complete, stopped)
+    if loop.complete and loop.pending_path.exists():
+        loop.pending_path.unlink()
+    return OptimizationResult(run_dir, config, journal.records, loop.complete, loop.stopped_early)
 
 
-def _run_batches(run_dir: Path, config: RunConfig, space: SearchSpace, journal: Journal, workers: int,
-                 backend_name: str, address: str | None, progress: bool) -> tuple[bool, bool]:
-    """Ask, evaluate, journal and tell batch after batch; returns (complete, stopped early)."""
-    pending_path = run_dir / PENDING_FILE
-    pending = PendingBatch.from_json(read_json(pending_path)) if pending_path.exists() else None
-    told, current = resume_plan(config, journal.records, pending)
-
-    def finished(at_batch_end: bool) -> tuple[bool, bool]:
-        """(complete, stopped early); early stopping is decided at batch ends only."""
-        rewards = np.array([r["reward"] for r in journal.records], dtype=float)
-        stopped = at_batch_end and len(rewards) < config.budget and early_stopped(rewards, config.early_stop)
-        return len(rewards) >= config.budget or stopped, stopped
-
-    complete, stopped = finished(at_batch_end=current is None)
-    optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
-    if not complete and (told or current is not None):
-        if pending is None:
-            raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
-        optimizer.restore(told, None if current is None else current.coords, pending.state)
+def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, address: str | None,
+                 progress: bool) -> None:
+    """Ask, evaluate, journal and tell batch after batch until ``loop`` is complete; the output files
+    always end up showing the journal on disk, even when interrupted."""
+    config, journal = loop.config, loop.journal
     written = -1  # number of evaluations the output files show
-    best = best_record(journal.records)
-    bar = tqdm(total=config.budget, initial=len(journal), unit="eval", disable=not progress or complete,
-               desc=f"{config.optimizer} {config.env['task']}", dynamic_ncols=True)
-    if best is not None:
-        bar.set_postfix_str(f"best reward {best['reward']:.5g}")
+    bar = ProgressBar(config, journal.records, enabled=progress and not loop.complete)
     backend = None
     try:
-        if not complete:
+        if not loop.complete:
             backend = make_backend(backend_name, config.env, workers, address)
-        while not complete:
-            if current is None:
-                k = len(told)
-                coords = optimizer.ask(config.batch_size(k))
-                current = PendingBatch(k, k * config.batch, coords, optimizer.state())
-                write_json_atomic(pending_path, current.to_json())
-            params = [space.to_params(free) for free in optimizer.decode(current.coords)]
-            todo = [j for j in range(len(params)) if current.start + j not in journal]
-            for pos, result, wall in backend.evaluate([params[j] for j in todo]):
-                j = todo[pos]
-                record = evaluation_record(current.start + j, current.batch, params[j], current.coords[j], result,
-                                           config.seed, wall)
-                journal.append(record)
-                if best is None or record["reward"] > best["reward"]:
-                    best = record
-                    bar.set_postfix_str(f"best reward {best['reward']:.5g}")
-                bar.update(1)
-            told.append(_batch_coords([r for r in journal.records if r["batch"] == current.batch]))
-            optimizer.tell(*told[-1])
-            current = None
-            complete, stopped = finished(at_batch_end=True)
-            _write_outputs(run_dir, config, journal.records, complete, stopped)
+        while not loop.complete:
+            batch = loop.ask()
+            for j, result, wall in loop.evaluate(batch, backend):
+                bar.add(loop.record(batch, j, result, wall))
+            loop.tell(batch)
+            _write_outputs(run_dir, config, journal.records, loop.complete, loop.stopped_early)
             written = len(journal)
     finally:
         bar.close()
@@ -297,5 +351,4 @@ def _run_batches(run_dir: Path, config: RunConfig, space: SearchSpace, journal: 
             backend.close()
         on_disk = read_journal(journal.path)  # the truth if interrupted between a line's fsync and its bookkeeping
         if written != len(on_disk):
-            _write_outputs(run_dir, config, on_disk, complete, stopped)
-    return complete, stopped
+            _write_outputs(run_dir, config, on_disk, loop.complete, loop.stopped_early)

@@ -12,11 +12,13 @@ from small_envs import SMALL_SURFACE
 import baselines.runner as runner
 from baselines import optimize, resume
 from baselines.journal import (CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                               PendingBatch, params_vector)
-from baselines.runner import RunConfig, early_stopped, resume_plan
+                               PendingBatch, params_vector, read_json)
+from baselines.runner import RunConfig, RunLoop, create_run, early_stopped, load_run, resume_plan
+from baselines.space import SearchSpace
 from oripixel_gym.cpg import PARAM_NAMES
 from oripixel_gym.metrics import METRIC_NAMES
 from oripixel_gym.simulation import SurfaceSimulator
+from oripixel_gym.trial import TrialResult
 
 TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")
@@ -81,6 +83,37 @@ def test_resume_plan_splits_told_and_pending():
     assert len(told) == 2 and current.batch == 2  # asked, nothing evaluated yet
     told, current = resume_plan(config, [_record(i) for i in range(8)], pending)
     assert len(told) == 2 and current is None  # the pending batch is fully journaled
+
+
+class ReversedBackend:
+    """Answers each parameter set without simulating (reward -(0.1 + position)), last one first."""
+
+    def evaluate(self, params):
+        for j in reversed(range(len(params))):
+            yield j, TrialResult(-0.1 - j, {"J": 0.1 + j, "feasible": True}), 0.0
+
+
+def test_run_loop_steps_ask_evaluate_record_tell(tmp_path):
+    """A batch is saved when asked (before any evaluation), journaled in completion order, told
+    when complete; the budget cuts the last batch."""
+    out = create_run(tmp_path / "r", RunConfig(env={"task": "y+", **TINY}, optimizer="random", budget=3, batch=2,
+                                               seed=7))
+    config = load_run(out)
+    journal = Journal(out / JOURNAL_FILE)
+    loop = RunLoop(out, config, SearchSpace.for_env(**config.env), journal)
+    assert not loop.complete and loop.current is None
+    for k, size in enumerate((2, 1)):
+        batch = loop.ask()
+        assert (batch.batch, batch.start, len(batch.coords)) == (k, 2 * k, size) and loop.ask() is batch
+        np.testing.assert_array_equal(PendingBatch.from_json(read_json(out / PENDING_FILE)).coords, batch.coords)
+        assert len(journal) == 2 * k
+        order = [loop.record(batch, j, result, wall)["i"] for j, result, wall in loop.evaluate(batch, ReversedBackend())]
+        assert order == list(reversed(range(2 * k, 2 * k + size)))
+        loop.tell(batch)
+        assert loop.current is None and loop.complete == (k == 1)
+    journal.close()
+    lines = [json.loads(line) for line in (out / JOURNAL_FILE).read_text().splitlines()]
+    assert [(r["i"], r["reward"]) for r in lines] == [(1, -1.1), (0, -0.1), (2, -0.1)]
 
 
 class InterruptAfter:
