@@ -76,12 +76,13 @@ def cases(n_random: int, objects: list[str], seed: int) -> list[dict[str, Any]]:
 _SIMULATORS: dict[str, tuple[SurfaceSimulator, EnvConfig]] = {}
 
 
-def run_case(case: dict[str, Any], variant: str, duration: float) -> dict[str, Any]:
-    """One trial of ``case`` under ``variant``; the figures of :data:`FIGURES` and the wall time [s]."""
+def run_case(case: dict[str, Any], variant: str, duration: float, **surface: Any) -> dict[str, Any]:
+    """One trial of ``case`` under ``variant`` (on the default surface, or ``surface``'s rows, cols, ...);
+    the figures of :data:`FIGURES` and the wall time [s]."""
     physics = VARIANTS[variant]
     config = EnvConfig.from_kwargs(task=case["task"], mode=case["mode"], obj=case["obj"], duration=duration,
-                                   **physics)
-    key = json.dumps([case["obj"], physics], sort_keys=True)
+                                   **physics, **surface)
+    key = json.dumps([case["obj"], physics, surface], sort_keys=True)
     if key not in _SIMULATORS:
         _SIMULATORS[key] = (SurfaceSimulator(config.surface, config.trial.obj), config)
     sim = _SIMULATORS[key][0]
@@ -124,10 +125,27 @@ def compare(rows: list[dict[str, Any]]) -> dict[str, Any]:
                                **{f"{n}_max": float(d[:, i].max()) for i, n in enumerate(names)}}
         walls = [r["wall_s"] for r in rows if r["variant"] == variant]
         entry["wall_s_median"] = float(np.median(walls)) if walls else float("nan")
+        entry["farther_than_paper"] = farther_than_paper(by_case, variant) if variant != "paper" else []
         table[variant] = entry
     ref_walls = [r["wall_s"] for r in rows if r["variant"] == REFERENCE]
     table[REFERENCE] = {"wall_s_median": float(np.median(ref_walls)) if ref_walls else float("nan")}
     return table
+
+
+def farther_than_paper(by_case: dict[str, dict[str, dict[str, Any]]], variant: str) -> list[dict[str, Any]]:
+    """Cases where ``variant`` lands farther from the reference than the paper preset (final
+    position or speed, by more than 0.1 mm or 0.1 mm/s), with both errors."""
+    out = []
+    for name, case in by_case.items():
+        ref, paper, row = case.get(REFERENCE), case.get("paper"), case.get(variant)
+        if ref is None or paper is None or row is None:
+            continue
+        err = {v: (1e3 * np.hypot(r["x"] - ref["x"], r["y"] - ref["y"]), 1e3 * abs(r["v"] - ref["v"]))
+               for v, r in (("paper", paper), (variant, row))}
+        if err[variant][0] > err["paper"][0] + 0.1 or err[variant][1] > err["paper"][1] + 0.1:
+            out.append({"case": name, "position_mm": err[variant][0], "paper_position_mm": err["paper"][0],
+                        "speed_mm_s": err[variant][1], "paper_speed_mm_s": err["paper"][1]})
+    return out
 
 
 def format_table(table: dict[str, Any]) -> str:
@@ -144,6 +162,13 @@ def format_table(table: dict[str, Any]) -> str:
                          f"{e['speed_rel_median']:6.3f}/{e['speed_rel_max']:6.3f} "
                          f"{e['yaw_rad_median']:7.4f}/{e['yaw_rad_max']:7.4f} "
                          f"{e['max_z_mm_median']:6.2f}/{e['max_z_mm_max']:6.2f} {entry['wall_s_median']:7.2f}")
+    for variant, entry in table.items():
+        if variant in (REFERENCE, "paper"):
+            continue
+        misses = entry.get("farther_than_paper", [])
+        lines.append(f"{variant}: {len(misses)} case(s) farther from the reference than the paper preset"
+                     + "".join(f"\n  {m['case']}: position {m['position_mm']:.2f} mm (paper {m['paper_position_mm']:.2f}), "
+                               f"speed {m['speed_mm_s']:.3f} mm/s (paper {m['paper_speed_mm_s']:.3f})" for m in misses))
     return "\n".join(lines)
 
 

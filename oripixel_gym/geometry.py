@@ -34,8 +34,9 @@ def quat_to_rpy(quat: np.ndarray) -> np.ndarray:
 
 
 def yaw_of(quat: np.ndarray) -> float:
-    """Yaw [rad] of one unit quaternion (w, x, y, z)."""
-    return float(quat_to_rpy(quat)[2])
+    """Yaw [rad] of one unit quaternion (w, x, y, z): :func:`quat_to_rpy`'s, in scalar arithmetic."""
+    w, x, y, z = (float(v) for v in quat)
+    return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
 
 
 def yaw_quat(yaw: float) -> np.ndarray:
