@@ -3,11 +3,9 @@
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -22,6 +20,23 @@ from oripixel_gym.simulation import SurfaceSimulator
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--workers", "1", "--no-progress"]
+
+# Runs oripixel-optimize (arguments after the first two) and acts on itself right after the
+# journal's LINES-th line is durable: "kill" (SIGKILL, as the system would) or "interrupt" (SIGINT,
+# as Ctrl-C would). The act is triggered by the journal, so it does not race the run: the
+# journal then has exactly LINES lines.
+AFTER_LINES = """
+import os, signal, sys
+from baselines import cli, journal
+lines, act = int(sys.argv[1]), sys.argv[2]
+append = journal.Journal.append
+def append_then_act(self, record):
+    append(self, record)
+    if len(self) == lines:
+        os.kill(os.getpid(), signal.SIGKILL if act == "kill" else signal.SIGINT)
+journal.Journal.append = append_then_act
+sys.exit(cli.main(sys.argv[3:]))
+"""
 
 
 @pytest.fixture
@@ -150,30 +165,27 @@ def read_journal(path: Path) -> list[dict]:
     return [json.loads(line) for line in path.read_text().splitlines()]
 
 
+def after_lines(lines: int, act: str, *args: str) -> list[str]:
+    """The command running oripixel-optimize ``args`` that acts (see AFTER_LINES) after ``lines`` journal lines."""
+    return [sys.executable, "-c", AFTER_LINES, str(lines), act, *args]
+
+
 def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
-    """HEBO, 12 evaluations in batches of 4 on one worker; killed while a batch is partly journaled.
+    """HEBO, 12 evaluations in batches of 4 on one worker; killed right after the 5th journal line,
+    while batch 1 is partly journaled and its next evaluation runs.
 
     Batches after the first are HEBO model suggestions; the resumed journal must hold indices
     0..11 exactly once, and equal an uninterrupted run's (resume changes nothing)."""
     args = [*TINY, "--duration", "1.0", "--budget", "12", "--batch", "4"]
     killed = tmp_path / "killed"
     journal = killed / JOURNAL_FILE
-    proc = subprocess.Popen(cli(*args, "--out", str(killed)), cwd=REPO, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE)
-    seen = None
-    deadline = time.monotonic() + 120
-    while proc.poll() is None and time.monotonic() < deadline:
-        n = count_lines(journal)
-        if n >= 5 and n % 4:  # past the first batch, inside a batch
-            os.kill(proc.pid, signal.SIGKILL)
-            seen = n
-            break
-        time.sleep(0.002)
-    proc.wait(timeout=30)
-    assert seen is not None, f"the run ended before it could be killed mid-batch: {proc.stderr.read()!r}"
-    assert proc.returncode == -signal.SIGKILL
+    seen = 5  # journal lines when the kill comes
+    proc = subprocess.run(after_lines(seen, "kill", *args, "--out", str(killed)), cwd=REPO,
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
     left = read_journal(journal)
     assert seen <= len(left) < 12 and (killed / PENDING_FILE).exists()
+    assert len(left) == seen
     with open(journal, "a") as fh:
         fh.write('{"i": 99, "batch"')  # as if the kill had hit a write
 
@@ -196,15 +208,12 @@ def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
 
 
 def test_ctrl_c_keeps_finished_evaluations_and_writes_outputs(tmp_path):
+    """SIGINT right after the 3rd journal line."""
     out = tmp_path / "run"
     args = [*TINY, "--duration", "1.0", "--budget", "12", "--batch", "4", "--optimizer", "random", "--seed", "7"]
-    proc = subprocess.Popen(cli(*args, "--out", str(out)), cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    deadline = time.monotonic() + 60
-    while proc.poll() is None and count_lines(out / JOURNAL_FILE) < 3 and time.monotonic() < deadline:
-        time.sleep(0.005)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    proc = subprocess.run(after_lines(3, "interrupt", *args, "--out", str(out)), cwd=REPO, capture_output=True,
+                          text=True, timeout=120)
+    err = proc.stderr
     assert proc.returncode == 130, err
     assert "oripixel-optimize --resume --out" in err
     records = read_journal(out / JOURNAL_FILE)

@@ -12,7 +12,7 @@ from small_envs import SMALL_SURFACE
 import baselines.runner as runner
 from baselines import optimize, resume
 from baselines.journal import (CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                               PendingBatch, params_vector, read_json)
+                               PendingBatch, params_vector, read_json, write_json_atomic)
 from baselines.runner import RunConfig, RunLoop, create_run, early_stopped, load_run, resume_plan
 from baselines.space import SearchSpace
 from oripixel_gym.cpg import PARAM_NAMES
@@ -83,6 +83,74 @@ def test_resume_plan_splits_told_and_pending():
     assert len(told) == 2 and current.batch == 2  # asked, nothing evaluated yet
     told, current = resume_plan(config, [_record(i) for i in range(8)], pending)
     assert len(told) == 2 and current is None  # the pending batch is fully journaled
+
+
+class ReversedBackend:
+    """Answers each parameter set without simulating (reward -(0.1 + position)), last one first."""
+
+    def evaluate(self, params):
+        for j in reversed(range(len(params))):
+            yield j, TrialResult(-0.1 - j, {"J": 0.1 + j, "feasible": True}), 0.0
+
+
+def test_run_loop_steps_ask_evaluate_record_tell(tmp_path):
+    """A batch is saved when asked (before any evaluation), journaled in completion order, told
+    when complete; the budget cuts the last batch."""
+    out = create_run(tmp_path / "r", RunConfig(env={"task": "y+", **TINY}, optimizer="random", budget=3, batch=2,
+                                               seed=7))
+    config = load_run(out)
+    journal = Journal(out / JOURNAL_FILE)
+    loop = RunLoop(out, config, SearchSpace.for_env(**config.env), journal)
+    assert not loop.complete and loop.current is None
+    for k, size in enumerate((2, 1)):
+        batch = loop.ask()
+        assert (batch.batch, batch.start, len(batch.coords)) == (k, 2 * k, size) and loop.ask() is batch
+        np.testing.assert_array_equal(PendingBatch.from_json(read_json(out / PENDING_FILE)).coords, batch.coords)
+        assert len(journal) == 2 * k
+        order = [loop.record(batch, j, result, wall)["i"] for j, result, wall in loop.evaluate(batch, ReversedBackend())]
+        assert order == list(reversed(range(2 * k, 2 * k + size)))
+        loop.tell(batch)
+        assert loop.current is None and loop.complete == (k == 1)
+    journal.close()
+    lines = [json.loads(line) for line in (out / JOURNAL_FILE).read_text().splitlines()]
+    assert [(r["i"], r["reward"]) for r in lines] == [(1, -1.1), (0, -0.1), (2, -0.1)]
+
+
+def test_resume_plan_with_a_final_batch_cut_by_the_budget():
+    """Budget 10 in batches of 4: batch 2 holds evaluations 8 and 9 only."""
+    config = RunConfig(env={"task": "x+"}, optimizer="random", budget=10, batch=4)
+    cut = PendingBatch(2, 8, np.array([[8.0], [9.0]]), {})
+    told, current = resume_plan(config, [_record(i) for i in range(10)], cut)
+    assert [len(c) for c, _ in told] == [4, 4, 2] and current is None  # complete, pending file left over
+    told, current = resume_plan(config, [_record(i) for i in range(10)], None)
+    assert [len(c) for c, _ in told] == [4, 4, 2] and current is None
+    told, current = resume_plan(config, [_record(i) for i in range(9)], cut)
+    assert [len(c) for c, _ in told] == [4, 4] and current is cut  # evaluation 9 still to do
+    with pytest.raises(JournalError, match="incomplete and pending_batch.json does not hold it"):
+        resume_plan(config, [_record(i) for i in range(9)], None)
+
+
+def test_resuming_a_complete_run_whose_budget_is_not_a_multiple_of_the_batch(tmp_path, monkeypatch):
+    """Budget 6 in batches of 4 (the last batch cut to 2): resuming evaluates nothing and raises
+    nothing, also when a kill left pending_batch.json behind after the last journal line."""
+    out = tmp_path / "run"
+    done = optimize(task="y+", out=out, budget=6, batch=4, optimizer="random", seed=7, workers=2, progress=False,
+                    **TINY)
+    assert done.complete and len(done.records) == 6
+    journal = (out / JOURNAL_FILE).read_text()
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a complete run evaluated again")
+
+    monkeypatch.setattr(runner, "make_backend", refuse)
+    monkeypatch.setattr(SurfaceSimulator, "run_trial", refuse)
+    again = resume(out, progress=False)
+    assert again.complete and outcome(again.records) == outcome(done.records)
+    cut = PendingBatch(1, 4, np.array([r["x"] for r in done.records[4:]]), {})
+    write_json_atomic(out / PENDING_FILE, cut.to_json())
+    again = resume(out, progress=False)
+    assert again.complete and outcome(again.records) == outcome(done.records)
+    assert (out / JOURNAL_FILE).read_text() == journal and not (out / PENDING_FILE).exists()
 
 
 class ReversedBackend:
