@@ -18,16 +18,19 @@ import time
 import numpy as np
 import pytest
 import serial
+from dynamixel_sdk.port_handler import LATENCY_TIMER
+from dynamixel_sdk.robotis_def import MAX_ID
 from small_envs import SMALL_SURFACE
 
 from oripixel_gym import constants as C
 from oripixel_gym.envs.oripixel_v0 import OriPixelEnv
 from oripixel_gym.published import PUBLISHED_PARAMS
 from oripixel_gym.real import xl320
-from oripixel_gym.real.bus import ServoBus
+from oripixel_gym.real.bus import READ_WAIT, RETRY_PAUSE, ServoBus
 from oripixel_gym.real.calibration import Calibration
 from oripixel_gym.real.env import HARDWARE_INFO_KEY, OriPixelRealEnv
 from oripixel_gym.real.errors import BusError, MissingServoError, PoseStreamError, ServoHardwareError
+from oripixel_gym.real.pose import DEFAULT_STALE_AFTER
 from oripixel_gym.real.virtual_servos import Faults, PtyServer, ServoArray
 
 ROWS, COLS = SMALL_SURFACE["rows"], SMALL_SURFACE["cols"]  # 3 x 3: the servo names below assume it
@@ -36,6 +39,8 @@ PARAMS = PUBLISHED_PARAMS[("fast", "Y-")]  # drives task y+ in our model
 ENV_KW = dict(task="y+", **SMALL_SURFACE, duration=1.0, settle=0.1)
 INFEASIBLE = np.array([0.04, 0.5, 0.5, 0.04, 0.0, 4.0, math.pi, 0.2])  # H up to 80 mm > 2 l
 REST_RAW = CALIB.command(np.full(CALIB.n_servos, C.SETTLE_LEG_ANGLE))[0]
+PERIOD = 1.0 / C.HARDWARE_CONTROL_RATE  # s, the env's tick
+PUBLISH_PERIOD = 0.01  # s between the test publisher's poses (100 Hz)
 
 
 START_POSE = {"pos": [0.12, 0.12, 0.09], "quat": [1.0, 0.0, 0.0, 0.0]}  # over the centre module
@@ -62,7 +67,7 @@ class PosePublisher:
 
     def _run(self):
         sent = 0
-        while not self._stop.wait(0.01):
+        while not self._stop.wait(PUBLISH_PERIOD):
             self.sock.sendto(self.messages[sent % len(self.messages)], self.address)
             sent += 1
 
@@ -106,16 +111,68 @@ def real_env(rig):
         publisher.stop()
 
 
+# Time bounds come from dynamixel-sdk's packet timeouts (PortHandler.setPacketTimeout: the answer's
+# bytes at 10 bits each, plus 2 x LATENCY_TIMER + 2 ms), so that they follow the configuration,
+# plus LOAD_SLACK for a thread that wakes late on a loaded machine.
+LOAD_SLACK = 0.5  # s: order-of-magnitude generous (a late wakeup on the shared 2-core machine is ~10-100 ms)
+TRY_OVERHEAD = READ_WAIT + RETRY_PAUSE  # s per try beyond its timeout: the last serial read, the flush pause
+
+
+def packet_timeout(n_bytes: int) -> float:
+    """dynamixel-sdk's wait [s] for an answer of ``n_bytes`` at the calibration's baud rate."""
+    return (n_bytes * 10_000.0 / CALIB.baudrate + 2.0 * LATENCY_TIMER + 2.0) / 1000.0
+
+
+SINGLE_TIMEOUT = packet_timeout(11)  # one servo: a ping, a 1-byte read, a torque write (~34 ms)
+SYNC_READ_TIMEOUT = packet_timeout(13 * CALIB.n_servos)  # the 27-servo sync read (~38 ms)
+BROADCAST_PING_TIMEOUT = (14 * MAX_ID * 10_000.0 / CALIB.baudrate + 3.0 * MAX_ID + 16.0) / 1000.0  # ~0.81 s
+
+
+def assert_bounded(elapsed: float, allowed: float) -> None:
+    """``elapsed`` [s] within what the timeouts allow (``allowed`` [s]) plus :data:`LOAD_SLACK`."""
+    assert elapsed < allowed + LOAD_SLACK, f"took {elapsed:.3f} s, the timeouts allow {allowed:.3f} s"
+
+
+def wait_for(condition, timeout: float = 2.0) -> bool:
+    """Poll ``condition()`` until true or ``timeout`` [s] passed (the servos answer from their
+    own thread); returns its last value. Generous: it returns as soon as the condition holds."""
+    deadline = time.monotonic() + timeout
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    return condition()
+
+
+def assert_tick_schedule(timing: dict, log: dict, period: float, n_ticks: int) -> None:
+    """A run's deadline schedule from its tick log: exact relations, which hold whatever the load,
+    then timing bounds a loaded machine keeps (each with its reason)."""
+    ticks, scheduled, start, end = log["tick"], log["scheduled"], log["start"], log["end"]
+    # every tick ran or was counted as skipped; deadlines are index x period; a tick starts within
+    # its own period (later than that it is skipped)
+    assert timing["n_ticks"] == len(ticks) and len(ticks) + timing["skipped"] == n_ticks, timing
+    np.testing.assert_allclose(scheduled, ticks * period, atol=1e-9)
+    late = start - scheduled
+    assert (late >= -1e-9).all() and (late < period).all(), late
+    # no drift: the mean period is the deadlines' spacing, up to the first and last tick's lateness
+    span = timing["mean_period"] * (len(ticks) - 1)
+    assert abs(span - (ticks[-1] - ticks[0]) * period) <= timing["max_jitter"] + 1e-9, timing
+    # overruns are the skipped ticks plus the ticks that ended after the next deadline
+    assert timing["overruns"] == timing["skipped"] + int((end > scheduled + period).sum()), timing
+    # A tick typically starts < 1 ms late and its bus exchange takes a few ms; a loaded machine
+    # delays some wakeups, rarely by a whole period. The medians and the 10 % share of skips
+    # tolerate that; a loop that sleeps past its deadlines, or waits on a bus timeout (>= 34 ms)
+    # every tick, fails them.
+    assert np.median(late) < period / 10, late
+    assert np.median(end - start) < period / 2, end - start
+    assert timing["skipped"] <= n_ticks // 10, timing
+
+
 def assert_safe(servos: ServoArray, skip=()) -> None:
     """Torque off everywhere, and every answering servo was last sent the rest pose.
 
     The servos run on their own thread: the broadcast torque-off the env has sent may still be on
-    its way through the pseudo-terminal, so wait for it (briefly).
+    its way through the pseudo-terminal, so wait for it.
     """
-    deadline = time.monotonic() + 0.5
-    while any(servos.torque_flags().values()) and time.monotonic() < deadline:
-        time.sleep(0.01)
-    assert not any(servos.torque_flags().values())
+    assert wait_for(lambda: not any(servos.torque_flags().values()))
     for i, sid in enumerate(CALIB.ids):
         if sid not in skip:
             assert servos.servos[sid].get(xl320.GOAL_POSITION) == REST_RAW[i], CALIB.describe_index(i)
@@ -133,8 +190,7 @@ def test_bus_verify_torque_sync_write_and_read(rig):
         bus.write_goals(goals)
         np.testing.assert_array_equal(bus.read_positions(), goals)
         bus.torque_off()
-        time.sleep(0.05)
-        assert not any(servos.torque_flags().values())
+        assert wait_for(lambda: not any(servos.torque_flags().values()))
         assert bus.stats.retries == 0
     finally:
         bus.close()
@@ -149,7 +205,8 @@ def test_missing_servo_is_named(rig):
             bus.verify()
     finally:
         bus.close()
-    assert time.monotonic() - t < 3.0
+    # a broadcast ping, 3 pings of servo 5, then a quick read of every servo's control mode
+    assert_bounded(time.monotonic() - t, BROADCAST_PING_TIMEOUT + 3 * (SINGLE_TIMEOUT + TRY_OVERHEAD))
 
 
 def test_wrong_model_is_reported(rig):
@@ -172,7 +229,7 @@ def test_silent_bus_fails_in_bounded_time(rig):
             bus.verify()
     finally:
         bus.close()
-    assert time.monotonic() - t < 3.0
+    assert_bounded(time.monotonic() - t, 2 * (BROADCAST_PING_TIMEOUT + TRY_OVERHEAD))  # retries=1: two pings
 
 
 def test_unopenable_port_is_named():
@@ -199,7 +256,8 @@ def test_read_faults_end_in_named_errors_in_bounded_time(rig, faults, error, mes
         t = time.monotonic()
         with pytest.raises(error, match=message) as caught:
             bus.read_positions()
-        assert time.monotonic() - t < 1.0  # 3 tries of a 27-servo sync read, 40 ms timeouts
+        # at most 3 tries of the sync read, then (hardware error) a read of that servo's status
+        assert_bounded(time.monotonic() - t, 3 * (SYNC_READ_TIMEOUT + TRY_OVERHEAD) + SINGLE_TIMEOUT)
     finally:
         bus.close()
     if error is ServoHardwareError:
@@ -286,15 +344,18 @@ def test_every_bus_primitive_raises_bus_error_whatever_the_serial_port_raises(ri
 def test_a_failed_exchange_leaves_the_port_usable(rig):
     """The SDK marks the port in use for the length of an exchange; an exception inside one
     (a serial error, Ctrl-C) must not leave that mark, or the rest pose and the torque-off that
-    follow would be refused ("Port is in use!") and the servos stay powered."""
+    follow would be refused ("Port is in use!") and the servos stay powered. Nor may the cut
+    exchange's late answer be read as the next one's."""
     servos, server = rig()
     bus = ServoBus(server.path, CALIB)
     try:
         bus.verify()
         bus.torque_on()
         SerialFailure(bus, "read", KeyboardInterrupt(), times=1)
+        servos.lock.acquire()  # the servos answer late: 5 ms on, well within the SDK's ~38 ms timeout
+        threading.Timer(0.005, servos.lock.release).start()
         with pytest.raises(KeyboardInterrupt):
-            bus.read_positions()
+            bus.read_positions()  # cut short at its first read; its answer (positions 0) is on its way
         bus.write_goals(REST_RAW)
         np.testing.assert_array_equal(bus.read_positions(), REST_RAW)
         bus.torque_off()
@@ -329,7 +390,9 @@ def test_spaces_and_info_keys_equal_oripixel_v0(real_env):
             assert reward == pytest.approx(-info["J"])
             if info["feasible"]:
                 assert set(info["trajectory"]) == set(sim_info["trajectory"])
-                assert info["trajectory"]["active"].shape == (10, ROWS * COLS)
+                timing = info[HARDWARE_INFO_KEY]["timing"]  # 10 ticks in 0.5 s, less any skipped
+                assert info["trajectory"]["active"].shape == (timing["n_ticks"], ROWS * COLS)
+                assert timing["n_ticks"] + timing["skipped"] == 10
             else:
                 assert reward == -1.0 and info[HARDWARE_INFO_KEY]["timing"] == {}
     finally:
@@ -342,18 +405,19 @@ def test_episode_tick_log_and_log_file(real_env, tmp_path):
     _, reward, _, _, info = env.step(PARAMS)
     hw = info[HARDWARE_INFO_KEY]
     timing, log = hw["timing"], hw["log"]
-    assert timing["n_ticks"] == 20 and timing["overruns"] == 0 and timing["skipped"] == 0
-    assert timing["mean_period"] == pytest.approx(0.05, abs=1e-3)
-    assert timing["max_jitter"] < 0.025  # within half a period, even on a loaded machine
+    assert_tick_schedule(timing, log, PERIOD, n_ticks=20)
     np.testing.assert_array_equal(log["present_raw"], log["commanded_raw"])  # ideal servos
     np.testing.assert_allclose(log["present_theta"], np.clip(log["commanded_theta"], *C.SERVO_CTRL_RANGE), atol=0.01)
-    assert log["commanded_raw"].shape == (20, CALIB.n_servos) and (log["pose_age"] < 0.05).all()
+    assert log["commanded_raw"].shape == (timing["n_ticks"], CALIB.n_servos)
+    # each tick used the latest pose: never older than the stale limit (else it would have
+    # raised), and at 100 Hz typically < 10 ms old (the median tolerates a late publisher)
+    assert (log["pose_age"] <= DEFAULT_STALE_AFTER).all() and np.median(log["pose_age"]) < 2 * PUBLISH_PERIOD
     # the object (static here) over the centre module: it and its neighbours are active
     assert info["mean_active_modules"] == log["active"].sum(axis=1).mean() > 0
     assert info["v"] == pytest.approx(0.0, abs=1e-9) and reward == pytest.approx(0.0, abs=1e-9)
     saved = np.load(hw["log_file"])
     np.testing.assert_array_equal(saved["commanded_raw"], log["commanded_raw"])
-    assert saved["timing_n_ticks"] == 20 and saved["stream_pos"].shape[1] == 3
+    assert saved["timing_n_ticks"] == timing["n_ticks"] and saved["stream_pos"].shape[1] == 3
 
 
 def test_bus_retry_causes_reach_info(real_env):
@@ -399,14 +463,18 @@ def test_invalid_action_and_step_without_reset(real_env):
     (Faults(corrupt={3: 0.5}), BusError, r"servo id 3 \(module \(0, 0\), leg 2\): Incorrect status packet"),
 ])
 def test_fault_mid_episode_stops_with_torque_off(real_env, faults, error, message):
-    env, servos, _ = real_env(faults, rest_time=0.2)
+    rest_time = 0.2
+    env, servos, _ = real_env(faults, rest_time=rest_time)
     env.reset()
-    t = time.monotonic()
     with pytest.raises(error, match=message):
         env.step(PARAMS)
-    elapsed = time.monotonic() - t
-    assert 0.2 < elapsed < 2.0  # the fault comes ~0.35 s into the episode; rest pose 0.2 s
-    assert env.loop.log.summary()["n_ticks"] < 20
+    log = env.loop.log
+    assert len(log.ticks) < 20  # the fault (0.5 s after torque-on, during the episode) stopped it
+    # from the last good tick: the failing tick's deadline, its sync-read tries (and the faulty
+    # servo's status read), then the rest pose, held for the whole rest_time
+    after_last_tick = time.monotonic() - (log.t0 + log.ticks[-1].end)
+    assert after_last_tick >= rest_time
+    assert_bounded(after_last_tick, PERIOD + 3 * (SYNC_READ_TIMEOUT + TRY_OVERHEAD) + SINGLE_TIMEOUT + rest_time)
     assert_safe(servos, skip=set(faults.hardware_error))  # the faulty servo shut down at its last goal
 
 
@@ -428,11 +496,18 @@ def test_robot_gone_mid_episode_ends_in_a_bus_error_with_the_port(rig):
 
 
 def test_stale_pose_stream_stops_the_episode(real_env):
-    env, servos, publisher = real_env(stale_after=0.15, rest_time=0.1)
+    stale_after = 0.15
+    env, servos, publisher = real_env(stale_after=stale_after, rest_time=0.1, duration=2.0)
     env.reset()
     threading.Timer(0.2, publisher.stop).start()
-    with pytest.raises(PoseStreamError, match=r"is stale: last pose 0\.1\d\d s ago \(limit 0\.150 s\)"):
+    with pytest.raises(PoseStreamError, match=r"is stale: last pose (\d+\.\d+) s ago \(limit 0\.150 s\)") as caught:
         env.step(PARAMS)
+    age = float(re.search(r"last pose (\d+\.\d+) s ago", str(caught.value)).group(1))
+    # Caught at the first tick after the limit: ticks start within a period of their deadlines, so
+    # within 2 periods (more if ticks were skipped); LOAD_SLACK for a late thread. Caught only at
+    # the episode's end, the age would be ~1.8 s.
+    assert stale_after < age < stale_after + (2 + env.loop.log.skipped) * PERIOD + LOAD_SLACK
+    assert len(env.loop.log.ticks) < 40
     assert_safe(servos)
 
 

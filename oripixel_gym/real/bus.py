@@ -126,6 +126,7 @@ class ServoBus:
         self.port = BlockingPortHandler(port)
         self.ph = Protocol2PacketHandler()
         self.stats = BusStats()
+        self._interrupted = False  # an exception cut an exchange short: flush before the next one
         self.port.baudrate = calibration.baudrate
         try:
             opened = self.port.openPort()
@@ -162,23 +163,27 @@ class ServoBus:
         ``termios.error`` when the adapter or the virtual robot is gone) becomes a
         :class:`~.errors.BusError` naming the port and the servo, at once. On any exception
         (``KeyboardInterrupt`` included) the SDK's in-use mark of the port is cleared first: left
-        set, it would refuse the rest pose and torque-off writes that follow ("Port is in use!").
+        set, it would refuse the rest pose and torque-off writes that follow ("Port is in use!");
+        and the next exchange first lets the interrupted one's answer arrive and flushes it, so
+        that it is not read as its own.
         """
         tries = self.retries + 1 if tries is None else tries
         for n_try in range(1, tries + 1):
             try:
+                if self._interrupted:
+                    self._flush_interrupted()
                 reply = attempt()
                 if reply.ok:
                     return reply
                 time.sleep(RETRY_PAUSE)
                 self.port.clearPort()
             except Exception as exc:
-                self.port.is_using = False
+                self.port.is_using, self._interrupted = False, True
                 subject = "" if servo_id is None else f"{self._describe(servo_id)}: "
                 raise BusError(f"{subject}{what} on {self.port_name!r} failed: the serial port raised "
                                f"{exception_name(exc)}: {exc}") from exc
             except BaseException:
-                self.port.is_using = False
+                self.port.is_using, self._interrupted = False, True
                 raise
             failed_id = reply.servo_id if reply.servo_id is not None else servo_id
             subject = "" if failed_id is None else f"{self._describe(failed_id)}: "
@@ -189,6 +194,13 @@ class ServoBus:
             raise BusError(f"{what} on {self.port_name!r} failed after {tries} tr{'y' if tries == 1 else 'ies'}: "
                            f"{subject}{self._result_text(reply.result)}")
         return reply
+
+    def _flush_interrupted(self) -> None:
+        """Wait until the interrupted exchange's answer would have timed out, then flush it."""
+        remaining_ms = self.port.packet_timeout - self.port.getTimeSinceStart()
+        time.sleep(max(0.0, remaining_ms / 1000.0) + RETRY_PAUSE)
+        self.port.clearPort()
+        self._interrupted = False
 
     def _check_status_error(self, servo_id: int, error: int, what: str) -> None:
         """Raise for a status error byte: hardware alert, or a rejected instruction."""
