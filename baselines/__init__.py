@@ -8,17 +8,19 @@ Python API (the ``oripixel-optimize`` command runs the same)::
     result = resume("runs/x")                    # continue an interrupted run
 
 Lower level: :class:`SearchSpace` (the env's action space narrowed per mode), the optimisers'
-ask/tell interface (:class:`Optimizer`, :func:`make_optimizer`, :class:`HEBOAgent`) and the run journal.
+ask/tell interface (:class:`Optimizer`, :func:`make_optimizer`, :class:`HEBOAgent`), the run
+journal, and the run folder's lock (a second writer gets :class:`RunLockedError`).
 """
 
 from .optimizer_base import Optimizer
 from .optimizers import OPTIMIZER_NAMES, CMAES, RandomSearch, make_optimizer
 from .run_config import RunConfig
+from .run_lock import RunLockedError
 from .runner import OptimizationResult, create_run, optimize, resume
 from .space import SearchSpace
 
 __all__ = ["CMAES", "HEBOAgent", "OPTIMIZER_NAMES", "OptimizationResult", "Optimizer", "RandomSearch", "RunConfig",
-           "SearchSpace", "create_run", "make_optimizer", "optimize", "resume"]
+           "RunLockedError", "SearchSpace", "create_run", "make_optimizer", "optimize", "resume"]
 
 
 def __getattr__(name: str):

@@ -10,8 +10,9 @@ Every option is derived from a definition elsewhere: the env's settings from
 fields of :class:`~baselines.run_config.RunConfig`; their defaults and help text come with them.
 
 Exit status: 0 when the run is complete, 2 on a bad argument (nothing simulated, nothing
-written), 1 if the run folder's files are inconsistent, 130 when interrupted (Ctrl-C; every
-finished evaluation is kept, ``--resume`` continues).
+written) or when another process is writing the run folder, 1 if the run folder's files are
+inconsistent, 130 when interrupted (Ctrl-C; every finished evaluation is kept, ``--resume``
+continues).
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ from oripixel_gym.cpg import PARAM_NAMES, PARAM_UNITS
 from .backends import BACKEND_NAMES, DEFAULT_BACKEND
 from .journal import BEST_FILE, CSV_FILE, JOURNAL_FILE, PLOT_FILE, JournalError
 from .run_config import ENV_ARGUMENTS, RUN_OPTIONS, RunConfig, run_option_fields, validate_execution
+from .run_lock import RunLockedError
 from .runner import OptimizationResult, create_run, load_run, resume
 
 EXECUTION_OPTIONS = ("workers", "backend", "address")
@@ -122,7 +124,9 @@ def summary(result: OptimizationResult) -> str:
     """What the run found, as printed at its end: counts, the best evaluation, the files."""
     best = result.best
     lines = [f"{len(result.records)} of {result.config.budget} evaluations"
-             + (" (stopped early: no improvement over the window)" if result.stopped_early else "")]
+             + (" (stopped early: no improvement over the window)" if result.stopped_early else ""),
+             f"{result.n_infeasible} infeasible (CPG outside the IK workspace, not simulated), "
+             f"{result.n_unhealthy} unhealthy (simulation failed its health check, scored as infeasible)"]
     if best is not None:
         lines.append(f"best reward {best['reward']:.6g} (J = {best['J']:.6g}, v = {best['v']:.6g} m/s) "
                      f"at evaluation {best['i']}")
@@ -150,9 +154,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             create_run(args.out, RunConfig(env=given_arguments(args), **given_arguments(args, RUN_OPTIONS)))
     except ValueError as exc:
         parser.error(cli_message(str(exc)))
+    except JournalError as exc:
+        error(str(exc))
+        return 1
     try:
         result = resume(args.out, workers=args.workers, backend=args.backend, address=args.address,
                         progress=not args.no_progress)
+    except RunLockedError as exc:
+        error(str(exc))
+        return 2
     except JournalError as exc:
         error(str(exc))
         return 1

@@ -31,6 +31,7 @@ from .journal import RUN_FILE, JournalError, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
 from .run_config import RunConfig, validate_execution
+from .run_lock import RunLockedError
 from .runner import OptimizationResult, create_run, load_run, resume
 
 # The run options one comparison shares across its runs (each run has its own optimizer and seed).
@@ -153,6 +154,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 create_run(folder, config)
     except (ValueError, OSError) as exc:
         parser.error(cli_message(str(exc)))
+    except JournalError as exc:
+        print(f"compare: error: {exc}", file=sys.stderr)
+        return 1
     first = next(iter(configs.values()))  # the env and the budget are every run's
     env_resolved, budget = first.env, first.budget
     results: dict[str, list[OptimizationResult]] = {name: [] for name in args.optimizers}
@@ -161,13 +165,16 @@ def main(argv: Sequence[str] | None = None) -> int:
             for name in args.optimizers:
                 results[name].append(resume(args.out / f"{name}-seed{seed}", workers=workers, backend=args.backend,
                                             address=args.address, progress=not args.no_progress))
+        published = published_reward(env_resolved, args.out)
+    except RunLockedError as exc:
+        print(f"compare: error: {exc}", file=sys.stderr)
+        return 2
     except JournalError as exc:
         print(f"compare: error: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("\ninterrupted; run the same command again to continue", file=sys.stderr)
         return 130
-    published = published_reward(env_resolved, args.out)
     summary = summarize(results, budget, published)
     write_json_atomic(args.out / "summary.json", summary)
     plot_median_curves({n: np.array([curve(r, budget) for r in rs]) for n, rs in results.items()},

@@ -9,10 +9,12 @@ A run folder holds:
     one JSON line per evaluation, appended and fsync'd as each evaluation finishes (within a
     batch, in completion order): ``i`` (evaluation index), ``batch``, ``params`` (the 8 CPG
     parameters by name, env units), ``x`` (the optimiser's own coordinates), ``reward``, ``J``,
-    ``feasible``, ``object_left_surface``, every metric of the env's ``info`` (``v`` [m/s],
-    ``speed`` [m/s], ``omega`` [rad/s], ``max_roll``, ``max_pitch`` [rad], ``max_z``, ``z_std`` [m],
-    ``displacement_x``, ``displacement_y`` [m], ``yaw_change`` [rad], ``mean_active_modules``),
-    ``reward_terms``, ``seed``, ``wall_time`` [s] (the evaluation's own) and ``timestamp`` (Unix s).
+    ``feasible``, ``healthy`` and ``unhealthy_reason`` (the simulation's health check; older
+    journals lack them and read as healthy), ``object_left_surface``, every metric of the env's
+    ``info`` (``v`` [m/s], ``speed`` [m/s], ``omega`` [rad/s], ``max_roll``, ``max_pitch`` [rad],
+    ``max_z``, ``z_std`` [m], ``displacement_x``, ``displacement_y`` [m], ``yaw_change`` [rad],
+    ``mean_active_modules``), ``reward_terms``, ``seed``, ``wall_time`` [s] (the evaluation's own)
+    and ``timestamp`` (Unix s).
 ``pending_batch.json``
     the batch being evaluated (its coordinates and the optimiser state right after it was
     asked), replaced atomically before each batch, removed when the run completes; with the
@@ -20,17 +22,24 @@ A run folder holds:
 ``best.json``, ``evaluations.csv``, ``convergence.png``
     the best evaluation, the journal as a table sorted by ``i``, and the best reward so far
     against evaluations; rewritten at the end of every batch and at the end of the run.
+``run.lock``
+    present while a process writes the run (:mod:`baselines.run_lock`).
+
+A line or file that is not what this module writes is a :class:`JournalError` naming the file
+(and the line): no malformed or non-finite result ever reaches an optimiser.
 """
 
 from __future__ import annotations
 
 import csv
 import json
+import math
+import numbers
 import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 import numpy as np
 
@@ -45,7 +54,11 @@ BEST_FILE = "best.json"
 CSV_FILE = "evaluations.csv"
 PLOT_FILE = "convergence.png"
 
-INFO_FIELDS = ("J", "feasible", "object_left_surface", *METRIC_NAMES, "mean_active_modules")
+INFO_FIELDS = ("J", "feasible", "healthy", "unhealthy_reason", "object_left_surface", *METRIC_NAMES,
+               "mean_active_modules")
+# What a record holds for an info field the env did not report (the health check is newer than
+# some journals): healthy, no reason; any other field 0.
+INFO_DEFAULTS: dict[str, Any] = {"healthy": True, "unhealthy_reason": None}
 
 
 class JournalError(RuntimeError):
@@ -64,8 +77,12 @@ def write_json_atomic(path: Path, data: Any) -> None:
 
 
 def read_json(path: Path) -> Any:
-    with open(path, encoding="utf-8") as fh:
-        return json.load(fh)
+    """The JSON document in ``path``; :class:`JournalError` naming the file if it is not valid JSON."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise JournalError(f"{path}: not valid JSON ({exc})") from exc
 
 
 def _plain(value: Any) -> Any:
@@ -91,7 +108,7 @@ def evaluation_record(i: int, batch: int, params: np.ndarray, coords: np.ndarray
         "x": [float(v) for v in np.asarray(coords, float)],
         "reward": float(result.reward),
     }
-    record.update({name: _plain(info.get(name, 0.0)) for name in INFO_FIELDS})
+    record.update({name: _plain(info.get(name, INFO_DEFAULTS.get(name, 0.0))) for name in INFO_FIELDS})
     record["reward_terms"] = _plain(info.get("reward_terms", {}))
     record.update(seed=int(seed), wall_time=float(wall_time), timestamp=time.time())
     return record
@@ -102,11 +119,66 @@ def params_vector(record: dict[str, Any]) -> np.ndarray:
     return np.array([record["params"][name] for name in PARAM_NAMES], dtype=float)
 
 
-def read_journal(path: Path, repair: bool = False) -> list[dict[str, Any]]:
+def _is_int(value: Any) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def _is_finite(value: Any) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def checked_evaluation(record: dict[str, Any]) -> dict[str, Any]:
+    """``record`` checked as a line :func:`evaluation_record` writes, the health fields filled in
+    where an older journal lacks them; ``ValueError`` naming the first bad field.
+
+    What an optimiser is told or a resume relies on must be there and finite: ``batch`` and
+    ``seed`` (integers >= 0; ``i`` is checked on every line read), ``x``, every parameter,
+    ``reward`` and ``J``; ``feasible`` and ``healthy`` are booleans. Metrics may be NaN (an
+    unhealthy trial keeps them as measured).
+    """
+    for name in ("batch", "seed"):
+        if not _is_int(record.get(name)) or record[name] < 0:
+            raise ValueError(f"{name} must be an integer >= 0, got {record.get(name)!r}")
+    x = record.get("x")
+    if not isinstance(x, list) or not x or not all(_is_finite(v) for v in x):
+        raise ValueError(f"x must be a non-empty list of finite numbers, got {x!r}")
+    params = record.get("params")
+    if not isinstance(params, dict) or not all(_is_finite(params.get(name)) for name in PARAM_NAMES):
+        raise ValueError(f"params must map each of {list(PARAM_NAMES)} to a finite number, got {params!r}")
+    for name in ("reward", "J"):
+        if not _is_finite(record.get(name)):
+            raise ValueError(f"{name} must be a finite number, got {record.get(name)!r}")
+    if not isinstance(record.get("feasible"), bool):
+        raise ValueError(f"feasible must be true or false, got {record.get('feasible')!r}")
+    record = {**record, **{name: record.get(name, default) for name, default in INFO_DEFAULTS.items()}}
+    if not isinstance(record["healthy"], bool):
+        raise ValueError(f"healthy must be true or false, got {record['healthy']!r}")
+    if record["unhealthy_reason"] is not None and not isinstance(record["unhealthy_reason"], str):
+        raise ValueError(f"unhealthy_reason must be a string or null, got {record['unhealthy_reason']!r}")
+    return record
+
+
+RecordCheck = Callable[[dict[str, Any]], dict[str, Any]]
+
+
+def _journal_line(line: bytes) -> dict[str, Any]:
+    """One line's record: a JSON object with an integer index ``i`` >= 0 (``json.JSONDecodeError``
+    if not JSON, ``ValueError`` if not such an object)."""
+    record = json.loads(line)
+    if not isinstance(record, dict):
+        raise ValueError(f"not a JSON object but {line[:40].decode('utf-8', 'replace')!r}")
+    if not _is_int(record.get("i")) or record["i"] < 0:
+        raise ValueError(f"no evaluation index: i must be an integer >= 0, got {record.get('i')!r}")
+    return record
+
+
+def read_journal(path: Path, repair: bool = False, check: RecordCheck | None = None) -> list[dict[str, Any]]:
     """The records of a journal file in index order (none if it does not exist).
 
     A last line that a kill left unfinished (no newline, or not valid JSON) is ignored, and with
-    ``repair`` cut off the file; any other bad line, or an index seen twice, is a :class:`JournalError`.
+    ``repair`` cut off the file; any other bad line (not JSON, not an object with an integer
+    ``i``, or refused by ``check``, e.g. :func:`checked_evaluation`, which may also fill it in),
+    or an index seen twice, is a :class:`JournalError` naming the file and the line.
     """
     path = Path(path)
     if not path.exists():
@@ -117,11 +189,18 @@ def read_journal(path: Path, repair: bool = False) -> list[dict[str, Any]]:
     records, good_bytes = [], 0
     for n, line in enumerate(complete):
         try:
-            record = json.loads(line)
+            record = _journal_line(line)
         except json.JSONDecodeError as exc:
             if n == len(complete) - 1 and not tail:
                 break  # a final line cut short and newline-terminated by chance: drop it
             raise JournalError(f"{path}: line {n + 1} is not valid JSON ({exc})") from exc
+        except ValueError as exc:
+            raise JournalError(f"{path}: line {n + 1}: {exc}") from exc
+        if check is not None:
+            try:
+                record = check(record)
+            except ValueError as exc:
+                raise JournalError(f"{path}: line {n + 1} (evaluation {record['i']}): {exc}") from exc
         records.append(record)
         good_bytes += len(line) + 1
     if repair and good_bytes != len(data):
@@ -141,18 +220,25 @@ class Journal:
     """Append-only JSON-lines journal of evaluations, one ``fsync`` per line.
 
     Opening an existing journal reads it and cuts off a last line that a kill left unfinished
-    (see :func:`read_journal`).
+    (see :func:`read_journal`). ``check`` (e.g. :func:`checked_evaluation`) vets every record
+    read and every record appended.
     """
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, check: RecordCheck | None = None):
         self.path = Path(path)
-        self._by_index = {r["i"]: r for r in read_journal(self.path, repair=True)}
+        self._check = check
+        self._by_index = {r["i"]: r for r in read_journal(self.path, repair=True, check=check)}
         self._fh = open(self.path, "a", encoding="utf-8")
 
     def append(self, record: dict[str, Any]) -> None:
         """Write one evaluation and make it durable before returning."""
         if record["i"] in self._by_index:
             raise JournalError(f"evaluation {record['i']} is already in the journal")
+        if self._check is not None:
+            try:
+                record = self._check(record)
+            except ValueError as exc:
+                raise JournalError(f"evaluation {record['i']} cannot be journaled: {exc}") from exc
         self._fh.write(json.dumps(record) + "\n")
         self._fh.flush()
         os.fsync(self._fh.fileno())
@@ -214,5 +300,27 @@ class PendingBatch:
         return {"batch": self.batch, "start": self.start, "x": self.coords.tolist(), "state": self.state}
 
     @classmethod
-    def from_json(cls, data: dict[str, Any]) -> "PendingBatch":
-        return cls(int(data["batch"]), int(data["start"]), np.array(data["x"], dtype=float), dict(data["state"]))
+    def from_json(cls, data: Any) -> "PendingBatch":
+        """The batch ``to_json`` wrote; ``ValueError`` naming the first field that is not what it writes."""
+        if not isinstance(data, dict):
+            raise ValueError(f"not a JSON object but {type(data).__name__}")
+        for name in ("batch", "start"):
+            if not _is_int(data.get(name)) or data[name] < 0:
+                raise ValueError(f"{name} must be an integer >= 0, got {data.get(name)!r}")
+        try:
+            coords = np.array(data.get("x"), dtype=float)
+        except (TypeError, ValueError):
+            coords = np.empty(0)
+        if coords.ndim != 2 or not coords.size or not np.all(np.isfinite(coords)):
+            raise ValueError(f"x must be a non-empty table of finite numbers, got {data.get('x')!r}")
+        if not isinstance(data.get("state"), dict):
+            raise ValueError(f"state must be a JSON object, got {data.get('state')!r}")
+        return cls(int(data["batch"]), int(data["start"]), coords, dict(data["state"]))
+
+    @classmethod
+    def read(cls, path: Path) -> "PendingBatch":
+        """The pending batch in ``path``; :class:`JournalError` naming the file if it is not one."""
+        try:
+            return cls.from_json(read_json(path))
+        except ValueError as exc:
+            raise JournalError(f"{path}: not a pending batch: {exc}") from exc

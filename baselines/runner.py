@@ -15,6 +15,10 @@ Resume guarantees every index 0..budget-1 is evaluated exactly once: the batch b
 is saved (``pending_batch.json``) before its first evaluation starts, so a resumed run finishes
 that batch with the same parameter sets instead of asking again, after the optimiser has been
 brought back to where it was (:meth:`baselines.optimizer_base.Optimizer.restore`).
+
+One writer per run: :func:`resume` (and so :func:`optimize`) holds the run folder's lock
+(:mod:`baselines.run_lock`) while it reads and writes the folder; a second writer gets
+:class:`~baselines.run_lock.RunLockedError` naming the folder and the holder's pid.
 """
 
 from __future__ import annotations
@@ -35,12 +39,13 @@ from oripixel_gym.trial import TrialResult
 
 from .backends import DEFAULT_BACKEND, Backend, make_backend
 from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                      PendingBatch, best_record, best_so_far, evaluation_record, params_vector, read_journal,
-                      read_json, write_csv, write_json_atomic)
+                      PendingBatch, best_record, best_so_far, checked_evaluation, evaluation_record, params_vector,
+                      read_journal, read_json, write_csv, write_json_atomic)
 from .optimizer_base import Optimizer
 from .optimizers import make_optimizer
 from .plots import plot_convergence
 from .run_config import RunConfig, validate_execution
+from .run_lock import RunLock
 from .space import SearchSpace
 
 RUN_FORMAT = 1
@@ -85,6 +90,16 @@ class OptimizationResult:
         """Best reward so far after each evaluation."""
         return best_so_far(self.records)
 
+    @property
+    def n_infeasible(self) -> int:
+        """Evaluations whose CPG left the IK workspace (not simulated, J = 1)."""
+        return sum(not r["feasible"] for r in self.records)
+
+    @property
+    def n_unhealthy(self) -> int:
+        """Evaluations whose simulation failed its health check (scored as infeasible)."""
+        return sum(not r["healthy"] for r in self.records)
+
 
 def prepare_run_dir(out: str | os.PathLike) -> Path:
     """Create the folder of a new run; ``ValueError`` if it is not empty or cannot be written."""
@@ -104,16 +119,27 @@ def prepare_run_dir(out: str | os.PathLike) -> Path:
 
 
 def load_run(out: str | os.PathLike) -> RunConfig:
-    """The configuration of the run in ``out``; ``ValueError`` if there is none."""
+    """The configuration of the run in ``out``.
+
+    ``ValueError`` if there is none or the folder cannot be written; :class:`JournalError` naming
+    ``run.json`` if that is not a run configuration this version reads.
+    """
     path = Path(out) / RUN_FILE
     if not path.is_file():
         raise ValueError(f"out {str(Path(out))!r} holds no run to resume (no {RUN_FILE})")
-    data = read_json(path)
-    if data.get("format") != RUN_FORMAT:
-        raise ValueError(f"{path}: unsupported run format {data.get('format')!r} (this version writes {RUN_FORMAT})")
     if not os.access(Path(out), os.W_OK):
         raise ValueError(f"out {str(Path(out))!r} cannot be written")
-    return RunConfig.from_json(data["config"]).validated()
+    data = read_json(path)
+    try:
+        if not isinstance(data, dict):
+            raise TypeError(f"not a JSON object but {type(data).__name__}")
+        if data.get("format") != RUN_FORMAT:
+            raise ValueError(f"unsupported run format {data.get('format')!r} (this version writes {RUN_FORMAT})")
+        return RunConfig.from_json(data["config"]).validated()
+    except KeyError as exc:
+        raise JournalError(f"{path}: not a run configuration: no field {exc.args[0]!r}") from exc
+    except (TypeError, ValueError) as exc:
+        raise JournalError(f"{path}: not a run configuration this version reads: {exc}") from exc
 
 
 def write_run_file(run_dir: Path, config: RunConfig, space: SearchSpace) -> None:
@@ -168,10 +194,13 @@ def resume(out: str | os.PathLike, *, workers: int | None = None, backend: str =
     """Run, or continue, the run in ``out``: its ``run.json`` fixes everything but how it is executed.
 
     A complete run is not evaluated again; its output files are rewritten from the journal.
+    Raises :class:`~baselines.run_lock.RunLockedError` if another writer holds the folder, and
+    :class:`JournalError` if the folder's files are inconsistent.
     """
     config = load_run(out)
     workers = validate_execution(workers, backend, address)
-    return _execute(Path(out), config, SearchSpace.for_env(**config.env), workers, backend, address, progress)
+    with RunLock(out):
+        return _execute(Path(out), config, SearchSpace.for_env(**config.env), workers, backend, address, progress)
 
 
 def _batch_coords(records: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray]:
@@ -194,8 +223,14 @@ def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: Pendi
             raise JournalError(f"evaluation {record['i']} has seed {record['seed']}, the run {config.seed}")
         by_batch.setdefault(record["batch"], []).append(record)
     last = max(by_batch, default=-1)
-    if pending is not None and pending.batch not in (last, last + 1):
-        raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} but the journal ends in batch {last}")
+    if pending is not None:
+        if pending.batch not in (last, last + 1):
+            raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} but the journal ends in batch {last}")
+        if (pending.batch >= config.n_batches or pending.start != pending.batch * config.batch
+                or len(pending.coords) != config.batch_size(pending.batch)):
+            raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} with {len(pending.coords)} suggestions "
+                               f"from evaluation {pending.start}, which does not fit budget {config.budget} and "
+                               f"batch {config.batch}")
     missing = [k for k in range(last) if len(by_batch.get(k, [])) != config.batch_size(k)]
     if missing:
         raise JournalError(f"batches {missing} are incomplete although later batches were started")
@@ -240,14 +275,32 @@ class RunLoop:
     def __init__(self, run_dir: Path, config: RunConfig, space: SearchSpace, journal: Journal):
         self.config, self.space, self.journal = config, space, journal
         self.pending_path = run_dir / PENDING_FILE
-        pending = PendingBatch.from_json(read_json(self.pending_path)) if self.pending_path.exists() else None
+        pending = PendingBatch.read(self.pending_path) if self.pending_path.exists() else None
+        self._check_dimensions(pending)
         self.told, self.current = resume_plan(config, journal.records, pending)
         self.optimizer: Optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
         self.complete, self.stopped_early = self._status(at_batch_end=self.current is None)
         if not self.complete and (self.told or self.current is not None):
             if pending is None:
                 raise JournalError(f"{run_dir}: the journal has evaluations but {PENDING_FILE} is missing")
+            self._restore(pending)
+
+    def _check_dimensions(self, pending: PendingBatch | None) -> None:
+        """Every journaled and pending suggestion has one coordinate per free parameter."""
+        for record in self.journal.records:
+            if len(record["x"]) != self.space.dim:
+                raise JournalError(f"{self.journal.path}: evaluation {record['i']} has {len(record['x'])} "
+                                   f"coordinates, the search space {self.space.dim}")
+        if pending is not None and pending.coords.shape[1] != self.space.dim:
+            raise JournalError(f"{self.pending_path}: suggestions of {pending.coords.shape[1]} coordinates, "
+                               f"the search space has {self.space.dim}")
+
+    def _restore(self, pending: PendingBatch) -> None:
+        try:
             self.optimizer.restore(self.told, None if self.current is None else self.current.coords, pending.state)
+        except (KeyError, TypeError, ValueError) as exc:
+            raise JournalError(f"{self.pending_path}: its optimiser state does not restore "
+                               f"{self.config.optimizer}: {exc!r}") from exc
 
     def _status(self, at_batch_end: bool) -> tuple[bool, bool]:
         """(complete, stopped early); early stopping is decided at batch ends only."""
@@ -316,7 +369,7 @@ class ProgressBar:
 
 def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int, backend_name: str,
              address: str | None, progress: bool) -> OptimizationResult:
-    journal = Journal(run_dir / JOURNAL_FILE)
+    journal = Journal(run_dir / JOURNAL_FILE, check=checked_evaluation)
     try:
         loop = RunLoop(run_dir, config, space, journal)
         _run_batches(run_dir, loop, workers, backend_name, address, progress)
@@ -349,6 +402,6 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
         bar.close()
         if backend is not None:
             backend.close()
-        on_disk = read_journal(journal.path)  # the truth if interrupted between a line's fsync and its bookkeeping
-        if written != len(on_disk):
+        on_disk = read_journal(journal.path, check=checked_evaluation)  # the truth if interrupted between a
+        if written != len(on_disk):                                     # line's fsync and its bookkeeping
             _write_outputs(run_dir, config, on_disk, loop.complete, loop.stopped_early)

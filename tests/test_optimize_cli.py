@@ -1,4 +1,5 @@
-"""``oripixel-optimize``: bad arguments, resume conflicts, and SIGKILL mid-batch then --resume."""
+"""``oripixel-optimize``: options derived from the settings, bad arguments, resume conflicts, SIGKILL
+mid-batch then --resume, Ctrl-C, and one writer per run folder."""
 
 from __future__ import annotations
 
@@ -6,14 +7,17 @@ import json
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 from small_envs import SMALL_SURFACE, cli_arguments
 
+from baselines import RunLockedError, resume
 from baselines.cli import build_parser, main, resume_conflicts
 from baselines.journal import JOURNAL_FILE, PENDING_FILE, RUN_FILE
 from baselines.run_config import RunConfig, run_option_fields
+from baselines.run_lock import LOCK_FILE
 from baselines.runner import create_run, load_run, optimize
 from oripixel_gym.config import TrialConfig, cli_setting_names, iter_settings
 from oripixel_gym.simulation import SurfaceSimulator
@@ -22,9 +26,9 @@ REPO = Path(__file__).resolve().parents[1]
 TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--workers", "1", "--no-progress"]
 
 # Runs oripixel-optimize (arguments after the first two) and acts on itself right after the
-# journal's LINES-th line is durable: "kill" (SIGKILL, as the system would) or "interrupt" (SIGINT,
-# as Ctrl-C would). The act is triggered by the journal, so it does not race the run: the
-# journal then has exactly LINES lines.
+# journal's LINES-th line is durable: "kill" (SIGKILL, as the system would), "interrupt" (SIGINT,
+# as Ctrl-C would) or "hold" (go on holding the run folder until stdin closes). The act is
+# triggered by the journal, so it does not race the run: the journal then has exactly LINES lines.
 AFTER_LINES = """
 import os, signal, sys
 from baselines import cli, journal
@@ -33,7 +37,10 @@ append = journal.Journal.append
 def append_then_act(self, record):
     append(self, record)
     if len(self) == lines:
-        os.kill(os.getpid(), signal.SIGKILL if act == "kill" else signal.SIGINT)
+        if act == "hold":
+            sys.stdin.read()
+        else:
+            os.kill(os.getpid(), signal.SIGKILL if act == "kill" else signal.SIGINT)
 journal.Journal.append = append_then_act
 sys.exit(cli.main(sys.argv[3:]))
 """
@@ -170,6 +177,15 @@ def after_lines(lines: int, act: str, *args: str) -> list[str]:
     return [sys.executable, "-c", AFTER_LINES, str(lines), act, *args]
 
 
+def wait_for_lines(proc: subprocess.Popen, journal: Path, lines: int, timeout: float = 120) -> None:
+    """Wait until ``journal`` has ``lines`` lines while ``proc`` runs (a generous timeout, not a race)."""
+    deadline = time.monotonic() + timeout
+    while count_lines(journal) < lines:
+        assert proc.poll() is None, f"the run ended with {count_lines(journal)} of {lines} lines: {proc.communicate()}"
+        assert time.monotonic() < deadline, f"no {lines} journal lines within {timeout} s"
+        time.sleep(0.05)
+
+
 def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
     """HEBO, 12 evaluations in batches of 4 on one worker; killed right after the 5th journal line,
     while batch 1 is partly journaled and its next evaluation runs.
@@ -186,6 +202,7 @@ def test_sigkill_mid_batch_then_resume_has_every_evaluation_once(tmp_path):
     left = read_journal(journal)
     assert seen <= len(left) < 12 and (killed / PENDING_FILE).exists()
     assert len(left) == seen
+    assert (killed / LOCK_FILE).read_text().strip().isdigit()  # the dead writer's lock, stale
     with open(journal, "a") as fh:
         fh.write('{"i": 99, "batch"')  # as if the kill had hit a write
 
@@ -224,3 +241,45 @@ def test_ctrl_c_keeps_finished_evaluations_and_writes_outputs(tmp_path):
                           text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert sorted(r["i"] for r in read_journal(out / JOURNAL_FILE)) == list(range(12))
+
+
+def test_a_second_writer_is_refused_while_a_run_is_written(tmp_path):
+    """Two real processes: while the first writes the run, a second --resume exits 2 naming the
+    folder and the writer's pid and touches nothing, and so does resume() from this process."""
+    out = tmp_path / "run"
+    args = [*TINY, "--duration", "0.3", "--budget", "4", "--batch", "2", "--optimizer", "random", "--seed", "7"]
+    writer = subprocess.Popen(after_lines(1, "hold", *args, "--out", str(out)), cwd=REPO, stdin=subprocess.PIPE,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        wait_for_lines(writer, out / JOURNAL_FILE, 1)
+        second = subprocess.run(cli("--resume", "--out", str(out), "--no-progress"), cwd=REPO, capture_output=True,
+                                text=True, timeout=120)
+        assert second.returncode == 2, second.stderr
+        assert f"run folder {str(out)!r} is in use: process {writer.pid} is writing it" in second.stderr
+        assert "Traceback" not in second.stderr
+        with pytest.raises(RunLockedError, match=f"process {writer.pid}"):
+            resume(out, progress=False)
+        assert count_lines(out / JOURNAL_FILE) == 1
+    finally:
+        _, err = writer.communicate(timeout=120)  # closes the writer's stdin: it goes on
+    assert writer.returncode == 0, err
+    assert sorted(r["i"] for r in read_journal(out / JOURNAL_FILE)) == list(range(4))
+    assert not (out / LOCK_FILE).exists()
+    done = subprocess.run(cli("--resume", "--out", str(out), "--no-progress"), cwd=REPO, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0 and "4 of 4 evaluations" in done.stdout, done.stderr
+
+
+@pytest.mark.parametrize("content,reason", [
+    ("{not json", "not valid JSON"), ("[1, 2]", "not a JSON object"),
+    ('{"format": 1, "config": {"env": {}, "budget": 4}}', "no field 'optimizer'"),
+    ('{"format": 1, "config": {"env": {}, "optimizer": "random", "budget": -3, "batch": 2, "seed": 0, '
+     '"early_stop": null}}', "budget must be an integer >= 1, got -3"),
+])
+def test_a_garbage_run_file_is_named(tmp_path, capsys, no_simulation, content, reason):
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / RUN_FILE).write_text(content)
+    assert main(["--out", str(out), "--resume"]) == 1
+    err = capsys.readouterr().err
+    assert f"error: {out / RUN_FILE}: " in err and reason in err

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import shutil
 
 import numpy as np
 import pytest
@@ -11,6 +12,7 @@ from small_envs import SMALL_SURFACE
 
 import baselines.runner as runner
 from baselines import optimize, resume
+from baselines.cli import summary
 from baselines.journal import (CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
                                PendingBatch, params_vector, read_json, write_json_atomic)
 from baselines.runner import RunConfig, RunLoop, create_run, early_stopped, load_run, resume_plan
@@ -85,37 +87,6 @@ def test_resume_plan_splits_told_and_pending():
     assert len(told) == 2 and current is None  # the pending batch is fully journaled
 
 
-class ReversedBackend:
-    """Answers each parameter set without simulating (reward -(0.1 + position)), last one first."""
-
-    def evaluate(self, params):
-        for j in reversed(range(len(params))):
-            yield j, TrialResult(-0.1 - j, {"J": 0.1 + j, "feasible": True}), 0.0
-
-
-def test_run_loop_steps_ask_evaluate_record_tell(tmp_path):
-    """A batch is saved when asked (before any evaluation), journaled in completion order, told
-    when complete; the budget cuts the last batch."""
-    out = create_run(tmp_path / "r", RunConfig(env={"task": "y+", **TINY}, optimizer="random", budget=3, batch=2,
-                                               seed=7))
-    config = load_run(out)
-    journal = Journal(out / JOURNAL_FILE)
-    loop = RunLoop(out, config, SearchSpace.for_env(**config.env), journal)
-    assert not loop.complete and loop.current is None
-    for k, size in enumerate((2, 1)):
-        batch = loop.ask()
-        assert (batch.batch, batch.start, len(batch.coords)) == (k, 2 * k, size) and loop.ask() is batch
-        np.testing.assert_array_equal(PendingBatch.from_json(read_json(out / PENDING_FILE)).coords, batch.coords)
-        assert len(journal) == 2 * k
-        order = [loop.record(batch, j, result, wall)["i"] for j, result, wall in loop.evaluate(batch, ReversedBackend())]
-        assert order == list(reversed(range(2 * k, 2 * k + size)))
-        loop.tell(batch)
-        assert loop.current is None and loop.complete == (k == 1)
-    journal.close()
-    lines = [json.loads(line) for line in (out / JOURNAL_FILE).read_text().splitlines()]
-    assert [(r["i"], r["reward"]) for r in lines] == [(1, -1.1), (0, -0.1), (2, -0.1)]
-
-
 def test_resume_plan_with_a_final_batch_cut_by_the_budget():
     """Budget 10 in batches of 4: batch 2 holds evaluations 8 and 9 only."""
     config = RunConfig(env={"task": "x+"}, optimizer="random", budget=10, batch=4)
@@ -128,6 +99,10 @@ def test_resume_plan_with_a_final_batch_cut_by_the_budget():
     assert [len(c) for c, _ in told] == [4, 4] and current is cut  # evaluation 9 still to do
     with pytest.raises(JournalError, match="incomplete and pending_batch.json does not hold it"):
         resume_plan(config, [_record(i) for i in range(9)], None)
+    with pytest.raises(JournalError, match="holds batch 2 with 4 suggestions from evaluation 8, which does not fit"):
+        resume_plan(config, [_record(i) for i in range(8)], PendingBatch(2, 8, np.zeros((4, 1)), {}))
+    with pytest.raises(JournalError, match="does not fit"):
+        resume_plan(config, [_record(i) for i in range(8)], PendingBatch(2, 6, np.array([[8.0], [9.0]]), {}))
 
 
 def test_resuming_a_complete_run_whose_budget_is_not_a_multiple_of_the_batch(tmp_path, monkeypatch):
@@ -278,3 +253,112 @@ def test_api_rejects_bad_arguments_before_writing(tmp_path):
         with pytest.raises(ValueError, match=match):
             optimize(out=tmp_path / "never", **{"budget": 4, **TINY, **kwargs})
         assert not (tmp_path / "never").exists()
+
+
+@pytest.fixture(scope="module")
+def complete_run(tmp_path_factory):
+    """A complete run folder (random search, 4 evaluations in batches of 2, some of them simulated)."""
+    out = tmp_path_factory.mktemp("complete") / "run"
+    result = optimize(task="y+", out=out, budget=4, batch=2, optimizer="random", seed=7, workers=2, progress=False,
+                      **TINY)
+    assert result.complete and 0 < sum(r["feasible"] for r in result.records) < 4
+    return out
+
+
+def copy_of(run, tmp_path):
+    return shutil.copytree(run, tmp_path / "run")
+
+
+def journal_lines(out):
+    return (out / JOURNAL_FILE).read_text().splitlines()
+
+
+@pytest.mark.parametrize("line,reason", [
+    ("42", "line 2: not a JSON object"), ("{}", "line 2: no evaluation index"), ('{"i": -1}', "line 2: no evaluation"),
+    ("[]", "line 2: not a JSON object"), ('{"i": 1, "batch": 0}', "line 2 (evaluation 1): seed must be an integer"),
+])
+def test_a_journal_line_that_is_not_an_evaluation_is_named(complete_run, tmp_path, line, reason):
+    out = copy_of(complete_run, tmp_path)
+    lines = journal_lines(out)
+    (out / JOURNAL_FILE).write_text("\n".join([lines[0], line, *lines[1:]]) + "\n")
+    with pytest.raises(JournalError, match=f"{out / JOURNAL_FILE}: {reason}".replace("(", r"\(").replace(")", r"\)")):
+        resume(out, progress=False)
+
+
+@pytest.mark.parametrize("field,value", [("reward", "NaN"), ("J", "Infinity"), ("reward", '"high"'), ("x", "[]"),
+                                         ("feasible", "1")])
+def test_a_non_finite_or_malformed_result_never_reaches_the_optimiser(complete_run, tmp_path, field, value):
+    """A NaN reward edited into the journal is refused, naming the file and the line (not "best reward nan")."""
+    out = copy_of(complete_run, tmp_path)
+    lines = journal_lines(out)
+    record = json.loads(lines[1])
+    lines[1] = json.dumps(record).replace(f'"{field}": {json.dumps(record[field])}', f'"{field}": {value}')
+    assert lines[1] != json.dumps(record)
+    (out / JOURNAL_FILE).write_text("\n".join(lines) + "\n")
+    with pytest.raises(JournalError, match=rf"journal.jsonl: line 2 \(evaluation {record['i']}\): {field} must be"):
+        resume(out, progress=False)
+
+
+@pytest.mark.parametrize("content,reason", [
+    ("garbage", "not valid JSON"), ("[]", "not a JSON object"), ('{"batch": 1}', "start must be an integer"),
+    ('{"batch": 1, "start": 2, "x": [[1, "a"]], "state": {}}', "x must be a non-empty table"),
+    ('{"batch": 1, "start": 2, "x": [[1, 2]], "state": 3}', "state must be a JSON object"),
+])
+def test_a_garbage_pending_batch_is_named(complete_run, tmp_path, content, reason):
+    out = copy_of(complete_run, tmp_path)
+    lines = journal_lines(out)
+    (out / JOURNAL_FILE).write_text("\n".join(lines[:3]) + "\n")  # batch 1 half done
+    (out / PENDING_FILE).write_text(content)
+    with pytest.raises(JournalError, match=f"{out / PENDING_FILE}: .*{reason}".replace("[", r"\[")):
+        resume(out, progress=False)
+
+
+class MarkSimulatedUnhealthy:
+    """Wraps a backend: every simulated trial comes back unhealthy, as the health check reports one."""
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def evaluate(self, params):
+        for pos, result, wall in self.inner.evaluate(params):
+            if result.info["feasible"]:
+                result.info.update(healthy=False, unhealthy_reason="object below the plates", J=1.0)
+                result.reward = -1.0
+            yield pos, result, wall
+
+    def close(self):
+        self.inner.close()
+
+
+def test_health_is_journaled_shown_in_the_csv_and_counted(tmp_path, monkeypatch):
+    make_backend = runner.make_backend
+    monkeypatch.setattr(runner, "make_backend", lambda *a, **k: MarkSimulatedUnhealthy(make_backend(*a, **k)))
+    result = optimize(task="y+", out=tmp_path / "r", budget=4, batch=2, optimizer="random", seed=7, workers=2,
+                      progress=False, **TINY)
+    feasible = [r["feasible"] for r in result.records]
+    assert 0 < sum(feasible) < 4
+    assert [r["healthy"] for r in result.records] == [not f for f in feasible]
+    assert [r["unhealthy_reason"] for r in result.records] == [
+        "object below the plates" if f else None for f in feasible]
+    lines = [json.loads(line) for line in journal_lines(tmp_path / "r")]
+    assert [r["healthy"] for r in sorted(lines, key=lambda r: r["i"])] == [not f for f in feasible]
+    rows = list(csv.DictReader(open(tmp_path / "r" / CSV_FILE)))
+    assert [r["healthy"] for r in rows] == [str(not f) for f in feasible]
+    assert [r["unhealthy_reason"] for r in rows] == ["object below the plates" if f else "" for f in feasible]
+    assert result.n_infeasible == 4 - sum(feasible) and result.n_unhealthy == sum(feasible)
+    assert (f"{4 - sum(feasible)} infeasible (CPG outside the IK workspace, not simulated), "
+            f"{sum(feasible)} unhealthy (simulation failed its health check" in summary(result))
+
+
+def test_a_journal_from_before_the_health_check_reads_as_healthy(complete_run, tmp_path):
+    out = copy_of(complete_run, tmp_path)
+    old = []
+    for line in journal_lines(out):
+        record = json.loads(line)
+        del record["healthy"], record["unhealthy_reason"]
+        old.append(json.dumps(record))
+    (out / JOURNAL_FILE).write_text("\n".join(old) + "\n")
+    result = resume(out, progress=False)
+    assert [(r["healthy"], r["unhealthy_reason"]) for r in result.records] == [(True, None)] * 4
+    assert result.n_unhealthy == 0
+    assert [r["healthy"] for r in csv.DictReader(open(out / CSV_FILE))] == ["True"] * 4
