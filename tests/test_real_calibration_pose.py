@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import socket
+import sys
 import time
 
 import numpy as np
@@ -277,11 +278,13 @@ def test_udp_source_rejects_impossible_poses_interleaved_with_real_ones():
         for _ in range(20):
             for message in (outside, GOOD_POSE, ghost):
                 send(source.address, message)
-        t1 = time.monotonic()
-        send(source.address, GOOD_POSE)
-        source.wait_fresh(2.0, since=t1)
+        last = {"pos": [0.125, 0.12, 0.09], "quat": [1, 0, 0, 0]}  # 5 mm on: within the noise allowance
+        send(source.address, last)
+        deadline = time.monotonic() + 2.0  # until the receiver is through the burst
+        while source.latest().pos[0] != 0.125 and time.monotonic() < deadline:
+            time.sleep(0.002)
         accepted = source.between(t0, time.monotonic())
-        assert len(accepted) == 22 and all(np.allclose(s.pos, GOOD_POSE["pos"]) for s in accepted)
+        assert len(accepted) == 22 and all(np.allclose(s.pos, GOOD_POSE["pos"]) for s in accepted[:-1])
         assert source.rejected == 40 and source.last_rejection.startswith("pose jumped 0.180 m")
     finally:
         source.close()
@@ -292,8 +295,6 @@ def test_make_pose_source_urls():
         make_pose_source("tcp://localhost:1")
     with pytest.raises(ValueError, match="pose_source must be"):
         make_pose_source("vicon://host")
-    with pytest.raises(PoseStreamError, match="pyvicon-datastream"):
-        make_pose_source("vicon://127.0.0.1/plate")
     source = make_pose_source("udp://127.0.0.1:0")
     try:
         assert source.name.startswith("udp://127.0.0.1:")
@@ -303,3 +304,77 @@ def test_make_pose_source_urls():
         busy.bind(("127.0.0.1", 0))
         with pytest.raises(PoseStreamError, match="cannot listen for poses"):
             make_pose_source(f"udp://127.0.0.1:{busy.getsockname()[1]}")
+
+
+# --- Vicon: the same whether pyvicon-datastream is installed or not ----------------------------------
+def test_vicon_source_without_the_package_names_it(monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyvicon_datastream", None)  # as if absent: its import fails
+    with pytest.raises(PoseStreamError, match=r"needs the optional package pyvicon-datastream: "
+                                              r"pip install 'oripixel-gym\[vicon\]'"):
+        make_pose_source("vicon://127.0.0.1/plate")
+
+
+class FakeVicon:
+    """What ViconPoseSource uses of pyvicon_datastream: frames of one subject, scripted."""
+
+    class Result:
+        Success, Failure = "success", "failure"
+
+    class StreamMode:
+        ServerPush = "push"
+
+    frames: list = []  # per get_frame: (pos [mm], quat), None (occluded) or an exception to raise
+
+    class PyViconDatastream:
+        def connect(self, address):
+            return FakeVicon.Result.Success
+
+        def enable_segment_data(self):
+            pass
+
+        def set_stream_mode(self, mode):
+            pass
+
+        def get_frame(self):
+            if not FakeVicon.frames:
+                time.sleep(0.005)
+                return FakeVicon.Result.Failure
+            self.frame = FakeVicon.frames.pop(0)
+            if isinstance(self.frame, Exception):
+                raise self.frame
+            return FakeVicon.Result.Success
+
+        def get_segment_global_translation(self, subject, segment):
+            return None if self.frame is None else self.frame[0]
+
+        def get_segment_global_quaternion(self, subject, segment):
+            return None if self.frame is None else self.frame[1]
+
+        def disconnect(self):
+            pass
+
+
+def test_vicon_source_converts_millimetres_and_survives_sdk_errors(monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyvicon_datastream", FakeVicon)
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as server:  # the reachability check connects here
+        server.bind(("127.0.0.1", 0))
+        server.listen()
+        FakeVicon.frames = [RuntimeError("SDK hiccup"), None, ([120.0, 240.0, 90.0], [1.0, 0.0, 0.0, 0.0])]
+        t0 = time.monotonic()
+        source = make_pose_source(f"vicon://127.0.0.1:{server.getsockname()[1]}/plate")
+        try:
+            sample = source.wait_fresh(2.0, since=t0)
+            np.testing.assert_allclose(sample.pos, [0.12, 0.24, 0.09])
+            assert source.rejected == 1 and source.last_rejection == "receiving failed: RuntimeError: SDK hiccup"
+            assert source.name == f"vicon://127.0.0.1:{server.getsockname()[1]}/plate"
+        finally:
+            source.close()
+
+
+def test_vicon_source_checks_the_server_first(monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyvicon_datastream", FakeVicon)  # installed or not
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]  # nothing listens there once closed
+    with pytest.raises(PoseStreamError, match=rf"Vicon DataStream 127.0.0.1:{port} unreachable"):
+        make_pose_source(f"vicon://127.0.0.1:{port}/plate")
