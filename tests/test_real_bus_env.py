@@ -329,7 +329,7 @@ def test_every_bus_primitive_raises_bus_error_whatever_the_serial_port_raises(ri
         SerialFailure(bus, "read", error)
         with pytest.raises(BusError, match=rf"sync read of present positions on {port} failed: .*{text}"):
             bus.read_positions()
-        with pytest.raises(BusError, match=rf"servo id 1 \(module \(0, 0\), leg 0\): torque enable on {port} failed: "
+        with pytest.raises(BusError, match=rf"torque enable on {port} failed: servo id 1 \(module \(0, 0\), leg 0\): "
                                            rf"the serial port raised .*{text}"):
             bus.torque_on()
         SerialFailure(bus, "write", error)

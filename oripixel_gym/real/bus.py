@@ -180,7 +180,7 @@ class ServoBus:
             except Exception as exc:
                 self.port.is_using, self._interrupted = False, True
                 subject = "" if servo_id is None else f"{self._describe(servo_id)}: "
-                raise BusError(f"{subject}{what} on {self.port_name!r} failed: the serial port raised "
+                raise BusError(f"{what} on {self.port_name!r} failed: {subject}the serial port raised "
                                f"{exception_name(exc)}: {exc}") from exc
             except BaseException:
                 self.port.is_using, self._interrupted = False, True
