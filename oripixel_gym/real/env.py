@@ -62,9 +62,9 @@ class OriPixelRealEnv(gym.Env):
     rejected (counted in ``info["hardware"]["pose_rejected"]``), so it never reaches the reward.
 
     Arguments: ``port`` (serial device of the bus), ``pose_source`` (``udp://HOST:PORT``,
-    ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`, given this surface's gate
-    unless it has one), ``calibration`` (JSON
-    file, a :class:`~.calibration.Calibration`, or None for the default), ``stale_after`` [s]
+    ``vicon://HOST[:PORT]/SUBJECT`` or a :class:`~.pose.PoseSource`, which gets this surface's
+    gate unless it has one), ``calibration`` (JSON file, a
+    :class:`~.calibration.Calibration`, or None for the default), ``stale_after`` [s]
     (pose age that stops an episode), ``pose_timeout`` [s] (wait for the object at reset),
     ``rest_time`` [s] (rest pose held before torque off on errors and close), ``bus_retries``,
     ``log_dir`` (one ``.npz`` per episode), ``control_rate`` [Hz] (default 20), and the
