@@ -30,7 +30,7 @@ from oripixel_gym.real.bus import READ_WAIT, RETRY_PAUSE, ServoBus
 from oripixel_gym.real.calibration import Calibration
 from oripixel_gym.real.env import HARDWARE_INFO_KEY, OriPixelRealEnv
 from oripixel_gym.real.errors import BusError, MissingServoError, PoseStreamError, ServoHardwareError
-from oripixel_gym.real.pose import DEFAULT_STALE_AFTER
+from oripixel_gym.real.pose import DEFAULT_STALE_AFTER, PoseGate, UdpPoseSource
 from oripixel_gym.real.virtual_servos import Faults, PtyServer, ServoArray
 
 ROWS, COLS = SMALL_SURFACE["rows"], SMALL_SURFACE["cols"]  # 3 x 3: the servo names below assume it
@@ -441,6 +441,18 @@ def test_impossible_poses_and_garbage_never_reach_the_reward(real_env):
     assert reward == pytest.approx(0.0, abs=1e-9) and info["v"] == pytest.approx(0.0, abs=1e-9)
     assert hw["pose_rejected"] > len(traj["t"]) / 2  # half the messages, during the reset too
     env.reset()  # the receiver is alive: the next episode starts
+
+
+def test_a_pose_source_given_to_the_env_gets_its_gate_unless_it_has_one(rig):
+    _, server = rig()
+    own = PoseGate((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+    for gate, expected in ((None, PoseGate.for_surface(ROWS, COLS, C.GRID_PITCH, 0.01)), (own, own)):
+        source = UdpPoseSource("127.0.0.1", 0, gate=gate)
+        env = OriPixelRealEnv(port=server.path, pose_source=source, **{**ENV_KW, "rest_time": 0.0})
+        try:
+            assert env.poses is source and source.gate == expected  # object ii is 10 mm thick
+        finally:
+            env.close()
 
 
 def test_invalid_action_and_step_without_reset(real_env):
