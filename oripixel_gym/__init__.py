@@ -1,13 +1,15 @@
 """oripixel-gym: the Ori-Pixel origami robot surface as Gymnasium environments.
 
-``import oripixel_gym`` registers ``OriPixel-v0`` (simulation) and ``OriPixelReal-v0`` (the
-prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real`` extra).
+``import oripixel_gym`` registers ``OriPixel-v0`` (simulation, one CPG trial per episode) and
+``OriPixelReal-v0`` (the prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real``
+extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
 """
 
 from gymnasium.envs.registration import register, registry
 
 from .config import EnvConfig, SurfaceConfig, TrialConfig, default_config
 from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
+from .envs.common import jsonable
 from .evaluation import BatchEvaluator, evaluate_trial
 from .objects import OBJECTS, BoxObject, CylinderObject
 from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
@@ -16,12 +18,13 @@ from .tasks import TASK_NAMES
 __version__ = "0.1.0"
 
 if "OriPixel-v0" not in registry:
-    register(id="OriPixel-v0", entry_point="oripixel_gym.envs.oripixel_v0:OriPixelEnv")
+    register(id="OriPixel-v0", entry_point="oripixel_gym.envs.oripixel_v0:OriPixelEnv",
+             vector_entry_point="oripixel_gym.envs.vector:make_oripixel_vector")
 if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 
 __all__ = [
     "BatchEvaluator", "BoxObject", "CPGParams", "CylinderObject", "EnvConfig", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES",
     "PARAM_UNITS", "PUBLISHED_PARAMS", "PUBLISHED_TASK", "SurfaceConfig", "TASK_NAMES", "TrialConfig", "default_config",
-    "evaluate_trial",
+    "evaluate_trial", "jsonable",
 ]

@@ -15,16 +15,20 @@ argument and its valid range; a value of the wrong type raises one naming the ex
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import numbers
 from dataclasses import MISSING, dataclass, field, fields, replace
+from pathlib import Path
 from typing import Any, Iterator, Sequence
 
 import numpy as np
 
 from . import constants as C
+from .cpg import PARAM_NAMES, parameter_bounds, validate_params
 from .geometry import surface_extent
 from .objects import OBJECTS, SurfaceObject, resolve_object
+from .published import PUBLISHED_PARAMS
 from .tasks import TASK_NAMES, Task, default_start_xy, make_task
 
 MODE_NAMES = tuple(C.MODE_WEIGHTS)
@@ -225,29 +229,84 @@ def validate_start_xy(start_xy: Any, surface: SurfaceConfig) -> tuple[float, flo
     return start
 
 
+RENDER_MODES = ("rgb_array", "human")
+
+
 @dataclass(frozen=True)
 class EnvOptions:
     """Settings of the gym env alone (not of a trial): start randomisation and rendering."""
 
     start_noise: float = setting(0.0, "std of a random start offset per axis, drawn from the reset seed",
                                  unit="m", low=0.0, high=0.1, cli=False)
-    render_mode: str | None = setting(None, "'rgb_array' or None", kind="optional_str", choices=("rgb_array",),
-                                      cli=False)
+    render_mode: str | None = setting(None, "'rgb_array', 'human' (MuJoCo's passive viewer) or None",
+                                      kind="optional_str", choices=RENDER_MODES, cli=False)
     width: int = setting(640, "rendered image width", unit="px", kind=int, low=16, high=8192, cli=False)
     height: int = setting(480, "rendered image height", unit="px", kind=int, low=16, high=8192, cli=False)
+    normalize_actions: bool = setting(False, "action Box(-1, 1, (8,), float32) mapped affinely onto Table I "
+                                             "(sigma onto the task's interval)", kind=bool, cli=False)
 
     def __post_init__(self):
         _check_fields(self)
-        if self.render_mode is not None and self.render_mode not in ("rgb_array",):
-            raise ValueError(f"render_mode must be one of ['rgb_array'] or None, got {self.render_mode!r}")
+        if self.render_mode is not None and self.render_mode not in RENDER_MODES:
+            raise ValueError(f"render_mode must be one of {list(RENDER_MODES)} or None, got {self.render_mode!r}")
 
 
-PARTS = {"trial": TrialConfig, "surface": SurfaceConfig, "options": EnvOptions}
+def check_range(name: str, value: Any, meta: dict[str, Any]) -> tuple[float, float] | None:
+    """A ``(low, high)`` range setting: None, or two finite numbers ``low <= high`` inside the setting's bounds."""
+    if value is None:
+        return None
+    try:
+        arr = np.asarray(value, float)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    lo, hi = meta["low"], meta["high"]
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)) or arr[0] > arr[1] or arr[0] < lo or arr[1] > hi:
+        raise ValueError(f"{name} must be None or (low, high) with low <= high inside {_range_text(meta)}, "
+                         f"got {value!r}")
+    return float(arr[0]), float(arr[1])
+
+
+def _check_ranges(instance) -> None:
+    for f in fields(instance):
+        if f.metadata["kind"] == "range":
+            object.__setattr__(instance, f.name, check_range(f.name, getattr(instance, f.name), f.metadata))
+
+
+@dataclass(frozen=True)
+class ContextRanges:
+    """Per-episode context randomisation (:mod:`oripixel_gym.randomization`): uniform draws from the
+    reset seed, each range None (the default: fixed at the nominal value) or ``(low, high)``."""
+
+    object_scale_range: tuple[float, float] | None = setting(
+        None, "factor on the object's footprint, drawn for x and y independently", kind="range", low=0.25,
+        high=4.0, cli=False)
+    object_mass_range: tuple[float, float] | None = setting(None, "object mass", unit="kg", kind="range",
+                                                             low=1e-3, high=100.0, cli=False)
+    friction_range: tuple[float, float] | None = setting(None, "sliding friction plate/object", kind="range",
+                                                         low=0.0, high=10.0, cli=False)
+    start_offset_range: tuple[float, float] | None = setting(
+        None, "offset added to the nominal start, per axis (clipped onto the surface)", unit="m", kind="range",
+        low=-1.0, high=1.0, cli=False)
+    start_yaw_range: tuple[float, float] | None = setting(None, "object start yaw (replaces start_yaw)",
+                                                          unit="rad", kind="range", low=-math.pi, high=math.pi,
+                                                          cli=False)
+
+    def __post_init__(self):
+        _check_ranges(self)
+
+    @property
+    def active(self) -> bool:
+        """True if any range is set."""
+        return any(getattr(self, f.name) is not None for f in fields(self))
+
+
+PARTS = {"trial": TrialConfig, "surface": SurfaceConfig, "options": EnvOptions, "context": ContextRanges}
 
 
 @dataclass(frozen=True)
 class EnvConfig:
-    """The whole configuration of an env: ``trial``, ``surface`` and the env's own ``options``.
+    """The whole configuration of an env: ``trial``, ``surface``, the env's own ``options`` and the
+    ``context`` randomisation ranges.
 
     Built from the flat keyword arguments of the envs with :meth:`from_kwargs`; checked
     across parts (the start over the surface, the control rate within the physics rate).
@@ -256,6 +315,7 @@ class EnvConfig:
     trial: TrialConfig = field(default_factory=TrialConfig)
     surface: SurfaceConfig = field(default_factory=SurfaceConfig)
     options: EnvOptions = field(default_factory=EnvOptions)
+    context: ContextRanges = field(default_factory=ContextRanges)
 
     def __post_init__(self):
         if self.trial.start_xy is not None:
@@ -381,3 +441,101 @@ def given_arguments(args: argparse.Namespace, names: Sequence[str] | None = None
     """The settings among ``names`` (default: :func:`cli_setting_names`) given on the command line."""
     names = cli_setting_names() if names is None else names
     return {name: getattr(args, name) for name in names if getattr(args, name, None) is not None}
+
+
+# --- OriPixelGoal-v0 (the closed-loop env) ------------------------------------------------------
+DEFAULT_BASE_PARAMS = "fast/Y+"  # the published set that stays inside the IK workspace at every tilt azimuth
+
+
+def resolve_base_params(value: Any) -> tuple[float, ...]:
+    """The 8 CPG parameters of ``base_params``: a published label ``"mode/label"`` (e.g. ``"fast/Y+"``),
+    the path of a JSON file with a ``params`` entry (an ``oripixel-optimize`` ``best.json``:
+    parameters by name), or 8 numbers. ``ValueError`` naming the problem otherwise."""
+    value = DEFAULT_BASE_PARAMS if value is None else value
+    labels = sorted(f"{mode}/{label}" for mode, label in PUBLISHED_PARAMS)
+    if isinstance(value, str) and value in labels:
+        params = PUBLISHED_PARAMS[tuple(value.split("/"))]
+    elif isinstance(value, (str, Path)):
+        path = Path(value)
+        if not path.is_file():
+            raise ValueError(f"base_params must be one of {labels}, the path of a best.json or 8 numbers, "
+                             f"got {value!r}")
+        record = json.loads(path.read_text())
+        entry = record.get("params") if isinstance(record, dict) else None
+        if isinstance(entry, dict):
+            missing = [n for n in PARAM_NAMES if n not in entry]
+            if missing:
+                raise ValueError(f"base_params file {path} lacks parameter(s) {missing}")
+            entry = [entry[n] for n in PARAM_NAMES]
+        if entry is None:
+            raise ValueError(f"base_params file {path} has no 'params' entry")
+        params = entry
+    else:
+        params = value
+    try:
+        arr = np.asarray(params, float).reshape(-1)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    if arr.shape != (len(PARAM_NAMES),):
+        raise ValueError(f"base_params must give {len(PARAM_NAMES)} parameters {PARAM_NAMES}, got {value!r}")
+    return tuple(float(v) for v in validate_params(arr, *parameter_bounds(None)))
+
+
+@dataclass(frozen=True)
+class GoalConfig:
+    """Settings of ``OriPixelGoal-v0`` alone: decision period, CPG modulation, goal, reward and episode end."""
+
+    decision_period: float | None = setting(
+        None, "time per step (default: one CPG cycle at the commanded frequency); rounded to whole control ticks",
+        unit="s", kind="period", low=1e-3, high=60.0, cli=False)
+    max_time: float = setting(30.0, "time limit of an episode (then truncated)", unit="s", low=0.01, high=3600.0,
+                              cli=False)
+    base_params: Any = setting(None, "CPG parameters the residual modulates: a published 'mode/label', a "
+                                     "best.json path or 8 numbers (default: fast/Y+)", kind="base_params", cli=False)
+    residual_scale: float = setting(0.1, "residual of +-1 moves a parameter by this fraction of its Table I width",
+                                    low=0.0, high=1.0, cli=False)
+    fixed_task: str | None = setting(None, "drive this task's plan of OriPixel-v0 (the direction and rotation "
+                                           "actions are ignored)", kind="optional_task", choices=TASK_NAMES,
+                                     cli=False)
+    transition: float = setting(0.1, "servo targets blend from the old to the new command over this time",
+                                unit="s", low=0.0, high=10.0, cli=False)
+    goal_distance_range: tuple[float, float] = setting((0.03, 0.10), "distance of a drawn goal from the start",
+                                                       unit="m", kind="range", low=0.0, high=5.0, cli=False)
+    goal_yaw_range: tuple[float, float] = setting((-0.2, 0.2), "yaw of a drawn goal relative to the start yaw",
+                                                  unit="rad", kind="range", low=-math.pi, high=math.pi, cli=False)
+    success_distance: float = setting(0.010, "success: object centre this close to the goal", unit="m",
+                                      low=1e-4, high=1.0, cli=False)
+    success_yaw: float = setting(math.radians(3.0), "success: yaw this close to the goal's", unit="rad",
+                                 low=1e-4, high=math.pi, cli=False)
+    position_weight: float = setting(100.0, "reward per metre of progress towards the goal", unit="1/m",
+                                     low=0.0, high=1e4, cli=False)
+    yaw_weight: float = setting(10.0, "reward per radian of yaw progress towards the goal", unit="1/rad",
+                                low=0.0, high=1e4, cli=False)
+    tilt_weight: float = setting(0.0, "penalty on max|roll| + max|pitch| in a step (Eq. 4's gamma)", unit="1/rad",
+                                 low=0.0, high=1e4, cli=False)
+    z_weight: float = setting(0.0, "penalty on max|z - z0| in a step (Eq. 4's varsigma)", unit="1/m",
+                              low=0.0, high=1e4, cli=False)
+    success_reward: float = setting(10.0, "reward on success", low=0.0, high=1e6, cli=False)
+    failure_penalty: float = setting(10.0, "penalty when the object leaves the surface or the physics is unhealthy",
+                                     low=0.0, high=1e6, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        _check_ranges(self)
+        for name in ("goal_distance_range", "goal_yaw_range"):
+            if getattr(self, name) is None:
+                raise ValueError(f"{name} must be (low, high), got None")
+        if self.decision_period is not None:
+            meta = {**fields_by_name(GoalConfig)["decision_period"].metadata, "kind": float}
+            object.__setattr__(self, "decision_period", check_field("decision_period", self.decision_period, meta))
+        if self.fixed_task is not None:
+            object.__setattr__(self, "fixed_task", make_task(self.fixed_task).name)
+        resolve_base_params(self.base_params)  # ValueError early
+
+    @property
+    def params(self) -> np.ndarray:
+        """The base parameter set (8,)."""
+        return np.array(resolve_base_params(self.base_params))
+
+
+GOAL_SETTINGS = tuple(f.name for f in fields(GoalConfig))

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -48,6 +49,15 @@ class BoxObject:
         """Exact footprint area [m^2] inside each box (..., 2)."""
         return polygon_box_area(rectangle_corners(centre_xy, self.footprint_xy, yaw), box_min, box_max)
 
+    def scaled(self, scale_x: float, scale_y: float) -> "BoxObject":
+        """The same box with its footprint scaled along x and y (height unchanged)."""
+        return replace(self, size=(self.size[0] * scale_x, self.size[1] * scale_y, self.size[2]))
+
+    def principal_inertia(self) -> np.ndarray:
+        """Principal moments (3,) [kg m^2] about the centre, in the geom frame (solid box)."""
+        x, y, z = self.size
+        return self.mass / 12.0 * np.array([y * y + z * z, x * x + z * z, x * x + y * y])
+
 
 @dataclass(frozen=True)
 class CylinderObject:
@@ -78,6 +88,19 @@ class CylinderObject:
             return disc_box_area(centre_xy, self.radius, box_min, box_max)
         return polygon_box_area(rectangle_corners(centre_xy, self.footprint_xy, yaw), box_min, box_max)
 
+    def scaled(self, scale_x: float, scale_y: float) -> "CylinderObject":
+        """The footprint scaled: lying, the length by ``scale_x`` (the diameter, which is also the height,
+        stays); upright, the radius by the mean of both factors (a disc stays a disc)."""
+        if self.upright:
+            return replace(self, radius=self.radius * (scale_x + scale_y) / 2.0)
+        return replace(self, length=self.length * scale_x)
+
+    def principal_inertia(self) -> np.ndarray:
+        """Principal moments (3,) [kg m^2] about the centre, in the geom frame (axis along geom z)."""
+        r, h = self.radius, self.length
+        side = self.mass * (3.0 * r * r + h * h) / 12.0
+        return np.array([side, side, self.mass * r * r / 2.0])
+
 
 SurfaceObject = BoxObject | CylinderObject
 
@@ -90,10 +113,34 @@ OBJECTS: dict[str, SurfaceObject] = {
 }
 
 
-def resolve_object(obj: str | SurfaceObject) -> SurfaceObject:
-    """An object from its Table II index (``"i"`` .. ``"iv"``) or the object itself."""
+def object_to_dict(obj: SurfaceObject) -> dict[str, Any]:
+    """A JSON-friendly description of ``obj`` that :func:`resolve_object` turns back into it."""
+    return {"type": "box" if isinstance(obj, BoxObject) else "cylinder", **asdict(obj)}
+
+
+def object_from_dict(description: dict[str, Any]) -> SurfaceObject:
+    """The object of a dict: :func:`object_to_dict`'s, or a dataclass's fields as ``dataclasses.asdict``
+    writes them (what ``EnvSpec.to_json`` stores): ``size`` means a box, ``radius`` a cylinder."""
+    fields_ = {k: v for k, v in description.items() if k != "type"}
+    kind = description.get("type", "box" if "size" in fields_ else "cylinder" if "radius" in fields_ else None)
+    try:
+        if kind == "box":
+            return BoxObject(**fields_)
+        if kind == "cylinder":
+            return CylinderObject(**fields_)
+    except TypeError as e:
+        raise ValueError(f"obj {description!r} is not a box (size, mass, name) or cylinder "
+                         f"(radius, length, mass, upright, name): {e}") from None
+    raise ValueError(f"obj {description!r} is neither a box (with 'size') nor a cylinder (with 'radius')")
+
+
+def resolve_object(obj: str | SurfaceObject | dict) -> SurfaceObject:
+    """An object from its Table II index (``"i"`` .. ``"iv"``), the object itself, or its dict
+    (:func:`object_to_dict`; what an env spec's JSON round trip gives for a custom object)."""
     if isinstance(obj, (BoxObject, CylinderObject)):
         return obj
     if isinstance(obj, str) and obj in OBJECTS:
         return OBJECTS[obj]
+    if isinstance(obj, dict):
+        return object_from_dict(obj)
     raise ValueError(f"obj must be one of {sorted(OBJECTS)} or a BoxObject/CylinderObject, got {obj!r}")
