@@ -163,10 +163,11 @@ class TrialConfig:
     mode: str | None = setting(None, "cost weights of Eq. 4 (default: fast, rotation for cw/ccw)", kind="mode",
                                choices=MODE_NAMES)
     weights: tuple[float, float, float, float] | None = setting(
-        None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode", kind="weights")
+        None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode (default: the mode's)",
+        kind="weights")
     duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
     settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
-    obj: str | SurfaceObject = setting("i", "object of Table II (or a BoxObject / CylinderObject)", kind="obj",
+    obj: str | SurfaceObject = setting("i", "object of Table II (in Python also a BoxObject / CylinderObject)", kind="obj",
                                        choices=tuple(OBJECTS))
     start_xy: tuple[float, float] | None = setting(
         None, "object start x y (default: the middle of the side opposite the travel direction)",
@@ -399,9 +400,11 @@ def option_name(name: str) -> str:
 
 
 def _help(default: Any, meta: dict[str, Any]) -> str:
-    unit = f" {meta['unit']}" if meta["unit"] and default is not None else ""
-    shown = "see above" if default is None else default
-    return f"{meta['doc']} (default: {shown}{unit})".replace("%", "%%")
+    """The help text of a setting; settings whose default is None say their default in their doc."""
+    if default is None:
+        return meta["doc"].replace("%", "%%")
+    unit = f" {meta['unit']}" if meta["unit"] else ""
+    return f"{meta['doc']} (default: {default}{unit})".replace("%", "%%")
 
 
 def add_arguments(parser: argparse.ArgumentParser | argparse._ArgumentGroup, names: Sequence[str] | None = None,
