@@ -249,7 +249,6 @@ def test_read_faults_end_in_named_errors_in_bounded_time(rig, faults, error, mes
     _, server = rig(faults)
     bus = ServoBus(server.path, CALIB)
     try:
-        bus.verify()
         bus.torque_on()
         bus.write_goals(REST_RAW)
         time.sleep(0.1)
@@ -271,7 +270,6 @@ def test_occasional_corruption_is_retried(rig):
     servos, server = rig(Faults(corrupt={12: 0.05}, corrupt_probability=0.3))
     bus = ServoBus(server.path, CALIB, retries=5)  # 0.3 ** 6: a read that fails every try is very unlikely
     try:
-        bus.verify()
         bus.torque_on()
         time.sleep(0.1)
         for k in range(20):
@@ -293,7 +291,6 @@ def test_every_exchange_retries_then_names_the_port_and_the_servo(rig):
     servos, server = rig(Faults(corrupt={12: 0.0}))  # corrupt from its torque-on
     bus = ServoBus(server.path, CALIB, retries=2)
     try:
-        bus.verify()
         with pytest.raises(BusError, match=rf"torque enable on '{server.path}' failed after 3 tries: "
                                            rf"{re.escape(SERVO_12)}: Incorrect status packet"):
             bus.torque_on()
@@ -325,7 +322,6 @@ def test_every_bus_primitive_raises_bus_error_whatever_the_serial_port_raises(ri
     port = re.escape(repr(server.path))
     text = re.escape(str(error))
     try:
-        bus.verify()
         SerialFailure(bus, "read", error)
         with pytest.raises(BusError, match=rf"sync read of present positions on {port} failed: .*{text}"):
             bus.read_positions()
@@ -349,7 +345,6 @@ def test_a_failed_exchange_leaves_the_port_usable(rig):
     servos, server = rig()
     bus = ServoBus(server.path, CALIB)
     try:
-        bus.verify()
         bus.torque_on()
         SerialFailure(bus, "read", KeyboardInterrupt(), times=1)
         servos.lock.acquire()  # the servos answer late: 5 ms on, well within the SDK's ~38 ms timeout
