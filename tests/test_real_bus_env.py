@@ -372,6 +372,9 @@ def test_spaces_and_info_keys_equal_oripixel_v0(real_env):
         assert obs.shape == sim_obs.shape and obs.dtype == sim_obs.dtype and env.observation_space.contains(obs)
         np.testing.assert_allclose(obs[:4], sim_obs[:4])  # object size and mass
         np.testing.assert_allclose(obs[4:6], (0.12, 0.12))  # measured start
+        assert info["start_xy"] == pytest.approx((0.12, 0.12)) and info["object"] == sim_info["object"]
+        with pytest.raises(ValueError, match=r"takes no reset options .*got \['start_xy'\]"):
+            env.reset(options={"start_xy": (0.1, 0.1)})  # the hardware cannot place the object
         for action in (PARAMS, INFEASIBLE):
             if action is INFEASIBLE:
                 env.reset()
@@ -381,6 +384,7 @@ def test_spaces_and_info_keys_equal_oripixel_v0(real_env):
             assert set(info) - {HARDWARE_INFO_KEY} == set(sim_info), action
             assert list(info)[:-1] == list(sim_info) and list(info)[-1] == HARDWARE_INFO_KEY
             assert info["feasible"] == sim_info["feasible"]
+            assert info["context"]["start_xy"] == pytest.approx((0.12, 0.12))  # measured, not nominal
             assert set(info["reward_terms"]) == set(sim_info["reward_terms"])
             assert reward == pytest.approx(-info["J"])
             if info["feasible"]:

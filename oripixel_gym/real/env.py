@@ -22,8 +22,10 @@ from .. import constants as C
 from ..config import TRIAL_PARTS, EnvConfig
 from ..controller import CPGController, SurfaceLayout
 from ..cpg import cpg_feasible, validate_params
+from ..envs.common import context_info
 from ..geometry import yaw_of
 from ..metrics import Trajectory
+from ..randomization import Context
 from ..trial import TrialSettings, context_observation, infeasible_result, score_trial, trial_spaces
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
@@ -121,6 +123,11 @@ class OriPixelRealEnv(gym.Env):
     def _observation(self) -> np.ndarray:
         return context_observation(self.obj, self.settings, self.config)
 
+    def _context(self) -> Context:
+        """This episode's context as OriPixel-v0 reports it: the object, the friction setting and
+        the start measured at ``reset``."""
+        return Context(self.obj, self.config.friction, self.settings.start_xy, self.settings.start_yaw)
+
     # --- safety -----------------------------------------------------------------------------------
     def _safe_stop(self) -> None:
         """Rest pose for ``rest_time`` (sync writes only), then torque off; never raises."""
@@ -148,6 +155,9 @@ class OriPixelRealEnv(gym.Env):
         super().reset(seed=seed)
         if self._closed:
             raise RuntimeError("the env is closed")
+        if options:
+            raise ValueError(f"OriPixelReal-v0 takes no reset options (the object's start is measured, not set), "
+                             f"got {sorted(options)}")
         n_settle = int(round(self.settings.settle * self.loop.rate))
         with self._safety():
             self.bus.torque_on()
@@ -156,7 +166,7 @@ class OriPixelRealEnv(gym.Env):
         yaw = yaw_of(pose.quat)
         self.settings = replace(self.settings, start_xy=(float(pose.pos[0]), float(pose.pos[1])), start_yaw=yaw)
         self._ready = True
-        return self._observation(), {"start_xy": self.settings.start_xy, "start_yaw": self.settings.start_yaw}
+        return self._observation(), {**context_info(self._context()), "task": self.settings.task.name}
 
     def step(self, action):
         low, high = self.settings.action_bounds
@@ -189,8 +199,7 @@ class OriPixelRealEnv(gym.Env):
                               np.array([s.quat for s in samples]))
             result = score_trial(settings, self.config, params, traj, start.pos, start.quat,
                                  log.active)
-        info = result.info
-        info[HARDWARE_INFO_KEY] = self._hardware_info(log)
+        info = {**result.info, "context": context_info(self._context()), HARDWARE_INFO_KEY: self._hardware_info(log)}
         return self._observation(), result.reward, True, False, info
 
     def _hardware_info(self, log: TickLog | None) -> dict[str, Any]:
