@@ -68,6 +68,16 @@ def test_disc_areas_are_exact():
     assert parts.sum() == pytest.approx(np.pi * r * r, rel=1e-12)
 
 
+def test_disc_segments_beyond_a_chord_are_exact():
+    """Above y = 30 mm (h / r = 0.6): r^2 acos(0.6) - h sqrt(r^2 - h^2) = 1.11823804500403e-3 m^2;
+    a sum over a partition would hide an error in a single strip (it telescopes)."""
+    r, far = 0.05, 1.0
+    above = disc_box_area([0.2, 0.1], r, np.array([[0.2 - far, 0.13], [0.2, 0.13]]), np.array([[0.2 + far, 0.1 + far]] * 2))
+    np.testing.assert_allclose(above, [1.11823804500403e-3, 0.5 * 1.11823804500403e-3], rtol=1e-12)
+    below = disc_box_area([0.2, 0.1], r, np.array([[0.2 - far, 0.1 - far]]), np.array([[0.2 + far, 0.07]]))
+    assert below[0] == pytest.approx(1.11823804500403e-3, rel=1e-12)
+
+
 def test_contact_ratio_of_object_i_over_the_grid():
     layout = SurfaceLayout.from_config(SurfaceConfig())
     ratio = layout.contact_ratio(OBJECTS["i"], np.array([0.24, 0.12]), 0.0).reshape(5, 5)  # [ix, iy]

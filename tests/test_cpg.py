@@ -9,7 +9,9 @@ from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.controller import REST, CPGController, SurfaceLayout, module_targets
 from oripixel_gym.config import SurfaceConfig
 from oripixel_gym.constants import RETRACTED_LEG_ANGLE
-from oripixel_gym.cpg import PARAM_NAMES, cpg_feasible, cpg_height_inclination, parameter_bounds, validate_params
+from oripixel_gym.cpg import (
+    PARAM_NAMES, CPGParams, cpg_feasible, cpg_height_inclination, parameter_bounds, validate_params,
+)
 from oripixel_gym.kinematics import canfield_ik
 from oripixel_gym.objects import OBJECTS
 from oripixel_gym.tasks import AXIS_AZIMUTH, default_start_xy, make_task
@@ -24,14 +26,28 @@ EQ_T = np.array([0.0, 0.5, 1.0, 1.5, 1.0 / 3.0])
 
 def test_height_and_inclination_follow_eqs_2_and_3():
     """H = h_0 + h_amp sin(2 pi f t + g), psi = psi_0 + psi_amp sin(2 pi f t + g + sigma), by hand."""
-    h, psi = cpg_height_inclination(EQ_PARAMS, EQ_T, np.array([0.0, math.pi]))
-    assert h.shape == psi.shape == (5, 2)
+    h, psi = cpg_height_inclination(EQ_PARAMS, EQ_T, np.array([0.0, math.pi, math.pi / 2]))
+    assert h.shape == psi.shape == (5, 3)
     # group 0 (g = 0): H = 30 + 10 sin(pi t) mm, psi = 0.05 + 0.5 cos(pi t) rad; at t = 1/3: sin = sqrt(3) / 2
     np.testing.assert_allclose(h[:, 0], [0.03, 0.04, 0.03, 0.02, 0.0386602540378444], atol=1e-15)
     np.testing.assert_allclose(psi[:, 0], [0.55, 0.05, -0.45, 0.05, 0.30], atol=1e-15)
     # group 1 (g = phi = pi): both sines change sign
     np.testing.assert_allclose(h[:, 1], [0.03, 0.02, 0.03, 0.04, 0.0213397459621556], atol=1e-15)
     np.testing.assert_allclose(psi[:, 1], [-0.45, 0.05, 0.55, 0.05, -0.20], atol=1e-15)
+    # g = pi/2 (a quarter cycle ahead): H = 30 + 10 cos(pi t) mm, psi = 0.05 - 0.5 sin(pi t) rad
+    np.testing.assert_allclose(h[:, 2], [0.04, 0.03, 0.02, 0.03, 0.035], atol=1e-15)
+    np.testing.assert_allclose(psi[:, 2], [0.05, -0.45, 0.05, 0.55, -0.3830127018922193], atol=1e-15)
+
+
+def test_cpg_params_name_the_action_entries():
+    p = CPGParams.from_vector(EQ_PARAMS.reshape(1, 8))
+    assert (p.h_amp, p.psi_amp, p.f, p.h_0, p.psi_0, p.sigma, p.phi, p.epsilon) == tuple(EQ_PARAMS)
+    assert PARAM_NAMES == ("h_amp", "psi_amp", "f", "h_0", "psi_0", "sigma", "phi", "epsilon")
+    back = p.as_array()
+    assert back.dtype == np.float64 and back.shape == (8,)
+    np.testing.assert_array_equal(back, EQ_PARAMS)
+    with pytest.raises(ValueError):
+        CPGParams.from_vector(EQ_PARAMS[:7])
 
 
 def test_translation_plan_is_a_checkerboard_with_phase_phi():
@@ -140,4 +156,27 @@ def test_validation_names_the_parameter_and_its_range(index, value):
     with pytest.raises(ValueError, match=rf"{PARAM_NAMES[index]} = .* outside its valid range \["):
         validate_params(params, lo, hi)
     with pytest.raises(ValueError, match="8 parameters"):
+        validate_params(PARAMS[:5], lo, hi)
+
+
+def test_validation_accepts_the_bounds_themselves():
+    lo, hi = parameter_bounds(+1)
+    np.testing.assert_array_equal(validate_params(lo, lo, hi), lo)
+    np.testing.assert_array_equal(validate_params(hi, lo, hi), hi)
+    noisy = hi + 1e-12  # rounding noise above every bound is put back on the bound
+    np.testing.assert_array_equal(validate_params(noisy, lo, hi), hi)
+    with pytest.raises(ValueError, match="h_amp"):
+        validate_params(np.where(np.arange(8) == 0, hi + 1e-4, hi), lo, hi)
+
+
+def test_only_a_sigma_error_points_to_the_published_tasks():
+    lo, hi = parameter_bounds(+1)
+    bad_sigma, bad_f = PARAMS.copy(), PARAMS.copy()
+    bad_sigma[5], bad_f[2] = 4.0, 0.9
+    with pytest.raises(ValueError, match=r"sigma = 4\.0 rad .*\[0, 3\.14159\].*PUBLISHED_TASK"):
+        validate_params(bad_sigma, lo, hi)
+    with pytest.raises(ValueError) as error:
+        validate_params(bad_f, lo, hi)
+    assert "f = 0.9 Hz" in str(error.value) and "PUBLISHED_TASK" not in str(error.value)
+    with pytest.raises(ValueError, match=r"got shape \(5,\)"):
         validate_params(PARAMS[:5], lo, hi)

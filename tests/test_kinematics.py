@@ -45,6 +45,16 @@ def test_ik_closes_the_linkage():
     np.testing.assert_allclose(np.degrees(np.arccos(normal[:, 2])), np.degrees(np.abs(psi[ok])), atol=1e-9)
 
 
+def test_fk_normal_and_centre_tilt_towards_the_azimuth():
+    """psi = 0.5 rad: the normal is (sin psi cos delta, sin psi sin delta, cos psi) and O_R lies at
+    height H, offset H tan(psi / 2) towards delta."""
+    centre, normal = canfield_fk_top_pose(np.full((2, 3), 0.03), 0.5, np.array([0.0, math.pi / 2, math.pi]))
+    assert centre.shape == normal.shape == (2, 3, 3)
+    s, c, off = 0.479425538604203, 0.8775825618903728, 0.007660257636631088
+    np.testing.assert_allclose(normal[1], [[s, 0, c], [0, s, c], [-s, 0, c]], atol=1e-15)
+    np.testing.assert_allclose(centre[0], [[off, 0, 0.03], [0, off, 0.03], [-off, 0, 0.03]], atol=1e-15)
+
+
 def test_workspace_limits_reject_unreachable_poses():
     _, ok = canfield_ik([0.07, 0.001, 0.035], [0.0, 0.0, 1.4], 0.0)
     assert not ok.any()  # too high, too low, too tilted
@@ -60,6 +70,12 @@ def test_servo_calibration_maps_ik_range_onto_servo_range():
 
 def test_workspace_expands_then_contracts(tmp_path):
     ws = workspace_map(n_inclination=46, n_azimuth=60, n_heights=8)
+    assert ws.reachable.shape == (3, 46, 60)
+    np.testing.assert_allclose(ws.azimuth[[0, 1, -1]], [0.0, math.pi / 30, 59 * math.pi / 30], rtol=1e-14)
+    np.testing.assert_allclose(ws.inclination[[0, 1, -1]], [0.0, math.pi / 90, math.pi / 2], rtol=1e-14)
+    assert ws.reachable[1, 0].all() and not ws.reachable[:, -1].any()  # level everywhere, 90 deg nowhere
+    # three legs 120 deg apart: the region repeats every third of a turn
+    np.testing.assert_array_equal(ws.max_inclination(), np.roll(ws.max_inclination(), 20, axis=1))
     area = ws.reachable.sum(axis=(1, 2))
     assert area[1] > area[0] and area[1] > area[2]  # Fig. 2(b)
     assert ws.max_inclination().shape == (3, 60)

@@ -11,9 +11,13 @@ import pytest
 
 from oripixel_gym.config import SurfaceConfig
 from oripixel_gym.constants import MODE_WEIGHTS
+from oripixel_gym.cpg import parameter_bounds
 from oripixel_gym.metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
+from oripixel_gym.objects import OBJECTS
 from oripixel_gym.tasks import make_task
-from oripixel_gym.trial import TrialSettings, score_trial
+from oripixel_gym.trial import (
+    TrialSettings, context_observation, infeasible_result, object_left_surface, score_trial, trial_spaces,
+)
 
 DURATION = 2.0  # s
 START_POS = np.array([0.24, 0.36, 0.05])
@@ -132,3 +136,65 @@ def test_rotation_mode_cost_rewards_turning_the_right_way(task, cost):
 def test_fast_mode_cost_is_minus_the_speed():
     assert _score("y-", "fast").info["J"] == pytest.approx(-0.02, rel=1e-12)
     assert _score("y+", "fast").info["J"] == pytest.approx(0.02, rel=1e-12)
+
+
+def test_a_scored_trial_reports_activity_and_keeps_the_trajectory_only_when_asked():
+    settings = TrialSettings(make_task("y-"), MODE_WEIGHTS["fast"], duration=DURATION)
+    active = np.zeros((4, 25), bool)
+    for tick, n in enumerate((1, 2, 3, 4)):
+        active[tick, :n] = True
+    params = np.linspace(0.1, 0.8, 8)
+    result = score_trial(settings, SurfaceConfig(), params, _trajectory(), START_POS, rpy_quat(0, 0, START_YAW), active)
+    info = result.info
+    assert info["mean_active_modules"] == 2.5 and info["feasible"] is True and info["object_left_surface"] is False
+    assert info["task"] == "y-" and "trajectory" not in info and info["v"] == pytest.approx(0.02, abs=1e-15)
+    np.testing.assert_array_equal(info["params"], params)
+    params[0] = 9.0
+    assert info["params"][0] == 0.1  # a copy
+
+
+def test_an_infeasible_set_is_answered_with_j_1_and_nothing_moved():
+    settings = TrialSettings(make_task("cw"), MODE_WEIGHTS["smooth"], duration=DURATION)
+    params = np.linspace(0.1, 0.8, 8)
+    result = infeasible_result(settings, params)
+    info = result.info
+    assert result.reward == -1.0 and info["J"] == 1.0
+    assert {name: info[name] for name in METRIC_NAMES} == {name: 0.0 for name in METRIC_NAMES}
+    assert info["reward_terms"] == {"alpha_v": 0.0, "beta_omega": 0.0, "gamma_tilt": 0.0, "varsigma_z": 0.0}
+    assert info["feasible"] is False and info["object_left_surface"] is False
+    assert info["mean_active_modules"] == 0.0 and info["task"] == "cw" and info["weights"] == (-0.2, 0.3, 0.3, 0.3)
+    np.testing.assert_array_equal(info["params"], params)
+
+
+def test_object_left_surface_past_the_outer_plate_edges_or_down_to_the_bases():
+    """3 rows x 4 columns: centres span x 0..0.36 m, y 0..0.24 m; plates reach 50 mm further;
+    B joints (the module bases' tops) at z = 40 mm."""
+    surface = SurfaceConfig(rows=3, cols=4)
+    cases = {(0.1, 0.1, 0.09): False, (-0.0499, 0.1, 0.09): False, (-0.0501, 0.1, 0.09): True,
+             (0.4099, 0.1, 0.09): False, (0.4101, 0.1, 0.09): True, (0.1, -0.0501, 0.09): True,
+             (0.3, 0.2899, 0.09): False, (0.3, 0.2901, 0.09): True, (0.1, 0.1, 0.0401): False,
+             (0.1, 0.1, 0.0399): True}
+    for pos, left in cases.items():
+        trajectory = np.array([[0.1, 0.1, 0.09], pos, [0.1, 0.1, 0.09]])
+        assert object_left_surface(surface, trajectory) is left, pos
+
+
+def test_context_observation_is_the_trial_setting():
+    surface = SurfaceConfig(rows=3, cols=3, friction=0.4)
+    for task, tail in (("y-", [0.0, -1.0, 0.0]), ("x+", [1.0, 0.0, 0.0]), ("cw", [0.0, 0.0, -1.0]),
+                       ("ccw", [0.0, 0.0, 1.0])):
+        settings = TrialSettings(make_task(task), MODE_WEIGHTS["fast"], start_xy=(0.1, 0.2), start_yaw=0.3)
+        obs = context_observation(OBJECTS["ii"], settings, surface)  # 200 x 200 x 10 mm, 172 g
+        assert obs.dtype == np.float64
+        np.testing.assert_allclose(obs, [0.2, 0.2, 0.01, 0.172, 0.1, 0.2, 0.3, 0.4, *tail], rtol=1e-15)
+
+
+def test_trial_spaces_bound_the_action_by_table_1_and_the_context_by_the_surface():
+    surface = SurfaceConfig(rows=3, cols=4)
+    action, observation = trial_spaces(surface, parameter_bounds(-1))
+    assert action.dtype == observation.dtype == np.float64 and action.shape == (8,) and observation.shape == (11,)
+    np.testing.assert_array_equal(action.low, [0.005, 0.35, 0.1, 0.02, -0.26, math.pi, 0.0, 0.1])
+    np.testing.assert_array_equal(action.high, [0.04, 0.79, 0.8, 0.04, 0.26, 2 * math.pi, 2 * math.pi, 0.5])
+    extent = 0.48  # the longer side: 4 modules x 120 mm
+    np.testing.assert_allclose(observation.low, [0, 0, 0, 0, -extent, -extent, -math.pi, 0, -1, -1, -1], rtol=1e-15)
+    np.testing.assert_allclose(observation.high, [5, 5, 5, 100, extent, extent, math.pi, 10, 1, 1, 1], rtol=1e-15)
