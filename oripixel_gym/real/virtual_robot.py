@@ -37,7 +37,7 @@ import mujoco
 import numpy as np
 
 from .. import constants as C
-from ..config import TRIAL_PARTS, EnvConfig, add_arguments, given_arguments
+from ..config import TRIAL_PARTS, EnvConfig, add_arguments, field_names, given_arguments
 from ..simulation import SurfaceSimulator
 from ..trial import TrialSettings
 from . import xl320
@@ -215,7 +215,8 @@ def _host_port(text: str) -> tuple[str, int]:
 
 # OriPixel-v0 settings of the simulated surface and object: options, defaults and ranges from
 # oripixel_gym.config (the same as OriPixel-v0's and the env's).
-ENV_OPTIONS = ("rows", "cols", "timestep", "obj", "task", "start_xy", "start_yaw", "settle", "friction")
+# Every surface setting (physics preset included) and where the object starts.
+ENV_OPTIONS = (*field_names("surface"), "obj", "task", "start_xy", "start_yaw", "settle")
 
 
 def build_parser() -> argparse.ArgumentParser:
