@@ -1,6 +1,7 @@
 """oripixel-gym: the Ori-Pixel origami robot surface as Gymnasium environments.
 
-``import oripixel_gym`` registers ``OriPixel-v0`` (simulation, one CPG trial per episode) and
+``import oripixel_gym`` registers ``OriPixel-v0`` (simulation, one CPG trial per episode),
+``OriPixelGoal-v0`` (simulation, closed loop: a decision every CPG period towards a goal pose) and
 ``OriPixelReal-v0`` (the prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real``
 extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
 """
@@ -20,6 +21,9 @@ __version__ = "0.1.0"
 if "OriPixel-v0" not in registry:
     register(id="OriPixel-v0", entry_point="oripixel_gym.envs.oripixel_v0:OriPixelEnv",
              vector_entry_point="oripixel_gym.envs.vector:make_oripixel_vector")
+if "OriPixelGoal-v0" not in registry:
+    register(id="OriPixelGoal-v0", entry_point="oripixel_gym.envs.oripixel_goal_v0:OriPixelGoalEnv",
+             vector_entry_point="oripixel_gym.envs.vector:make_goal_vector")
 if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 

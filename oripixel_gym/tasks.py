@@ -141,3 +141,95 @@ def default_start_xy(task: Task, rows: int, cols: int, pitch: float) -> np.ndarr
         return centre - pitch / 2.0 * (np.array([cols, rows]) % 2 == 1)
     margin = np.maximum(np.array([cols - 1, rows - 1]) / 2.0 - 1.0, 0.0) * pitch
     return centre - task.direction * margin
+
+
+# --- any world direction (the closed-loop env, OriPixelGoal-v0) ---------------------------------
+def _wrap(angle: float) -> float:
+    """``angle`` [rad] wrapped into [-pi, pi)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def axis_drive_angle(axis: str) -> float:
+    """World angle [rad] of the direction a CPG with sigma in [0, pi] drives at ``AXIS_AZIMUTH[axis]``."""
+    unit = 0.0 if axis == "x" else math.pi / 2.0
+    return unit if POSITIVE_SIGMA_DRIVES[axis] > 0 else _wrap(unit + math.pi)
+
+
+def world_direction_azimuth(angle: float, sigma_sign: int) -> float:
+    """Tilt azimuth (kinematic frame) that drives the object towards the world angle ``angle`` [rad]
+    with sigma of ``sigma_sign``: the four-axis rule of :func:`direction_azimuth`, turned.
+
+    The kinematic frame is a fixed rotation of the world frame, so turning the commanded direction
+    turns the tilt azimuth by the same angle. From the X entry of the rule: sigma in [0, pi] at
+    ``AXIS_AZIMUTH["x"]`` drives :func:`axis_drive_angle` ``("x")``, hence
+    ``azimuth = AXIS_AZIMUTH["x"] + (angle - axis_drive_angle("x"))``, plus pi for sigma in [pi, 2 pi].
+    The Y entry follows from the same formula (``tests/test_goal_plan.py``). On the four axis
+    directions (within 1e-9 rad) the value is exactly :func:`direction_azimuth`'s, so the plan
+    reproduces :class:`TranslationPlan` bit for bit.
+    """
+    for axis in ("x", "y"):
+        for world_sign in (+1, -1):
+            axis_angle = (0.0 if axis == "x" else math.pi / 2.0) + (0.0 if world_sign > 0 else math.pi)
+            if abs(_wrap(angle - axis_angle)) < 1e-9:
+                return direction_azimuth(axis, world_sign, sigma_sign)
+    flip = 0.0 if sigma_sign > 0 else math.pi
+    return AXIS_AZIMUTH["x"] + _wrap(angle - axis_drive_angle("x") + flip)
+
+
+class TwistPlan:
+    """Translation towards any world direction blended with rotation about the object's centre.
+
+    Every module pushes along its own world direction
+    ``d_k = (1 - |rotation|) u(direction) + rotation t_k``, with ``u`` the commanded unit vector
+    and ``t_k`` the counter-clockwise unit tangent at the module around the object's centre
+    (``rotation`` in [-1, 1], +1 counter-clockwise); its tilt azimuth follows ``d_k`` by
+    :func:`world_direction_azimuth`. Modules within ``dead_band`` of the centre get no tangent; a
+    module whose ``|d_k|`` is below ``min_drive`` rests. Groups are the checkerboard of Fig. 3(c)
+    (for rotation, the diagonal pairs of Fig. 3(d)). With ``rotation = 0`` the plan is
+    :class:`TranslationPlan`'s (two roles, one azimuth) for any direction.
+
+    The roles are fixed when the plan is made (``object_xy``: the object's centre then; the
+    closed-loop env makes one plan per decision period); :meth:`assign_roles` gives every module
+    the role of its group whose direction is nearest the module's direction for the object's
+    centre at that instant.
+    """
+
+    def __init__(self, direction: float, rotation: float, sigma_sign: int, grid_index: np.ndarray,
+                 module_xy: np.ndarray, object_xy: np.ndarray, dead_band: float = GRID_PITCH / 4.0,
+                 min_drive: float = 0.2):
+        self.direction, self.rotation = float(direction), float(np.clip(rotation, -1.0, 1.0))
+        self.sigma_sign, self.dead_band, self.min_drive = int(sigma_sign), float(dead_band), float(min_drive)
+        if self.rotation == 0.0:
+            azimuth = world_direction_azimuth(self.direction, self.sigma_sign)
+            self.roles = (Role(0, azimuth), Role(1, azimuth))
+            self.role_angles = np.array([self.direction, self.direction])
+            return
+        groups = grid_index.sum(axis=1) % 2
+        angles, drive = self.module_directions(module_xy, object_xy)
+        keys = sorted({(int(g), round(float(a), 9)) for g, a, ok in zip(groups, angles, drive) if ok})
+        self.roles = tuple(Role(g, world_direction_azimuth(a, self.sigma_sign)) for g, a in keys) or (
+            Role(0, world_direction_azimuth(self.direction, self.sigma_sign)),)
+        self.role_angles = np.array([a for _, a in keys] or [self.direction])
+
+    def module_directions(self, module_xy: np.ndarray, object_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World angle (M,) [rad] of every module's push and whether it drives (``|d_k| >= min_drive``)."""
+        r = np.asarray(module_xy, float) - np.asarray(object_xy, float)
+        dist = np.hypot(r[:, 0], r[:, 1])
+        tangent = np.stack([-r[:, 1], r[:, 0]], axis=1) / np.maximum(dist, 1e-12)[:, None]
+        tangent[dist < self.dead_band] = 0.0
+        u = np.array([math.cos(self.direction), math.sin(self.direction)])
+        d = (1.0 - abs(self.rotation)) * u + self.rotation * tangent
+        return np.arctan2(d[:, 1], d[:, 0]), np.hypot(d[:, 0], d[:, 1]) >= self.min_drive
+
+    def assign_roles(self, grid_index: np.ndarray, module_xy: np.ndarray, object_xy: np.ndarray) -> np.ndarray:
+        """Role of every module: its checkerboard group's role nearest its direction; NO_ROLE if it rests."""
+        groups = grid_index.sum(axis=1) % 2
+        if self.rotation == 0.0:
+            return groups
+        angles, drive = self.module_directions(module_xy, object_xy)
+        role_group = np.array([r.group for r in self.roles])
+        gap = np.abs(np.angle(np.exp(1j * (angles[:, None] - self.role_angles[None, :]))))
+        gap = np.where(role_group[None, :] == groups[:, None], gap, np.inf)
+        best = gap.argmin(axis=1)
+        ok = drive & np.isfinite(gap[np.arange(len(best)), best])
+        return np.where(ok, best, NO_ROLE)

@@ -1,7 +1,9 @@
-"""Gymnasium environments of Ori-Pixel: ``OriPixel-v0`` (one CPG trial per episode)."""
+"""Gymnasium environments of Ori-Pixel: ``OriPixel-v0`` (one CPG trial per episode) and
+``OriPixelGoal-v0`` (closed loop, one decision per CPG period)."""
 
 from ..config import default_config
 from .common import jsonable
+from .oripixel_goal_v0 import OriPixelGoalEnv, goal_default_config
 from .oripixel_v0 import OriPixelEnv
 
-__all__ = ["OriPixelEnv", "default_config", "jsonable"]
+__all__ = ["OriPixelEnv", "OriPixelGoalEnv", "default_config", "goal_default_config", "jsonable"]

@@ -1,0 +1,322 @@
+"""``OriPixelGoal-v0``: closed-loop object manipulation, one decision per CPG period."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from ..config import GOAL_SETTINGS, EnvConfig, GoalConfig, field_names, validate_start_xy, PARTS
+from ..cpg import PARAM_NAMES, CPGParams
+from ..closed_loop import ClosedLoopSurface, residual_params, sigma_sign
+from ..geometry import quat_to_rpy, yaw_of
+from ..simulation import SurfaceSimulator
+from ..tasks import TwistPlan, default_start_xy, make_task
+from ..trial import object_left_surface
+from .common import EpisodeContext, Rendering, check_normalized, context_info
+
+ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
+OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
+                     "yaw_rate", "object_x", "object_y", "phase_sin", "phase_cos", "size_x", "size_y",
+                     "size_z", "mass", "friction")
+RESET_OPTIONS = ("start_xy", "start_yaw", "goal_xy", "goal_yaw")
+# Trial settings of OriPixel-v0 that have no meaning here (the CPG runs until the goal or the time limit).
+NOT_GOAL_ARGUMENTS = ("task", "mode", "weights", "duration", "normalize_actions")
+MAX_SPEED = 1.0  # m/s, observation bound (the health limit of the object's speed)
+MAX_YAW_RATE = 10.0  # rad/s, observation bound
+
+
+def _wrap(angle: float) -> float:
+    return float(np.angle(np.exp(1j * angle)))
+
+
+def goal_default_config() -> dict[str, Any]:
+    """Keyword arguments of ``OriPixelGoal-v0`` and their defaults."""
+    from dataclasses import fields
+
+    from ..config import iter_settings
+
+    shared = {name: default for name, default, _ in iter_settings() if name not in NOT_GOAL_ARGUMENTS}
+    return {**{f.name: f.default for f in fields(GoalConfig)}, **shared}
+
+
+class OriPixelGoalEnv(gym.Env):
+    """Move the object to a goal pose on the Ori-Pixel surface by modulating the CPG, one period at a time.
+
+    ## Description
+    Closed-loop control in the style of Policies Modulating Trajectory Generators (PMTG): the
+    paper's CPG keeps running (its phase is integrated, so no change ever jumps the servos), and
+    every decision period the policy sets a residual on a base parameter set, the world direction
+    of travel and a rotation command. Every module's tilt azimuth follows its push direction by
+    the four-axis rule of ``OriPixel-v0`` turned to any angle
+    (:func:`oripixel_gym.tasks.world_direction_azimuth`; a sweep in 30 deg steps moves object i
+    within 0.2 deg of the command, ``python -m oripixel_gym.envs.sweep``). Module activation is the paper's contact-ratio rule at
+    ``control_rate``. The simulation is ``OriPixel-v0``'s model; :mod:`oripixel_gym.closed_loop`
+    does the stepping.
+
+    ## Action space
+    ``Box(-1, 1, (10,), float32)``:
+
+    | index | name | meaning |
+    |-------|------|---------|
+    | 0-7 | residual_h_amp .. residual_epsilon | ``params = base + a * residual_scale * width`` (Table I widths; sigma's is pi), clipped onto Table I with sigma in the base set's interval |
+    | 8 | direction | world direction of travel, ``pi * a`` [rad] (0: +X, 0.5: +Y, +-1: -X, -0.5: -Y) |
+    | 9 | rotation | rotation command: each module pushes along ``(1 - abs(a)) u(direction) + a t``, ``t`` the counter-clockwise tangent about the object's centre (+1: turn counter-clockwise on the spot) |
+
+    With ``fixed_task`` set, entries 8 and 9 are ignored and the task's plan of ``OriPixel-v0`` is
+    driven. A residual whose CPG leaves the IK workspace at any physics step of the period is
+    pulled back towards the base set (then the base set's inclination is scaled down; last
+    resort: the rest pose); ``info`` says what was done, nothing raises. A NaN or a value outside
+    [-1, 1] (beyond rounding) raises ``ValueError`` naming the entry.
+
+    ## Observation space
+    ``Box(16,)`` float32: goal minus object centre x, y [m] (world frame); sin, cos of the yaw
+    error (goal yaw - object yaw); object velocity x, y [m/s] and yaw rate [rad/s] over the last
+    period; object centre relative to the surface centre x, y [m]; sin, cos of the CPG phase;
+    the context: object size x, y, z [m], mass [kg], friction. Values are clipped into the bounds.
+
+    ## Rewards
+    Per step: ``position_weight * (d_before - d_after) + yaw_weight * (|e_before| - |e_after|)``
+    (d: distance to the goal [m], e: yaw error [rad]) ``- tilt_weight * (max|roll| + max|pitch|)
+    - z_weight * max|z - z0|`` over the period (the smoothness terms of Eq. 4, 0 by default),
+    ``+ success_reward`` on success, ``- failure_penalty`` when the object leaves the surface or
+    the physics is unhealthy (then the progress terms are 0). ``info["reward_terms"]`` has each term.
+
+    ## Starting state
+    As ``OriPixel-v0``: the object settled at ``start_xy`` (default: the surface centre, or
+    ``fixed_task``'s default start) with yaw ``start_yaw``, every servo at 45 deg; randomised per
+    episode with ``start_noise`` and the ``*_range`` arguments. The goal is drawn from the reset
+    seed: at a distance in ``goal_distance_range`` in a uniformly drawn direction (along the
+    task's direction with a translation ``fixed_task``; at the start, turned in the task's sense,
+    for ``cw`` / ``ccw``), clipped onto the surface, with yaw ``start_yaw`` plus a draw from
+    ``goal_yaw_range``. Reset options ``goal_xy`` / ``goal_yaw`` set it.
+
+    ## Episode end
+    Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
+    of its yaw at every control tick of a whole period, ``info["is_success"]``), the object
+    leaving the surface, or unhealthy physics (``info["healthy"] = False`` and
+    ``info["unhealthy_reason"]``). Truncated: ``max_time`` seconds of CPG.
+
+    ## Arguments
+    Defaults in brackets. The goal env's own (:class:`oripixel_gym.config.GoalConfig`):
+    ``decision_period`` [s; None = one CPG cycle at the commanded frequency, 1.43 s for the
+    default base set], ``max_time`` [30 s], ``base_params`` ["fast/Y+"; a published "mode/label",
+    a ``best.json`` of ``oripixel-optimize`` or 8 numbers], ``residual_scale`` [0.1],
+    ``fixed_task`` [None; x+ .. ccw], ``transition`` [0.1 s], ``goal_distance_range``
+    [(0.03, 0.10) m], ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m],
+    ``success_yaw`` [3 deg], ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad],
+    ``tilt_weight`` [0 /rad], ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10].
+    From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
+    ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
+    object pose and servo targets every physics step of the period, numpy arrays), the context
+    ranges, every physics argument (``physics="fast"`` is about 4-6x cheaper), ``render_mode``
+    ("rgb_array" or "human"), ``width``, ``height``. ``task``, ``mode``, ``weights``, ``duration``
+    and ``normalize_actions`` are not arguments here (the action is always normalised).
+
+    ## Info
+    JSON-friendly (but ``trajectory``): ``distance`` [m], ``yaw_error`` [rad], ``is_success``,
+    ``object_left_surface``, ``healthy``, ``unhealthy_reason``, ``health``, ``time`` [s],
+    ``period`` [s], ``params`` (the CPG parameters run), ``residual_fraction``,
+    ``inclination_scale``, ``clipped``, ``fallback``, ``direction`` [rad], ``rotation``,
+    ``reward_terms``, ``object_xy``, ``object_yaw``, ``goal_xy``, ``goal_yaw``,
+    ``mean_active_modules``, ``context``.
+
+    ## Version History
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+
+    def __init__(self, **kwargs):
+        goal_kwargs = {name: kwargs.pop(name) for name in list(kwargs) if name in GOAL_SETTINGS}
+        rejected = sorted(set(kwargs) & set(NOT_GOAL_ARGUMENTS))
+        allowed = sorted(set(GOAL_SETTINGS) | {n for part in PARTS for n in field_names(part)}
+                         - set(NOT_GOAL_ARGUMENTS))
+        unknown = sorted(set(kwargs) - set(allowed) - set(rejected))
+        if rejected or unknown:
+            raise TypeError(f"unknown argument(s) {rejected + unknown} for OriPixelGoal-v0; the arguments are {allowed}")
+        self.goal_config = GoalConfig(**goal_kwargs)
+        self.env_config = EnvConfig.from_kwargs(**kwargs)
+        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
+        trial, options = self.env_config.trial, self.env_config.options
+        self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
+        self.record_trajectory = trial.record_trajectory
+        self.base_params = self.goal_config.params
+        self.sigma_sign = sigma_sign(self.base_params)
+        self.fixed_task = None
+        if self.goal_config.fixed_task is not None:
+            self.fixed_task = make_task(self.goal_config.fixed_task)
+            if self.fixed_task.sigma_sign != self.sigma_sign:
+                raise ValueError(f"base_params has sigma = {self.base_params[5]:.4g} rad, outside the interval task "
+                                 f"{self.fixed_task.name} drives with (oripixel_gym.PUBLISHED_TASK names the task of "
+                                 f"each published set)")
+        if trial.start_xy is not None:
+            self._nominal_start = trial.start_xy
+        elif self.fixed_task is not None:
+            start = default_start_xy(self.fixed_task, self.config.rows, self.config.cols, self.config.pitch)
+            self._nominal_start = (float(start[0]), float(start[1]))
+        else:
+            self._nominal_start = tuple(float(v) for v in self.config.extent / 2.0)
+        self.simulator = SurfaceSimulator(self.config, self.obj)
+        self.context = EpisodeContext(self.simulator, self.obj, self.config, trial.start_yaw, self.env_config.context,
+                                      options.start_noise)
+        self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition)
+        self._rendering = Rendering(self.render_mode, self.width, self.height)
+        self.action_space = spaces.Box(-1.0, 1.0, (len(ACTION_NAMES),), np.float32)
+        span = float(max(self.config.extent)) + 1.0
+        high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
+                        np.float32)
+        low = np.array([-span, -span, -1, -1, -MAX_SPEED, -MAX_SPEED, -MAX_YAW_RATE, -span, -span, -1, -1, 0, 0, 0, 0, 0],
+                       np.float32)
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
+        self.goal_xy = np.array(self._nominal_start)
+        self.goal_yaw = 0.0
+        self._velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
+
+    # --- MuJoCo handles ------------------------------------------------------------------------------
+    @property
+    def model(self) -> mujoco.MjModel:
+        """The compiled MuJoCo model (changed in place by context randomisation)."""
+        return self.simulator.model
+
+    @property
+    def data(self) -> mujoco.MjData:
+        """The simulator's ``MjData``."""
+        return self.simulator.data
+
+    # --- pose, goal, observation ----------------------------------------------------------------------
+    def _pose(self) -> tuple[np.ndarray, float]:
+        pos, quat = self.simulator.object_pose()
+        return pos, yaw_of(quat)
+
+    def _errors(self, xy: np.ndarray, yaw: float) -> tuple[float, float]:
+        """Distance [m] to the goal and yaw error [rad] (goal - object, wrapped)."""
+        return float(np.hypot(*(self.goal_xy - xy[:2]))), _wrap(self.goal_yaw - yaw)
+
+    def _observation(self) -> np.ndarray:
+        pos, yaw = self._pose()
+        ctx = self.context.current
+        error = _wrap(self.goal_yaw - yaw)
+        phase = 0.0 if self.loop.segment is None else self.loop.segment.phase(self.loop.k)
+        centre = self.config.extent / 2.0
+        obs = np.array([*(self.goal_xy - pos[:2]), math.sin(error), math.cos(error), *self._velocity,
+                        *(pos[:2] - centre), math.sin(phase), math.cos(phase), *ctx.obj.footprint_xy, ctx.obj.height,
+                        ctx.obj.mass, ctx.friction])
+        obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
+        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+
+    def _draw_goal(self, start_xy: tuple[float, float], start_yaw: float, options: dict[str, Any]) -> None:
+        u = self.np_random.random(3)  # always three draws: distance, direction, yaw
+        g = self.goal_config
+        distance = g.goal_distance_range[0] + u[0] * (g.goal_distance_range[1] - g.goal_distance_range[0])
+        yaw_offset = g.goal_yaw_range[0] + u[2] * (g.goal_yaw_range[1] - g.goal_yaw_range[0])
+        angle = -math.pi + 2.0 * math.pi * u[1]
+        task = self.fixed_task
+        if task is not None and task.is_rotation:
+            distance, yaw_offset = 0.0, task.rotation_sense * abs(yaw_offset)
+        elif task is not None:
+            angle = math.atan2(task.direction[1], task.direction[0])
+        goal = np.asarray(start_xy) + distance * np.array([math.cos(angle), math.sin(angle)])
+        self.goal_xy = np.clip(goal, 0.0, self.config.extent)
+        self.goal_yaw = _wrap(start_yaw + yaw_offset)
+        if "goal_xy" in options:
+            self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.config))
+        if "goal_yaw" in options:
+            value = float(options["goal_yaw"])
+            if not math.isfinite(value):
+                raise ValueError(f"goal_yaw must be a finite angle in rad, got {options['goal_yaw']!r}")
+            self.goal_yaw = _wrap(value)
+
+    def _goal_info(self, xy: np.ndarray, yaw: float) -> dict[str, Any]:
+        distance, error = self._errors(xy, yaw)
+        return {"distance": distance, "yaw_error": error, "object_xy": (float(xy[0]), float(xy[1])),
+                "object_yaw": float(yaw), "goal_xy": (float(self.goal_xy[0]), float(self.goal_xy[1])),
+                "goal_yaw": float(self.goal_yaw)}
+
+    # --- gym API -------------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = sorted(set(options) - set(RESET_OPTIONS))
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; the options are {list(RESET_OPTIONS)}")
+        context = self.context.draw(self.np_random, self._nominal_start, options)
+        problem = self.simulator.reset_to_settled(context.start_xy, context.start_yaw, self.env_config.trial.settle)
+        self.loop.begin(problem)
+        self._draw_goal(context.start_xy, context.start_yaw, options)
+        self._velocity = np.zeros(3)
+        pos, yaw = self._pose()
+        info = {**self._goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
+        return self._observation(), info
+
+    def _plan(self, action: np.ndarray, centre_xy: np.ndarray):
+        if self.fixed_task is not None:
+            return self.fixed_task.plan, None, 0.0
+        direction, rotation = math.pi * float(action[8]), float(action[9])
+        layout = self.simulator.layout
+        plan = TwistPlan(direction, rotation, self.sigma_sign, layout.grid_index, layout.module_xy, centre_xy)
+        return plan, direction, rotation
+
+    def step(self, action):
+        a = check_normalized(action, ACTION_NAMES)
+        g = self.goal_config
+        pos_before, yaw_before = self._pose()
+        d_before, e_before = self._errors(pos_before, yaw_before)
+        plan, direction, rotation = self._plan(a, pos_before[:2])
+        proposed = residual_params(self.base_params, a[:8], g.residual_scale)
+        period = g.decision_period if g.decision_period is not None else 1.0 / CPGParams.from_vector(proposed).f
+        n_ticks = self.loop.ticks_for(period)
+        command, fit = self.loop.fit_command(self.base_params, proposed, plan, n_ticks * self.loop.steps_per_tick)
+        self.loop.set_command(command)
+        record = self.loop.run(n_ticks, self._rendering.frame_callback(self.simulator.model), self.metadata["render_fps"],
+                               record_controls=self.record_trajectory)
+        pos, yaw = self._pose()
+        d_after, e_after = self._errors(pos, yaw)
+        problem = record.problem
+        left = object_left_surface(self.simulator.config, record.pos) if problem is None else False
+        inside = [(np.hypot(*(self.goal_xy - p[:2])) <= g.success_distance) and
+                  abs(_wrap(self.goal_yaw - y)) <= g.success_yaw for p, y in zip(record.tick_pos, record.tick_yaw)]
+        success = problem is None and not left and all(inside)
+        rpy = quat_to_rpy(record.quat)
+        terms = {
+            "position_progress": g.position_weight * (d_before - d_after),
+            "yaw_progress": g.yaw_weight * (abs(e_before) - abs(e_after)),
+            "tilt": -g.tilt_weight * float(np.abs(rpy[:, 0]).max() + np.abs(rpy[:, 1]).max()),
+            "z": -g.z_weight * float(np.abs(record.pos[:, 2] - self.loop.start_pos[2]).max()),
+            "success": g.success_reward if success else 0.0,
+            "failure": -g.failure_penalty if (left or problem is not None) else 0.0,
+        }
+        if problem is not None:
+            terms = {name: (value if name == "failure" else 0.0) for name, value in terms.items()}
+        yaws = np.unwrap(np.concatenate([[yaw_of(record.start_quat)], record.tick_yaw]))
+        self._velocity = np.array([*((record.pos[-1, :2] - record.start_pos[:2]) / record.duration),
+                                   (yaws[-1] - yaws[0]) / record.duration])
+        terminated = bool(success or left or problem is not None)
+        truncated = bool(not terminated and self.loop.time >= g.max_time - 1e-9)
+        info = {**self._goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
+                "healthy": problem is None, "unhealthy_reason": problem, "health": record.health.figures(),
+                "time": self.loop.time, "period": record.duration,
+                "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
+                "inclination_scale": fit.inclination_scale, "clipped": fit.clipped, "fallback": fit.fallback,
+                "direction": direction, "rotation": rotation, "reward_terms": terms,
+                "mean_active_modules": float(record.active.sum(axis=1).mean()),
+                "context": context_info(self.context.current)}
+        if self.record_trajectory:
+            t0 = self.loop.time - record.duration
+            info["trajectory"] = {"t": t0 + self.loop.dt * np.arange(1, len(record.pos) + 1), "pos": record.pos,
+                                  "quat": record.quat, "controls": record.controls, "active": record.active}
+        return self._observation(), float(sum(terms.values())), terminated, truncated, info
+
+    def render(self):
+        if self.render_mode == "rgb_array":
+            return self._rendering.rgb(self.simulator.model, self.simulator.data)
+        if self.render_mode == "human":
+            self._rendering.human.frame(self.simulator.model, self.simulator.data)
+        return None
+
+    def close(self):
+        self._rendering.close()
