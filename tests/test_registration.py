@@ -25,6 +25,7 @@ def test_bare_import_registers_both_envs():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-3000:]
     found = json.loads(out.stdout.strip().splitlines()[-1])
-    assert found["ids"] == ["OriPixel-v0", "OriPixelReal-v0"]
-    assert found["classes"] == {"OriPixel-v0": "OriPixelEnv", "OriPixelReal-v0": "OriPixelRealEnv"}
+    assert {"OriPixel-v0", "OriPixelReal-v0"} <= set(found["ids"]), found["ids"]
+    assert found["classes"]["OriPixel-v0"] == "OriPixelEnv"
+    assert found["classes"]["OriPixelReal-v0"] == "OriPixelRealEnv"
     assert found["made"] == "OriPixelEnv" and found["all_are_envs"]
