@@ -20,7 +20,7 @@ module activation, scoring and the observation see it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Callable
 
 import mujoco
@@ -30,22 +30,9 @@ from . import constants as C
 from .config import ContextRanges, SurfaceConfig
 from .objects import BoxObject, CylinderObject, SurfaceObject
 from .simulation import SettleCache, SettledState, SurfaceSimulator
+from .trial import Context
 
 N_DRAWS = 7  # uniform draws per context, always in this order: scale x, scale y, mass, friction, offset x, offset y, yaw
-
-
-@dataclass(frozen=True)
-class Context:
-    """One episode's object, friction and start pose."""
-
-    obj: SurfaceObject
-    friction: float
-    start_xy: tuple[float, float]  # m, object centre
-    start_yaw: float  # rad
-
-    def physics_key(self) -> tuple:
-        """Everything of the context that changes the model (and so the settled state), as a hashable key."""
-        return (type(self.obj).__name__, *sorted(vars(self.obj).items()), float(self.friction))
 
 
 def _uniform(u: float, bounds: tuple[float, float] | None, nominal: float) -> float:

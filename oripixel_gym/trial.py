@@ -18,7 +18,7 @@ from .config import EnvConfig, SurfaceConfig
 from .cpg import parameter_bounds
 from .geometry import B_JOINT_HEIGHT
 from .metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
-from .objects import SurfaceObject
+from .objects import SurfaceObject, object_to_dict
 from .tasks import Task
 
 
@@ -45,6 +45,26 @@ class TrialSettings:
     @property
     def action_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         return parameter_bounds(self.task.sigma_sign)
+
+
+@dataclass(frozen=True)
+class Context:
+    """One episode's object, friction and start pose."""
+
+    obj: SurfaceObject
+    friction: float
+    start_xy: tuple[float, float]  # m, object centre
+    start_yaw: float  # rad
+
+    def physics_key(self) -> tuple:
+        """Everything of the context that changes the model (and so the settled state), as a hashable key."""
+        return (type(self.obj).__name__, *sorted(vars(self.obj).items()), float(self.friction))
+
+
+def context_info(context: Context) -> dict[str, Any]:
+    """The context as JSON-friendly ``info`` entries."""
+    return {"start_xy": (float(context.start_xy[0]), float(context.start_xy[1])), "start_yaw": float(context.start_yaw),
+            "object": object_to_dict(context.obj), "friction": float(context.friction)}
 
 
 @dataclass

@@ -14,7 +14,8 @@ from oripixel_gym import PUBLISHED_PARAMS, BoxObject, CylinderObject
 from oripixel_gym.config import ContextRanges, SurfaceConfig
 from oripixel_gym.model import build_model
 from oripixel_gym.objects import OBJECTS
-from oripixel_gym.randomization import Context, apply_context, sample_context
+from oripixel_gym.randomization import apply_context, sample_context
+from oripixel_gym.trial import Context
 from oripixel_gym.simulation import SurfaceSimulator
 from small_envs import SMALL_SURFACE
 

@@ -16,7 +16,8 @@ import numpy as np
 
 from ..config import ContextRanges, SurfaceConfig, check_setting, validate_start_xy
 from ..objects import BoxObject, CylinderObject, SurfaceObject, object_to_dict
-from ..randomization import Context, ContextSimulator, sample_context
+from ..randomization import ContextSimulator, sample_context
+from ..trial import Context
 from ..simulation import SurfaceSimulator
 
 # A normalised action this far outside [-1, 1] (a float32 rounding, an affine rescaling) is clipped;
@@ -74,12 +75,6 @@ class EpisodeContext:
         self.switch.apply(context)
         self.current = context
         return context
-
-
-def context_info(context: Context) -> dict[str, Any]:
-    """The context as JSON-friendly ``info`` entries."""
-    return {"start_xy": (float(context.start_xy[0]), float(context.start_xy[1])), "start_yaw": float(context.start_yaw),
-            "object": object_to_dict(context.obj), "friction": float(context.friction)}
 
 
 # --- rendering ---------------------------------------------------------------------------------------

@@ -16,8 +16,8 @@ from ..closed_loop import ClosedLoopSurface, residual_params, sigma_sign
 from ..geometry import quat_to_rpy, yaw_of
 from ..simulation import SurfaceSimulator
 from ..tasks import TwistPlan, default_start_xy, make_task
-from ..trial import object_left_surface
-from .common import EpisodeContext, Rendering, check_normalized, context_info
+from ..trial import context_info, object_left_surface
+from .common import EpisodeContext, Rendering, check_normalized
 
 ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
 OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",

@@ -14,20 +14,11 @@ from ..config import EnvConfig
 from ..cpg import PARAM_NAMES, cpg_feasible, validate_params
 from ..evaluation import evaluate_trial
 from ..simulation import SurfaceSimulator
-from ..trial import TrialResult, TrialSettings, context_observation, infeasible_result, score_trial, trial_spaces
-from .common import EpisodeContext, Rendering, check_normalized, context_info, to_physical
+from ..trial import (TrialResult, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
+                     trial_spaces)
+from .common import EpisodeContext, Rendering, check_normalized, to_physical
 
 RESET_OPTIONS = ("start_xy", "start_yaw", "task")
-
-
-def randomize_start(rng: np.random.Generator, nominal_xy: tuple[float, float], noise: float,
-                    extent: np.ndarray) -> tuple[float, float]:
-    """Domain randomisation of the start pose: Gaussian offset of std ``noise`` [m] per axis,
-    clipped onto the span of the module centres (``extent`` (2,) [m]) so a start is always valid."""
-    if noise <= 0.0:
-        return nominal_xy
-    start = np.clip(np.asarray(nominal_xy) + rng.normal(0.0, noise, size=2), 0.0, extent)
-    return float(start[0]), float(start[1])
 
 
 class OriPixelEnv(gym.Env):

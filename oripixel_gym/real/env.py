@@ -22,11 +22,10 @@ from .. import constants as C
 from ..config import TRIAL_PARTS, EnvConfig
 from ..controller import CPGController, SurfaceLayout
 from ..cpg import cpg_feasible, validate_params
-from ..envs.common import context_info
 from ..geometry import yaw_of
 from ..metrics import Trajectory
-from ..randomization import Context
-from ..trial import TrialSettings, context_observation, infeasible_result, score_trial, trial_spaces
+from ..trial import (Context, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
+                     trial_spaces)
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
