@@ -31,7 +31,7 @@ from .backends import BACKEND_NAMES, DEFAULT_BACKEND
 from .journal import BEST_FILE, CSV_FILE, JOURNAL_FILE, PLOT_FILE, JournalError
 from .run_config import ENV_ARGUMENTS, RUN_OPTIONS, RunConfig, run_option_fields, validate_execution
 from .run_lock import RunLockedError
-from .runner import OptimizationResult, create_run, load_run, resume
+from .runner import OptimizationResult, cap_message, create_run, load_run, resume
 
 EXECUTION_OPTIONS = ("workers", "backend", "address")
 
@@ -72,8 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="oripixel-optimize",
         description="Optimise the 8 CPG parameters of Ori-Pixel for a task and mode (paper Sec. III-C) "
                     "with HEBO, CMA-ES or random search, journaling every evaluation.",
-        epilog="Infeasible suggestions (CPG outside the IK workspace) are not simulated but count toward "
-               "the budget. Without --resume the output folder must be new or empty; with --resume, "
+        epilog="Infeasible suggestions (CPG outside the IK workspace) are not simulated; by default they count "
+               "toward the budget (--infeasible free or project: the budget counts simulated trials). Without "
+               "--resume the output folder must be new or empty; with --resume, "
                "options that define the run may be repeated but not changed.")
     run = p.add_argument_group("run")
     run.add_argument("--out", required=True, type=Path, help="run folder (journal, best.json, CSV, plot)")
@@ -123,10 +124,18 @@ def resume_conflicts(args: argparse.Namespace, config: RunConfig) -> list[str]:
 def summary(result: OptimizationResult) -> str:
     """What the run found, as printed at its end: counts, the best evaluation, the files."""
     best = result.best
-    lines = [f"{len(result.records)} of {result.config.budget} evaluations"
-             + (" (stopped early: no improvement over the window)" if result.stopped_early else ""),
+    if result.config.counts_simulated:
+        head = (f"{result.n_simulated} of {result.config.budget} simulated trials, {len(result.records)} suggestions "
+                f"(cap {result.config.cap})")
+        if result.config.infeasible == "project":
+            head += f", {result.n_projected} projected into the IK workspace"
+    else:
+        head = f"{len(result.records)} of {result.config.budget} evaluations"
+    lines = [head + (" (stopped early: no improvement over the window)" if result.stopped_early else ""),
              f"{result.n_infeasible} infeasible (CPG outside the IK workspace, not simulated), "
              f"{result.n_unhealthy} unhealthy (simulation failed its health check, scored as infeasible)"]
+    if result.capped:
+        lines.append(cap_message(result.config, result.records))
     if best is not None:
         lines.append(f"best reward {best['reward']:.6g} (J = {best['J']:.6g}, v = {best['v']:.6g} m/s) "
                      f"at evaluation {best['i']}")

@@ -51,6 +51,10 @@ class Optimizer(ABC):
         """Free-parameter values (n, space.dim) in the env's units of optimiser coordinates."""
         return np.clip(np.asarray(coords, float), self.space.low, self.space.high)
 
+    def encode(self, values: np.ndarray) -> np.ndarray:
+        """Optimiser coordinates of free-parameter values (the inverse of :meth:`decode` on the box)."""
+        return np.clip(np.asarray(values, float), self.space.low, self.space.high)
+
     def state(self) -> dict[str, Any]:
         """JSON-serialisable state right after an ``ask`` that the observations alone do not give."""
         return {}

@@ -115,6 +115,10 @@ class CMAES(Optimizer):
         unit = np.clip(np.asarray(coords, float), 0.0, 1.0)
         return self.space.low + unit * (self.space.high - self.space.low)
 
+    def encode(self, values: np.ndarray) -> np.ndarray:
+        values = np.clip(np.asarray(values, float), self.space.low, self.space.high)
+        return (values - self.space.low) / (self.space.high - self.space.low)
+
     def restore(self, told, asked, state) -> None:
         """Replay: ask each generation again (same stream, same population), tell the journaled costs."""
         for coords, costs in told:

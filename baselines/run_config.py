@@ -11,7 +11,7 @@ import importlib.util
 import math
 import os
 from dataclasses import asdict, dataclass, field, fields, replace
-from typing import Any, Sequence
+from typing import Any, ClassVar, Sequence
 
 import numpy as np
 
@@ -19,6 +19,14 @@ from oripixel_gym.config import TRIAL_PARTS, EnvConfig, iter_settings
 
 from .backends import BACKEND_NAMES
 from .optimizers import OPTIMIZER_NAMES
+
+# What a suggestion whose CPG leaves the IK workspace costs the run (see baselines.runner):
+# "count": it is journaled, told and counts towards the budget (the budget bounds suggestions);
+# "free": it is journaled and told but the budget counts simulated trials only;
+# "project": it is first moved into the workspace (baselines.feasibility), the budget counts simulated trials.
+INFEASIBLE_MODES = ("count", "free", "project")
+# Default cap on the suggestions of a run that counts simulated trials only, as a multiple of the budget.
+DEFAULT_CAP_FACTOR = 20
 
 # OriPixel-v0 arguments a run may set: a trial's settings (what BatchEvaluator takes) but the
 # recording of trajectories; objects by their Table II name.
@@ -49,6 +57,15 @@ class RunConfig:
     seed: int = run_option(0, "optimiser seed", low=0)
     early_stop: int | None = run_option(None, "stop when the best of the last WINDOW evaluations is no better "
                                               "than the best before them (default: never)", low=1, metavar="WINDOW")
+    infeasible: str = run_option("count", "suggestions outside the IK workspace: 'count' towards the budget, "
+                                          "'free' (journaled and told, the budget counts simulated trials), or "
+                                          "'project' them into the workspace first", choices=INFEASIBLE_MODES)
+    max_suggestions: int | None = run_option(None, "with --infeasible free/project: stop after this many "
+                                                   f"suggestions even if the budget is not spent (default: "
+                                                   f"{DEFAULT_CAP_FACTOR} x budget)", low=1, metavar="N")
+
+    # Fields a run.json written before them may lack (read with their default).
+    OPTIONAL_FIELDS: ClassVar[tuple[str, ...]] = ("infeasible", "max_suggestions")
 
     def validated(self) -> "RunConfig":
         """This config checked (``ValueError`` naming the argument and its valid range) and
@@ -77,8 +94,15 @@ class RunConfig:
         _check_option("seed", self.seed)
         if self.early_stop is not None:
             _check_option("early_stop", self.early_stop)
+        if self.infeasible not in INFEASIBLE_MODES:
+            raise ValueError(f"infeasible must be one of {INFEASIBLE_MODES}, got {self.infeasible!r}")
+        if self.max_suggestions is not None:
+            _check_option("max_suggestions", self.max_suggestions)
+            if self.max_suggestions < self.budget:
+                raise ValueError(f"max_suggestions must be >= budget ({self.budget}), got {self.max_suggestions}")
         return replace(self, env=env, budget=int(self.budget), batch=int(self.batch), seed=int(self.seed),
-                       early_stop=None if self.early_stop is None else int(self.early_stop))
+                       early_stop=None if self.early_stop is None else int(self.early_stop),
+                       max_suggestions=None if self.max_suggestions is None else int(self.max_suggestions))
 
     def batch_size(self, k: int) -> int:
         """Number of evaluations in batch ``k`` (the last one is cut by the budget)."""
@@ -88,6 +112,29 @@ class RunConfig:
     def n_batches(self) -> int:
         return math.ceil(self.budget / self.batch)
 
+    @property
+    def counts_simulated(self) -> bool:
+        """True if the budget counts simulated trials only (infeasible suggestions are free)."""
+        return self.infeasible != "count"
+
+    @property
+    def cap(self) -> int:
+        """The most suggestions the run makes: the budget, or ``max_suggestions`` when only
+        simulated trials count."""
+        if not self.counts_simulated:
+            return self.budget
+        return self.max_suggestions if self.max_suggestions is not None else DEFAULT_CAP_FACTOR * self.budget
+
+    def counted(self, record: dict[str, Any]) -> int:
+        """How much of the budget one journal record used: 1, or (counting simulated trials) 1 if
+        it was simulated (feasible; an unhealthy trial ran too) and 0 if not."""
+        return 1 if not self.counts_simulated else int(bool(record.get("feasible", True)))
+
+    def next_batch_size(self, start: int, used: int) -> int:
+        """Size of the batch starting at evaluation ``start`` after ``used`` of the budget went:
+        the batch, cut so that the budget and the cap cannot be overrun (0: the run is over)."""
+        return max(0, min(self.batch, self.budget - used, self.cap - start))
+
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
 
@@ -96,7 +143,8 @@ class RunConfig:
         """The config ``to_json`` wrote (``KeyError`` naming a missing field, ``TypeError`` if not a dict)."""
         if not isinstance(data, dict) or not isinstance(data["env"], dict):
             raise TypeError("the run configuration and its env must be JSON objects")
-        return cls(**{f.name: data[f.name] for f in fields(cls)})
+        return cls(**{f.name: data[f.name] for f in fields(cls)
+                      if f.name in data or f.name not in cls.OPTIONAL_FIELDS})
 
 
 def run_option_fields() -> dict[str, Any]:

@@ -6,10 +6,16 @@ parallel on a backend, journals each evaluation as it finishes, tells the optimi
 J = -reward, and repeats until the budget is spent or (optionally) the best reward has not
 improved for a window of evaluations.
 
-Budget: every suggestion counts as one evaluation, including those whose CPG leaves the IK
-workspace. These are not simulated (the env scores them J = 1, reward -1, ``feasible`` False);
-they are journaled and told to the optimiser like any other, so it learns where the feasible
-region is, and the budget bounds the number of suggestions (and so the optimiser's own cost).
+Budget (``RunConfig.infeasible``): suggestions whose CPG leaves the IK workspace are not
+simulated (the env scores them J = 1, reward -1, ``feasible`` False); they are journaled and told
+to the optimiser like any other, so it learns where the feasible region is. With ``"count"`` (the
+default) they count towards the budget, which then bounds the number of suggestions. With
+``"free"`` the budget counts simulated trials only: each batch is cut to what is left of the
+budget, so a run ends with exactly ``budget`` simulated trials, or at the cap of
+``max_suggestions`` suggestions (``OptimizationResult.capped``, with a warning) if the optimiser
+keeps suggesting infeasible sets. ``"project"`` counts the same way but first moves each
+infeasible suggestion into the workspace (:mod:`baselines.feasibility`); the journal and the
+optimiser get the projected point (``projected`` True in its line).
 
 Resume guarantees every index 0..budget-1 is evaluated exactly once: the batch being evaluated
 is saved (``pending_batch.json``) before its first evaluation starts, so a resumed run finishes
@@ -26,6 +32,7 @@ from __future__ import annotations
 import math
 import os
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
@@ -42,6 +49,7 @@ from .journal import (BEST_FILE, CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE
                       PendingBatch, best_record, best_so_far, checked_evaluation, evaluation_record, params_vector,
                       read_journal, read_json, write_csv, write_json_atomic)
 from .optimizer_base import Optimizer
+from .feasibility import feasibility_check, project
 from .optimizers import make_optimizer
 from .plots import plot_convergence
 from .run_config import RunConfig, validate_execution
@@ -68,6 +76,17 @@ class OptimizationResult:
     records: list[dict[str, Any]] = field(repr=False)
     complete: bool  # budget spent or stopped early; False if interrupted
     stopped_early: bool
+    capped: bool = False  # stopped at the cap on suggestions before the budget of simulated trials was spent
+
+    @property
+    def n_simulated(self) -> int:
+        """Evaluations that were simulated (feasible ones, unhealthy included)."""
+        return sum(bool(r["feasible"]) for r in self.records)
+
+    @property
+    def n_projected(self) -> int:
+        """Suggestions moved into the IK workspace before evaluation (``infeasible="project"``)."""
+        return sum(bool(r.get("projected", False)) for r in self.records)
 
     @property
     def best(self) -> dict[str, Any] | None:
@@ -163,9 +182,10 @@ def create_run(out: str | os.PathLike, config: RunConfig) -> Path:
 
 def optimize(task: str = TrialConfig.task, mode: str | None = TrialConfig.mode, *, out: str | os.PathLike,
              budget: int = RunConfig.budget, batch: int = RunConfig.batch, optimizer: str = RunConfig.optimizer,
-             seed: int = RunConfig.seed, early_stop: int | None = RunConfig.early_stop, workers: int | None = None,
-             backend: str = DEFAULT_BACKEND, address: str | None = None, progress: bool = True,
-             **env_kwargs: Any) -> OptimizationResult:
+             seed: int = RunConfig.seed, early_stop: int | None = RunConfig.early_stop,
+             infeasible: str = RunConfig.infeasible, max_suggestions: int | None = RunConfig.max_suggestions,
+             workers: int | None = None, backend: str = DEFAULT_BACKEND, address: str | None = None,
+             progress: bool = True, **env_kwargs: Any) -> OptimizationResult:
     """Optimise the 8 CPG parameters for ``task`` and ``mode`` in a new run folder ``out``.
 
     Example (from a notebook)::
@@ -174,8 +194,8 @@ def optimize(task: str = TrialConfig.task, mode: str | None = TrialConfig.mode, 
         result = optimize(task="x+", mode="fast", budget=50, batch=8, out="runs/x", seed=0)
         result.best_reward, result.best_params
 
-    The run options (``budget``, ``batch``, ``optimizer``, ``seed``, ``early_stop``) are
-    :class:`RunConfig`'s, with its defaults. ``env_kwargs`` go to ``OriPixel-v0``: any setting of a
+    The run options (``budget``, ``batch``, ``optimizer``, ``seed``, ``early_stop``, ``infeasible``,
+    ``max_suggestions``) are :class:`RunConfig`'s, with its defaults. ``env_kwargs`` go to ``OriPixel-v0``: any setting of a
     trial in :mod:`oripixel_gym.config` (obj, duration [s], settle [s], friction, servo_kp, rows,
     cols, control_rate [Hz], ...). Everything is checked before any simulation (``ValueError``
     naming the bad argument). ``workers``: parallel evaluations (default: CPUs); ``backend``:
@@ -183,7 +203,8 @@ def optimize(task: str = TrialConfig.task, mode: str | None = TrialConfig.mode, 
     (``KeyboardInterrupt``) keeps every finished evaluation; :func:`resume` continues.
     """
     config = RunConfig(env={"task": task, "mode": mode, **env_kwargs}, optimizer=optimizer, budget=budget,
-                       batch=batch, seed=seed, early_stop=early_stop)
+                       batch=batch, seed=seed, early_stop=early_stop, infeasible=infeasible,
+                       max_suggestions=max_suggestions)
     validate_execution(workers, backend, address)
     run_dir = create_run(out, config)
     return resume(run_dir, workers=workers, backend=backend, address=address, progress=progress)
@@ -207,6 +228,28 @@ def _batch_coords(records: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray
     return np.array([r["x"] for r in records], dtype=float), np.array([r["J"] for r in records], dtype=float)
 
 
+def batch_layout(config: RunConfig, by_index: dict[int, dict[str, Any]]) -> tuple[list[tuple[int, int]], bool]:
+    """(start, size) of each batch whose place the journal fixes, and whether the layout stopped at
+    an incomplete batch.
+
+    A batch's size is :meth:`RunConfig.next_batch_size` of the budget used before it. Counting every
+    suggestion that is fixed in advance (the layout covers the whole budget); counting simulated
+    trials, a batch is placed only once every batch before it is journaled in full.
+    """
+    layout: list[tuple[int, int]] = []
+    start = used = 0
+    while True:
+        size = config.next_batch_size(start, used)
+        if size <= 0:
+            return layout, False
+        layout.append((start, size))
+        members = [by_index.get(i) for i in range(start, start + size)]
+        if config.counts_simulated and any(m is None for m in members):
+            return layout, True
+        used += sum(1 if m is None else config.counted(m) for m in members)
+        start += size
+
+
 def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: PendingBatch | None
                 ) -> tuple[list[tuple[np.ndarray, np.ndarray]], PendingBatch | None]:
     """Split a journal into the batches told to the optimiser and the batch still being evaluated.
@@ -214,9 +257,16 @@ def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: Pendi
     Raises :class:`JournalError` if the journal does not belong to ``config`` or does not match
     the pending batch.
     """
+    by_index = {r["i"]: r for r in records}
+    layout, stopped_incomplete = batch_layout(config, by_index)
+    batch_of = {i: k for k, (start, size) in enumerate(layout) for i in range(start, start + size)}
+    end = layout[-1][0] + layout[-1][1] if layout else 0
     by_batch: dict[int, list[dict[str, Any]]] = {}
     for record in records:
-        if not 0 <= record["i"] < config.budget or record["batch"] != record["i"] // config.batch:
+        if record["i"] not in batch_of or record["batch"] != batch_of[record["i"]]:
+            if stopped_incomplete and record["i"] >= end:
+                raise JournalError(f"batch {len(layout) - 1} is incomplete although later batches were started "
+                                   f"(evaluation {record['i']})")
             raise JournalError(f"evaluation {record['i']} (batch {record['batch']}) does not fit budget "
                                f"{config.budget} and batch {config.batch}")
         if record["seed"] != config.seed:
@@ -226,16 +276,16 @@ def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: Pendi
     if pending is not None:
         if pending.batch not in (last, last + 1):
             raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} but the journal ends in batch {last}")
-        if (pending.batch >= config.n_batches or pending.start != pending.batch * config.batch
-                or len(pending.coords) != config.batch_size(pending.batch)):
+        if (pending.batch >= len(layout) or pending.start != layout[pending.batch][0]
+                or len(pending.coords) != layout[pending.batch][1]):
             raise JournalError(f"{PENDING_FILE} holds batch {pending.batch} with {len(pending.coords)} suggestions "
                                f"from evaluation {pending.start}, which does not fit budget {config.budget} and "
                                f"batch {config.batch}")
-    missing = [k for k in range(last) if len(by_batch.get(k, [])) != config.batch_size(k)]
+    missing = [k for k in range(last) if len(by_batch.get(k, [])) != layout[k][1]]
     if missing:
         raise JournalError(f"batches {missing} are incomplete although later batches were started")
     told = [_batch_coords(by_batch[k]) for k in range(last)]
-    last_complete = last >= 0 and len(by_batch[last]) == config.batch_size(last)
+    last_complete = last >= 0 and len(by_batch[last]) == layout[last][1]
     current = None
     if pending is not None and not (pending.batch == last and last_complete):
         current = pending
@@ -249,13 +299,23 @@ def resume_plan(config: RunConfig, records: list[dict[str, Any]], pending: Pendi
     return told, current
 
 
+def cap_message(config: RunConfig, records: list[dict[str, Any]]) -> str:
+    """Why a run stopped at its cap on suggestions."""
+    used = sum(config.counted(r) for r in records)
+    return (f"stopped at the cap of {config.cap} suggestions with only {used} of the budget of {config.budget} "
+            f"simulated trials spent: the other {len(records) - used} suggestions left the IK workspace. "
+            f"Raise max_suggestions (--max-suggestions), or use infeasible='project' (--infeasible project)")
+
+
 def _write_outputs(run_dir: Path, config: RunConfig, records: list[dict[str, Any]], complete: bool,
-                   stopped: bool) -> None:
+                   stopped: bool, capped: bool = False) -> None:
     best = best_record(records)
     write_json_atomic(run_dir / BEST_FILE, {
         "optimizer": config.optimizer, "task": config.env["task"], "mode": config.env.get("mode", "custom"),
         "seed": config.seed, "evaluations": len(records), "budget": config.budget, "complete": complete,
-        "stopped_early": stopped, "best": best,
+        "stopped_early": stopped, "infeasible": config.infeasible,
+        "simulated": sum(bool(r["feasible"]) for r in records), "capped": capped,
+        "cap_message": cap_message(config, records) if capped else None, "best": best,
         "best_params": None if best is None else dict(zip(PARAM_NAMES, params_vector(best).tolist())),
     })
     write_csv(records, run_dir / CSV_FILE)
@@ -279,6 +339,8 @@ class RunLoop:
         self._check_dimensions(pending)
         self.told, self.current = resume_plan(config, journal.records, pending)
         self.optimizer: Optimizer = make_optimizer(config.optimizer, space, config.seed, config.batch)
+        self._feasible = feasibility_check(**config.env) if config.infeasible == "project" else None
+        self.capped = False
         self.complete, self.stopped_early = self._status(at_batch_end=self.current is None)
         if not self.complete and (self.told or self.current is not None):
             if pending is None:
@@ -302,21 +364,47 @@ class RunLoop:
             raise JournalError(f"{self.pending_path}: its optimiser state does not restore "
                                f"{self.config.optimizer}: {exc!r}") from exc
 
+    @property
+    def used(self) -> int:
+        """Budget used so far (evaluations, or simulated trials when infeasible ones are free)."""
+        return sum(self.config.counted(r) for r in self.journal.records)
+
     def _status(self, at_batch_end: bool) -> tuple[bool, bool]:
-        """(complete, stopped early); early stopping is decided at batch ends only."""
-        rewards = np.array([r["reward"] for r in self.journal.records], dtype=float)
-        stopped = (at_batch_end and len(rewards) < self.config.budget
-                   and early_stopped(rewards, self.config.early_stop))
-        return len(rewards) >= self.config.budget or stopped, stopped
+        """(complete, stopped early); early stopping and the cap are decided at batch ends only."""
+        records = self.journal.records
+        rewards = np.array([r["reward"] for r in records], dtype=float)
+        used = self.used
+        spent = used >= self.config.budget
+        self.capped = at_batch_end and not spent and len(records) >= self.config.cap
+        stopped = at_batch_end and not spent and early_stopped(rewards, self.config.early_stop)
+        return spent or stopped or self.capped, stopped
 
     def ask(self) -> PendingBatch:
         """The batch to evaluate: the interrupted one, or a new one asked and saved before any evaluation."""
         if self.current is None:
-            k = len(self.told)
-            coords = self.optimizer.ask(self.config.batch_size(k))
-            self.current = PendingBatch(k, k * self.config.batch, coords, self.optimizer.state())
+            k, start = len(self.told), len(self.journal)
+            coords = self.optimizer.ask(self.config.next_batch_size(start, self.used))
+            projected = None
+            if self._feasible is not None:
+                coords, projected = self._project(coords)
+            state = self.optimizer.state()
+            if projected is not None:
+                state = {**state, "projected": projected}
+            self.current = PendingBatch(k, start, coords, state)
             write_json_atomic(self.pending_path, self.current.to_json())
         return self.current
+
+    def _project(self, coords: np.ndarray) -> tuple[np.ndarray, list[bool]]:
+        """The suggestions moved into the IK workspace, and which of them moved."""
+        values = self.optimizer.decode(coords)
+        moved = []
+        out = np.array(coords, float)
+        for j, free in enumerate(values):
+            inside, was_moved = project(self.space, free, self._feasible)
+            moved.append(bool(was_moved))
+            if was_moved:
+                out[j] = self.optimizer.encode(inside)
+        return out, moved
 
     def evaluate(self, batch: PendingBatch, backend: Backend) -> Iterator[tuple[int, TrialResult, float]]:
         """Evaluate the batch's suggestions not journaled yet on ``backend``; yields (position in the
@@ -329,6 +417,8 @@ class RunLoop:
         """Journal evaluation ``j`` of ``batch`` (durable when this returns); returns its journal line."""
         record = evaluation_record(batch.start + j, batch.batch, self._params(batch, j), batch.coords[j], result,
                                    self.config.seed, wall)
+        if "projected" in batch.state:
+            record["projected"] = bool(batch.state["projected"][j])
         self.journal.append(record)
         return record
 
@@ -348,7 +438,9 @@ class ProgressBar:
     """Evaluations done out of the budget, with the best reward so far (silent if not ``enabled``)."""
 
     def __init__(self, config: RunConfig, records: list[dict[str, Any]], enabled: bool):
-        self._bar = tqdm(total=config.budget, initial=len(records), unit="eval", disable=not enabled,
+        self._config = config
+        self._bar = tqdm(total=config.budget, initial=sum(config.counted(r) for r in records),
+                         unit="sim" if config.counts_simulated else "eval", disable=not enabled,
                          desc=f"{config.optimizer} {config.env['task']}", dynamic_ncols=True)
         self._best: dict[str, Any] | None = None
         self._show_best(best_record(records))
@@ -361,7 +453,7 @@ class ProgressBar:
     def add(self, record: dict[str, Any]) -> None:
         """One more evaluation done."""
         self._show_best(record)
-        self._bar.update(1)
+        self._bar.update(self._config.counted(record))
 
     def close(self) -> None:
         self._bar.close()
@@ -377,7 +469,9 @@ def _execute(run_dir: Path, config: RunConfig, space: SearchSpace, workers: int,
         journal.close()
     if loop.complete and loop.pending_path.exists():
         loop.pending_path.unlink()
-    return OptimizationResult(run_dir, config, journal.records, loop.complete, loop.stopped_early)
+    if loop.capped:
+        warnings.warn(f"{run_dir}: {cap_message(config, journal.records)}", RuntimeWarning, stacklevel=3)
+    return OptimizationResult(run_dir, config, journal.records, loop.complete, loop.stopped_early, loop.capped)
 
 
 def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, address: str | None,
@@ -396,7 +490,7 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
             for j, result, wall in loop.evaluate(batch, backend):
                 bar.add(loop.record(batch, j, result, wall))
             loop.tell(batch)
-            _write_outputs(run_dir, config, journal.records, loop.complete, loop.stopped_early)
+            _write_outputs(run_dir, config, journal.records, loop.complete, loop.stopped_early, loop.capped)
             written = len(journal)
     finally:
         bar.close()
@@ -404,4 +498,4 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
             backend.close()
         on_disk = read_journal(journal.path, check=checked_evaluation)  # the truth if interrupted between a
         if written != len(on_disk):                                     # line's fsync and its bookkeeping
-            _write_outputs(run_dir, config, on_disk, loop.complete, loop.stopped_early)
+            _write_outputs(run_dir, config, on_disk, loop.complete, loop.stopped_early, loop.capped)
