@@ -1,0 +1,56 @@
+"""``python -m baselines.paper_cases``: every case of the paper as named, resumable runs and the table."""
+
+from __future__ import annotations
+
+import json
+
+import baselines.runner as runner
+from baselines import paper_cases
+from baselines.paper_cases import CASES, PUBLISHED_CASES, main
+
+
+def test_the_ten_cases_and_those_with_a_published_set():
+    assert list(CASES) == ["fast-x+", "fast-x-", "fast-y+", "fast-y-", "smooth-x+", "smooth-x-", "smooth-y+",
+                           "smooth-y-", "rotation-cw", "rotation-ccw"]
+    assert PUBLISHED_CASES == ("fast-x+", "fast-x-", "fast-y+", "fast-y-", "smooth-y-")  # smooth Y+ drives -Y
+    assert CASES["rotation-ccw"].prototype == ("omega", 0.063) and CASES["smooth-x-"].prototype == ("v", 0.017)
+
+
+def test_a_small_table_runs_resumes_and_is_written(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "cases"
+    args = ["--out", str(out), "--cases", "fast-x+", "--seeds", "0", "--optimizers", "random", "--budget", "2",
+            "--batch", "2", "--rescore-physics", "none", "--workers", "2", "--no-progress"]
+    assert main(args) == 0
+    table = json.loads((out / "table.json").read_text())
+    row = table["cases"][0]
+    assert row["case"] == "fast-x+" and row["reference"]["label"] == "X+"
+    seed = row["optimizers"]["random"]["seeds"][0]
+    assert seed["simulated"] == 2 and seed["wall_s"] > 0 and row["optimizers"]["random"]["beats_published"] == [False]
+    text = (out / "table.md").read_text()
+    assert "| fast-x+ | published X+ |" in text and "psi_amp [rad] (deg)" in text
+    assert (out / "fast-x+" / "convergence.png").read_bytes()[:4] == b"\x89PNG"
+
+    def refuse(*a, **k):
+        raise AssertionError("a complete run evaluated again")
+
+    monkeypatch.setattr(runner, "make_backend", refuse)
+    assert main(args) == 0  # complete: nothing runs again, the table is rewritten
+    assert json.loads((out / "table.json").read_text())["cases"][0]["optimizers"] == row["optimizers"]
+    changed = [*args]
+    changed[changed.index("--budget") + 1] = "3"
+    try:
+        main(changed)
+    except SystemExit as exc:
+        assert exc.code == 2
+    assert "holds a run with other settings" in capsys.readouterr().err
+
+
+def test_bad_arguments_exit_2_before_anything(tmp_path, capsys):
+    out = tmp_path / "cases"
+    code = None
+    try:
+        main(["--out", str(out), "--cases", "fast-x+", "--seeds", "0", "--optimizers", "random", "--budget", "0"])
+    except SystemExit as exc:
+        code = exc.code
+    assert code == 2 and "--budget must be an integer >= 1" in capsys.readouterr().err
+    assert not paper_cases.run_folder(out, CASES["fast-x+"], "random", 0).exists()
