@@ -319,6 +319,10 @@ class EnvConfig:
     context: ContextRanges = field(default_factory=ContextRanges)
 
     def __post_init__(self):
+        if getattr(self.trial.obj, "deformable", False) and self.surface.physics != "fast":
+            raise ValueError(f"obj {self.trial.obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
+                             f"(flex elasticity runs only under the discrete integrator), got physics="
+                             f"{self.surface.physics!r}")
         if self.trial.start_xy is not None:
             validate_start_xy(self.trial.start_xy, self.surface)
         max_rate = 1.0 / self.surface.timestep

@@ -141,6 +141,11 @@ def object_spawn_z(obj: SurfaceObject) -> float:
 
 
 def _add_object(spec: mujoco.MjSpec, obj: SurfaceObject, config: SurfaceConfig) -> None:
+    from .deformable_objects import ClothObject, HatObject
+    if isinstance(obj, (ClothObject, HatObject)):  # Table II v and vi (oripixel_gym.deformables)
+        from .deformables import add_cloth, add_hat
+        (add_cloth if isinstance(obj, ClothObject) else add_hat)(spec, obj, config)
+        return
     body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
     body.add_freejoint(name="object_free")
     common = dict(name="object", mass=obj.mass, rgba=[0.3, 0.6, 0.9, 0.9], condim=3,

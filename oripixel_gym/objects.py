@@ -111,10 +111,18 @@ OBJECTS: dict[str, SurfaceObject] = {
     "iii": CylinderObject(0.018, 0.140, 0.009, upright=False, name="foam cylinder 36x140"),
     "iv": BoxObject((1.000, 0.300, 0.010), 1.000, "acrylic plate 1000x300"),
 }
+# Table II's deformable and irregular objects (oripixel_gym.deformables): v, a polo shirt laid flat
+# as a cloth (needs physics="fast"), and vi, a trilby hat as a rigid shell.
+from .deformable_objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject  # noqa: E402
+
+OBJECTS["v"] = POLO_SHIRT
+OBJECTS["vi"] = TRILBY_HAT
 
 
 def object_to_dict(obj: SurfaceObject) -> dict[str, Any]:
     """A JSON-friendly description of ``obj`` that :func:`resolve_object` turns back into it."""
+    if isinstance(obj, (ClothObject, HatObject)):
+        return {"type": "cloth" if isinstance(obj, ClothObject) else "hat", **asdict(obj)}
     return {"type": "box" if isinstance(obj, BoxObject) else "cylinder", **asdict(obj)}
 
 
@@ -122,7 +130,16 @@ def object_from_dict(description: dict[str, Any]) -> SurfaceObject:
     """The object of a dict: :func:`object_to_dict`'s, or a dataclass's fields as ``dataclasses.asdict``
     writes them (what ``EnvSpec.to_json`` stores): ``size`` means a box, ``radius`` a cylinder."""
     fields_ = {k: v for k, v in description.items() if k != "type"}
-    kind = description.get("type", "box" if "size" in fields_ else "cylinder" if "radius" in fields_ else None)
+    kind = description.get("type", "cloth" if "resolution" in fields_ else "hat" if "brim_radius" in fields_
+                           else "box" if "size" in fields_ else "cylinder" if "radius" in fields_ else None)
+    if kind in ("cloth", "hat"):
+        cls = ClothObject if kind == "cloth" else HatObject
+        if "resolution" in fields_:
+            fields_["resolution"] = tuple(fields_["resolution"])
+        try:
+            return cls(**fields_)
+        except TypeError as e:
+            raise ValueError(f"obj {description!r} is not a {kind}: {e}") from None
     try:
         if kind == "box":
             return BoxObject(**fields_)
@@ -137,7 +154,7 @@ def object_from_dict(description: dict[str, Any]) -> SurfaceObject:
 def resolve_object(obj: str | SurfaceObject | dict) -> SurfaceObject:
     """An object from its Table II index (``"i"`` .. ``"iv"``), the object itself, or its dict
     (:func:`object_to_dict`; what an env spec's JSON round trip gives for a custom object)."""
-    if isinstance(obj, (BoxObject, CylinderObject)):
+    if isinstance(obj, (BoxObject, CylinderObject, ClothObject, HatObject)):
         return obj
     if isinstance(obj, str) and obj in OBJECTS:
         return OBJECTS[obj]

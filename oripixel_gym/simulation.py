@@ -105,7 +105,18 @@ class SettleCache:
 
 
 class SurfaceSimulator:
-    """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model."""
+    """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model.
+
+    A cloth object (:class:`~oripixel_gym.deformable_objects.ClothObject`) gets the subclass
+    :class:`~oripixel_gym.deformables.ClothSimulator` (pose and activation from its vertices).
+    """
+
+    def __new__(cls, *args, **kwargs):
+        obj = args[1] if len(args) > 1 else kwargs.get("obj")
+        if cls is SurfaceSimulator and getattr(obj, "deformable", False):
+            from .deformables import ClothSimulator
+            cls = ClothSimulator
+        return super().__new__(cls)
 
     def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,
                  _settle_cache: SettleCache | None = None):

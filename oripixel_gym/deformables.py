@@ -1,0 +1,236 @@
+"""Deformable and irregular objects of Table II: cloth (v, a polo shirt) and a hat (vi, a trilby).
+
+* :class:`ClothObject`: a square-gridded cloth, MuJoCo ``flexcomp`` (``type="grid"``, ``dim=2``)
+  with shell elasticity (``elastic2d="both"``: stretch and bend, Young's modulus ``young``).
+  MuJoCo 4.0 integrates flex elasticity only under the ``discrete`` integrator, so a cloth needs
+  ``physics="fast"`` (a ``ValueError`` naming the setting otherwise). Its vertices collide with the
+  plates and the floor through ordinary contacts (condim 3, the plates' friction), no self-collision.
+* :class:`HatObject`: a rigid shell of the hat's shape, one body: a brim disc plus a crown
+  cylinder; it runs through the rigid pipeline unchanged (disc footprint for activation).
+
+What "the object's pose" means for a cloth (:func:`cloth_pose`): its position is the centroid of
+its vertices, its orientation the rotation of the best-fit (Kabsch, least-squares) frame that maps
+the flat rest grid onto the current vertices. Every metric of :mod:`oripixel_gym.metrics`
+(displacement, yaw change, roll / pitch, z) is computed from that pose. Module activation uses
+the cloth's actual footprint (:func:`cloth_contact_ratio`): every vertex carries its share of the
+cloth's area (lumped: a quarter cell at a corner, half at an edge, one cell inside) and a plate's
+contact ratio is the area of the vertices above its top-plate square, over the square's area
+(clipped to 1). Health: the bounds of :mod:`oripixel_gym.health`, with the settle bounds adapted
+(:data:`CLOTH_LIMITS`): a cloth dropped on the plates sags into the 20 mm gaps and over the edges,
+so its centroid settles lower than a rigid plate's and may drift a little.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict
+
+import mujoco
+import numpy as np
+
+from . import constants as C
+from .controller import REST, CPGController, module_targets
+from .geometry import B_JOINT_HEIGHT, top_plate_rest_z, yaw_of
+from .health import HealthLimits, ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
+from .metrics import Trajectory
+from .deformable_objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject, is_deformable  # noqa: F401
+from .simulation import STATE_SPEC, SettleCache, SettledState, SurfaceSimulator, TrialRecord
+
+CLOTH_PREFIX = "object_"
+CLOTH_FLEX = CLOTH_PREFIX + "cloth"
+CLOTH_DROP = 0.005  # m above the rest-pose plates: a 20 mm drop at 5 ms steps tunnels through 4 mm plates
+# Settle bounds for a cloth (HealthLimits' others unchanged): the centroid of a draped cloth sits up
+# to a few mm below the plate tops and the drop may spread it a little.
+CLOTH_LIMITS = HealthLimits(settle_xy_tolerance=0.02, settle_z_tolerance=0.02, settle_yaw_tolerance=0.1,
+                            max_penetration=0.01)
+
+
+# --- model -----------------------------------------------------------------------------------------
+def check_cloth_physics(obj, physics: str) -> None:
+    if is_deformable(obj) and physics != "fast":
+        raise ValueError(f"obj {obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
+                         f"(flex elasticity is integrated only by the discrete integrator), got physics={physics!r}")
+
+
+def cloth_spawn_z(obj: ClothObject) -> float:
+    return top_plate_rest_z() + CLOTH_DROP + obj.radius
+
+
+def cloth_spec(obj: ClothObject, friction: float) -> mujoco.MjSpec:
+    """A spec holding only the cloth (flexcomp grid centred at the origin, at its spawn height)."""
+    nx, ny = obj.resolution
+    sx, sy = obj.spacing
+    xml = f"""<mujoco><worldbody>
+<flexcomp name="cloth" type="grid" count="{nx} {ny} 1" spacing="{sx!r} {sy!r} {min(sx, sy)!r}" mass="{obj.mass!r}"
+ radius="{obj.radius!r}" dim="2" pos="0 0 {cloth_spawn_z(obj)!r}" rgba="0.3 0.6 0.9 1">
+ <contact condim="3" selfcollide="none" contype="2" conaffinity="1"
+  friction="{friction!r} {C.TORSIONAL_FRICTION!r} {C.ROLLING_FRICTION!r}" solref="{C.CONTACT_SOLREF[0]!r} {C.CONTACT_SOLREF[1]!r}"/>
+ <elasticity young="{obj.young!r}" poisson="0.3" thickness="{obj.thickness!r}" damping="{obj.damping!r}" elastic2d="both"/>
+</flexcomp></worldbody></mujoco>"""
+    return mujoco.MjSpec.from_string(xml)
+
+
+def add_cloth(spec: mujoco.MjSpec, obj: ClothObject, config) -> None:
+    check_cloth_physics(obj, config.physics)
+    frame = spec.worldbody.add_frame(pos=[0.0, 0.0, 0.0])
+    spec.attach(cloth_spec(obj, config.friction), frame=frame, prefix=CLOTH_PREFIX)
+
+
+def add_hat(spec: mujoco.MjSpec, obj: HatObject, config) -> None:
+    """The hat as one rigid body whose origin (and pose site) is its centre height/2 above its bottom."""
+    from .model import NO_COLLISION, OBJECT_BITS, object_spawn_z
+    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
+    body.add_freejoint(name="object_free")
+    common = dict(rgba=[0.85, 0.75, 0.45, 1.0], condim=3,
+                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
+    bottom = -obj.height / 2.0
+    cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
+    _BOX = mujoco.mjtGeom.mjGEOM_BOX
+    # The brim collides as a regular octagon of the disc's area: two squares, the second turned by
+    # 45 deg (box-box contacts; a thin cylinder against the plate boxes tunnels and throws the hat).
+    half = obj.brim_radius * math.sqrt(math.pi / (8.0 * math.tan(math.pi / 8.0)))
+    brim = dict(type=_BOX, size=[half, half, obj.brim_thickness / 2], pos=[0, 0, bottom + obj.brim_thickness / 2],
+                mass=obj.mass * obj.brim_mass_fraction / 2.0, **common)
+    body.add_geom(name="object", **brim)
+    body.add_geom(name="object_brim45", quat=[math.cos(math.pi / 8), 0, 0, math.sin(math.pi / 8)], **brim)
+    # the crown never touches the plates (it sits on the brim): mass and looks only
+    crown = {**common, **NO_COLLISION}
+    body.add_geom(name="object_crown", type=cyl, size=[obj.crown_radius, obj.crown_height / 2, 0],
+                  pos=[0, 0, bottom + obj.brim_thickness + obj.crown_height / 2],
+                  mass=obj.mass * (1.0 - obj.brim_mass_fraction), **crown)
+    body.add_site(name="object_centre")
+    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
+        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
+
+
+# --- pose and footprint ----------------------------------------------------------------------------
+def kabsch_quat(rest: np.ndarray, current: np.ndarray) -> np.ndarray:
+    """Quaternion (w, x, y, z) of the rotation that best maps centred ``rest`` (N, 3) onto centred ``current``."""
+    h = rest.T @ current
+    u, _, vt = np.linalg.svd(h)
+    dsign = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
+    rot = vt.T @ np.diag([1.0, 1.0, dsign]) @ u.T
+    quat = np.empty(4)
+    mujoco.mju_mat2Quat(quat, rot.reshape(-1))
+    return quat
+
+
+def cloth_pose(rest_centred: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Centroid (3,) [m] of the vertices and the quaternion of their best-fit frame (Kabsch)."""
+    centre = vertices.mean(axis=0)
+    return centre, kabsch_quat(rest_centred, vertices - centre)
+
+
+def cloth_contact_ratio(vertices: np.ndarray, areas: np.ndarray, plate_min: np.ndarray, plate_max: np.ndarray,
+                        plate_area: float) -> np.ndarray:
+    """Contact ratio (M,) of every plate: the lumped area of the vertices above its square (vertices
+    that fell below the B joints count nowhere), over the square's area, at most 1."""
+    xy = vertices[:, :2]
+    up = vertices[:, 2] > B_JOINT_HEIGHT
+    inside = ((xy[None] >= plate_min[:, None]) & (xy[None] <= plate_max[:, None])).all(axis=2) & up[None]
+    return np.minimum(inside @ areas / plate_area, 1.0)
+
+
+# --- simulator --------------------------------------------------------------------------------------
+
+class ClothTrialRecord(TrialRecord):
+    @property
+    def problem(self):
+        return None if self.health is None else self.health.problem(CLOTH_LIMITS)
+
+
+
+class ClothSimulator(SurfaceSimulator):
+    """:class:`~oripixel_gym.simulation.SurfaceSimulator` for a cloth: pose from the vertices
+    (:func:`cloth_pose`), activation from their footprint (:func:`cloth_contact_ratio`)."""
+
+    def __init__(self, config, obj, *, _model=None, _settle_cache=None):
+        from .controller import SurfaceLayout
+        from .model import build_model
+        self.config, self.obj = config, obj
+        self.model = _model if _model is not None else build_model(config, obj)
+        self.data = mujoco.MjData(self.model)
+        self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
+        self.layout = SurfaceLayout.from_config(config)
+        m = self.model
+        flex = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_FLEX, CLOTH_FLEX)
+        bodies = m.flex_vertbodyid[m.flex_vertadr[flex]:m.flex_vertadr[flex] + m.flex_vertnum[flex]]
+        self._rest = m.body_pos[bodies].copy()  # vertex body positions = rest vertices (qpos 0)
+        self._rest_centred = self._rest - self._rest.mean(axis=0)
+        self._vq = np.concatenate([m.jnt_qposadr[m.body_jntadr[b]] + np.arange(3) for b in bodies])
+        self._areas = obj.vertex_areas()
+
+    def clone(self):
+        return ClothSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
+
+    def vertices(self) -> np.ndarray:
+        return self._rest + self.data.qpos[self._vq].reshape(-1, 3)
+
+    def object_pose(self):
+        return cloth_pose(self._rest_centred, self.vertices())
+
+    def contact_ratio(self) -> np.ndarray:
+        lay = self.layout
+        return cloth_contact_ratio(self.vertices(), self._areas, lay.plate_min, lay.plate_max, lay.plate_area)
+
+    def _settle(self, start_xy, start_yaw, settle_duration):
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        warnings_before = warning_counts(d)
+        c, s = math.cos(start_yaw), math.sin(start_yaw)
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        target = self._rest_centred @ rot.T + [start_xy[0], start_xy[1], self._rest[:, 2].mean()]
+        d.qpos[self._vq] = (target - self._rest).reshape(-1)
+        d.ctrl[:] = C.SETTLE_LEG_ANGLE
+        n_steps = int(round(settle_duration / m.opt.timestep))
+        if n_steps:
+            mujoco.mj_step(m, d, nstep=n_steps)
+        else:
+            mujoco.mj_forward(m, d)
+        state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
+        mujoco.mj_getState(m, d, state, STATE_SPEC)
+        pos, quat = self.object_pose()
+        problem = warning_problem(warnings_before, warning_counts(d)) or settle_problem(
+            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height, CLOTH_LIMITS)
+        return SettledState(state, problem)
+
+    def run_trial(self, params, settings, frame_callback=None, frame_rate: float = 30.0):
+        m, d = self.model, self.data
+        settle_problem_found = self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+        warnings_before = warning_counts(d)
+        constraints = ConstraintMonitor()
+        dt = m.opt.timestep
+        n_steps = int(round(settings.duration / dt))
+        steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
+        steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
+        t = np.arange(n_steps) * dt
+        controller = CPGController(params, settings.task, self.layout, self.obj)
+        role_targets = controller.role_targets(t)
+        lay = self.layout
+        start_pos, start_quat = self.object_pose()
+        pos = np.empty((n_steps, 3))
+        quat = np.empty((n_steps, 4))
+        roles_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, lay.n_modules), np.int8)
+        for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
+            last = min(first + steps_per_tick, n_steps)
+            centre = pos[first - 1] if first else start_pos
+            constraints.observe(d)
+            active = self.contact_ratio() >= controller.epsilon
+            role = settings.task.plan.assign_roles(lay.grid_index, lay.module_xy, centre[:2])
+            roles = np.where(active, role, REST)
+            roles_log[tick] = roles
+            controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
+            for i, k in enumerate(range(first, last)):
+                d.ctrl[:] = controls[i]
+                mujoco.mj_step(m, d)
+                pos[k], quat[k] = self.object_pose()
+                if frame_callback is not None and k % steps_per_frame == 0:
+                    frame_callback(d)
+        health = TrialHealth.measure(pos, quat, start_pos[2], dt, constraints,
+                                     warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
+        return ClothTrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log,
+                                steps_per_tick, health)
+
+
+def deformable_to_dict(obj) -> dict:
+    return {"type": "cloth" if isinstance(obj, ClothObject) else "hat", **asdict(obj)}
