@@ -3,10 +3,11 @@
 Every simulated trial is checked against physical bounds of this surface: MuJoCo's own warnings
 (a bad qacc, an automatic reset), non-finite state, the object's speed, rise and penetration
 into the plates, the violation of the welds that close every linkage, and a settle that did not
-settle where the object was put. The bounds are far from anything the published sets or a
-random feasible set reach (about 0.1-0.3 m/s peak object speed, 14 mm rise, sub-millimetre
-penetration and weld error: ``tests/test_health.py`` and the README's Simulation health), and
-far below what an exploding simulation does (metres per second, tens of centimetres).
+settle where the object was put. The bounds sit about twice above what the published sets and
+random feasible sets reach under the paper preset (measured over the published sets and 18
+random sets, 5 s trials: peak object speed 0.35 m/s, rise 20.5 mm, penetration 0.8 mm, weld
+error 0.052; README, Simulation health), and far below what an exploding simulation does
+(metres per second, tens of centimetres).
 """
 
 from __future__ import annotations
@@ -23,10 +24,10 @@ from .geometry import top_plate_rest_z
 class HealthLimits:
     """Physical bounds a healthy trial stays within."""
 
-    max_object_speed: float = 1.0  # m/s, object centre speed over SPEED_WINDOW
-    max_rise: float = 0.05  # m, object centre above its settled height
-    max_penetration: float = 0.005  # m, deepest contact between the object and a plate or the floor
-    max_weld_error: float = 0.15  # weld constraint violation (m and rad; MuJoCo's efc_pos of the welds)
+    max_object_speed: float = 0.6  # m/s, object centre speed over SPEED_WINDOW
+    max_rise: float = 0.03  # m, object centre above its settled height
+    max_penetration: float = 0.003  # m, deepest contact between the object and a plate or the floor
+    max_weld_error: float = 0.1  # weld constraint violation (m and rad; MuJoCo's efc_pos of the welds)
     settle_xy_tolerance: float = 0.01  # m, settled centre from where the object was put
     settle_z_tolerance: float = 0.005  # m, settled centre from resting on the rest-pose plates
     settle_yaw_tolerance: float = 0.05  # rad
