@@ -66,11 +66,12 @@ class ClothObject:
 
 @dataclass(frozen=True)
 class HatObject:
-    """A rigid hat lying crown up: a brim disc (``brim_radius``, ``brim_thickness``) and a crown
-    cylinder (``crown_radius``, ``crown_height``) as one body of ``mass`` [kg], split by
-    ``brim_mass_fraction``. Footprint: the brim disc."""
+    """A rigid hat lying crown up: a flat brim (``brim_size`` (x, y) [m], ``brim_thickness``) and a
+    crown cylinder (``crown_radius``, ``crown_height``) as one body of ``mass`` [kg], split by
+    ``brim_mass_fraction``. The brim collides as a box (box-box contacts: a thin disc, a cylinder,
+    tunnels through the 4 mm plates and throws a 55 g hat); its footprint is that rectangle."""
 
-    brim_radius: float
+    brim_size: tuple[float, float]
     crown_radius: float
     crown_height: float
     mass: float
@@ -79,41 +80,44 @@ class HatObject:
     name: str = "hat"
 
     def __post_init__(self):
-        for n in ("brim_radius", "crown_radius", "crown_height", "brim_thickness"):
+        _check_lengths("brim_size", self.brim_size, 2)
+        object.__setattr__(self, "brim_size", tuple(float(v) for v in self.brim_size))
+        for n in ("crown_radius", "crown_height", "brim_thickness"):
             _check_lengths(n, getattr(self, n), 1)
         _check_lengths("mass", self.mass, 1, MAX_MASS, "kg")
-        if self.crown_radius > self.brim_radius:
-            raise ValueError(f"hat crown_radius {self.crown_radius} exceeds brim_radius {self.brim_radius}")
+        if 2.0 * self.crown_radius > min(self.brim_size):
+            raise ValueError(f"hat crown_radius {self.crown_radius} does not fit on the brim {self.brim_size}")
         if not 0.0 < self.brim_mass_fraction < 1.0:
             raise ValueError(f"hat brim_mass_fraction must be in (0, 1), got {self.brim_mass_fraction!r}")
 
     @property
     def footprint_xy(self) -> tuple[float, float]:
-        return 2.0 * self.brim_radius, 2.0 * self.brim_radius
+        return self.brim_size
 
     @property
     def height(self) -> float:
         return self.brim_thickness + self.crown_height
 
     def covered_area(self, centre_xy, yaw, box_min, box_max):
-        from .coverage import disc_box_area
-        return disc_box_area(centre_xy, self.brim_radius, box_min, box_max)
+        from .coverage import polygon_box_area, rectangle_corners
+        return polygon_box_area(rectangle_corners(centre_xy, self.brim_size, yaw), box_min, box_max)
 
     def scaled(self, scale_x: float, scale_y: float) -> "HatObject":
-        s = (scale_x + scale_y) / 2.0
-        return replace(self, brim_radius=self.brim_radius * s, crown_radius=self.crown_radius * s)
+        s = min(scale_x, scale_y)
+        return replace(self, brim_size=(self.brim_size[0] * scale_x, self.brim_size[1] * scale_y),
+                       crown_radius=self.crown_radius * s)
 
 
 def is_deformable(obj) -> bool:
     return bool(getattr(obj, "deformable", False))
 
 
-# Table II v and vi. The shirt is laid flat as a 400 x 400 mm cloth (9 x 9 vertices, 50 mm spacing:
-# see the README text for the measured cost and motion at 9 and 11). The trilby: 270 x 250 mm
-# brim taken as a 130 mm radius disc 10 mm thick (thinner tunnels through the 4 mm plates in the
-# 20 mm drop at 5 ms steps), crown 150 mm across and 100 mm high (straw: thin, so the
-# mass is split evenly between brim and crown).
+# Table II v and vi. The shirt is laid flat as a 400 x 400 mm cloth (9 x 9 vertices, 50 mm spacing;
+# 11 x 11 costs about 1.7x as much per step). The trilby: its 270 x 250 mm oval brim as a rectangle
+# of the same area and aspect (239 x 222 mm), 10 mm thick (thinner tunnels through the 4 mm plates in
+# the 20 mm drop at 5 ms steps); crown 150 mm across and 100 mm high (straw: thin, so the mass is
+# split evenly between brim and crown).
+_BRIM_SCALE = math.sqrt(math.pi / 4.0)  # a rectangle of an ellipse's area, same aspect
 POLO_SHIRT = ClothObject((0.400, 0.400), 0.280, name="polo shirt 400x400 (fabric)")
-TRILBY_HAT = HatObject(0.130, 0.075, 0.100, 0.055, name="trilby hat 270x250 (straw)")
-
-
+TRILBY_HAT = HatObject((0.270 * _BRIM_SCALE, 0.250 * _BRIM_SCALE), 0.075, 0.100, 0.055,
+                       name="trilby hat 270x250 (straw)")

@@ -5,8 +5,9 @@
   MuJoCo 4.0 integrates flex elasticity only under the ``discrete`` integrator, so a cloth needs
   ``physics="fast"`` (a ``ValueError`` naming the setting otherwise). Its vertices collide with the
   plates and the floor through ordinary contacts (condim 3, the plates' friction), no self-collision.
-* :class:`HatObject`: a rigid shell of the hat's shape, one body: a brim disc plus a crown
-  cylinder; it runs through the rigid pipeline unchanged (disc footprint for activation).
+* :class:`HatObject`: a rigid shell of the hat's shape, one body: a flat brim (a box of the oval
+  brim's area) plus a crown cylinder; it runs through the rigid pipeline unchanged (the brim's
+  rectangle is its footprint for activation).
 
 What "the object's pose" means for a cloth (:func:`cloth_pose`): its position is the centroid of
 its vertices, its orientation the rotation of the best-fit (Kabsch, least-squares) frame that maps
@@ -86,13 +87,8 @@ def add_hat(spec: mujoco.MjSpec, obj: HatObject, config) -> None:
     bottom = -obj.height / 2.0
     cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
     _BOX = mujoco.mjtGeom.mjGEOM_BOX
-    # The brim collides as a regular octagon of the disc's area: two squares, the second turned by
-    # 45 deg (box-box contacts; a thin cylinder against the plate boxes tunnels and throws the hat).
-    half = obj.brim_radius * math.sqrt(math.pi / (8.0 * math.tan(math.pi / 8.0)))
-    brim = dict(type=_BOX, size=[half, half, obj.brim_thickness / 2], pos=[0, 0, bottom + obj.brim_thickness / 2],
-                mass=obj.mass * obj.brim_mass_fraction / 2.0, **common)
-    body.add_geom(name="object", **brim)
-    body.add_geom(name="object_brim45", quat=[math.cos(math.pi / 8), 0, 0, math.sin(math.pi / 8)], **brim)
+    body.add_geom(name="object", type=_BOX, size=[obj.brim_size[0] / 2, obj.brim_size[1] / 2, obj.brim_thickness / 2],
+                  pos=[0, 0, bottom + obj.brim_thickness / 2], mass=obj.mass * obj.brim_mass_fraction, **common)
     # the crown never touches the plates (it sits on the brim): mass and looks only
     crown = {**common, **NO_COLLISION}
     body.add_geom(name="object_crown", type=cyl, size=[obj.crown_radius, obj.crown_height / 2, 0],

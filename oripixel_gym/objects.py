@@ -130,12 +130,13 @@ def object_from_dict(description: dict[str, Any]) -> SurfaceObject:
     """The object of a dict: :func:`object_to_dict`'s, or a dataclass's fields as ``dataclasses.asdict``
     writes them (what ``EnvSpec.to_json`` stores): ``size`` means a box, ``radius`` a cylinder."""
     fields_ = {k: v for k, v in description.items() if k != "type"}
-    kind = description.get("type", "cloth" if "resolution" in fields_ else "hat" if "brim_radius" in fields_
+    kind = description.get("type", "cloth" if "resolution" in fields_ else "hat" if "brim_size" in fields_
                            else "box" if "size" in fields_ else "cylinder" if "radius" in fields_ else None)
     if kind in ("cloth", "hat"):
         cls = ClothObject if kind == "cloth" else HatObject
-        if "resolution" in fields_:
-            fields_["resolution"] = tuple(fields_["resolution"])
+        for name in ("resolution", "brim_size", "size"):  # JSON gives lists
+            if name in fields_:
+                fields_[name] = tuple(fields_[name])
         try:
             return cls(**fields_)
         except TypeError as e:

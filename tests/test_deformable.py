@@ -25,7 +25,8 @@ SMALL_CLOTH = ClothObject((0.40, 0.40), 0.28, resolution=(6, 6))  # 80 mm spacin
 def test_table_two_v_and_vi():
     assert resolve_object("v") is POLO_SHIRT and POLO_SHIRT.size == (0.4, 0.4) and POLO_SHIRT.mass == 0.28
     assert resolve_object("vi") is TRILBY_HAT and TRILBY_HAT.mass == 0.055
-    assert TRILBY_HAT.footprint_xy == (0.26, 0.26)
+    assert TRILBY_HAT.footprint_xy == pytest.approx((0.2393, 0.2216), abs=1e-4)
+    assert math.isclose(np.prod(TRILBY_HAT.footprint_xy), math.pi * 0.135 * 0.125)  # the oval's area
     for obj in (POLO_SHIRT, TRILBY_HAT, SMALL_CLOTH):
         assert object_from_dict(object_to_dict(obj)) == obj
         d = object_to_dict(obj)
@@ -43,7 +44,7 @@ def test_cloth_refuses_bad_values(bad):
 
 def test_hat_refuses_a_crown_wider_than_its_brim():
     with pytest.raises(ValueError, match="crown_radius"):
-        HatObject(0.05, 0.08, 0.1, 0.05)
+        HatObject((0.1, 0.1), 0.08, 0.1, 0.05)
 
 
 def test_cloth_needs_fast_physics():
