@@ -26,7 +26,7 @@ class HealthLimits:
 
     max_object_speed: float = 0.6  # m/s, object centre speed over SPEED_WINDOW
     max_rise: float = 0.03  # m, object centre above its settled height
-    max_penetration: float = 0.003  # m, deepest contact between the object and a plate or the floor
+    max_penetration: float = 0.005  # m, deepest contact between the object and a plate (an edge tipping over: 4 mm)
     max_weld_error: float = 0.1  # weld constraint violation (m and rad; MuJoCo's efc_pos of the welds)
     settle_xy_tolerance: float = 0.01  # m, settled centre from where the object was put
     settle_z_tolerance: float = 0.005  # m, settled centre from resting on the rest-pose plates
@@ -80,6 +80,8 @@ class TrialHealth:
     @classmethod
     def measure(cls, pos: np.ndarray, quat: np.ndarray, start_z: float, dt: float, constraints: ConstraintMonitor,
                 warnings: str | None, settle: str | None) -> "TrialHealth":
+        """The figures of the poses ``pos`` / ``quat`` (one per physics step ``dt`` [s]; the caller
+        leaves out what follows the object leaving the surface, a fall that is physics)."""
         finite = bool(np.isfinite(pos).all() and np.isfinite(quat).all())
         stride = max(1, int(round(SPEED_WINDOW / dt)))
         samples = pos[::stride]

@@ -27,7 +27,7 @@ from .health import ConstraintMonitor, TrialHealth, settle_problem, warning_coun
 from .metrics import Trajectory
 from .model import build_model, object_spawn_z
 from .objects import SurfaceObject
-from .trial import TrialSettings
+from .trial import TrialSettings, over_surface
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
 
@@ -199,7 +199,8 @@ class SurfaceSimulator:
         for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
             last = min(first + steps_per_tick, n_steps)
             centre, q = self.object_pose()
-            constraints.observe(d)
+            if over_surface(self.config, centre):  # a fall off the surface is physics, not a failure of it
+                constraints.observe(d)
             roles = controller.module_roles(centre[:2], yaw_of(q))
             roles_log[tick] = roles
             controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
@@ -210,6 +211,8 @@ class SurfaceSimulator:
                 quat[k] = d.sensordata[3:7]
                 if frame_callback is not None and k % steps_per_frame == 0:
                     frame_callback(d)
-        health = TrialHealth.measure(pos, quat, start_pos[2], dt, constraints,
+        on = over_surface(self.config, pos)
+        until = len(pos) if on.all() else int(np.argmin(on))  # the object's motion until it left the surface
+        health = TrialHealth.measure(pos[:until], quat[:until], start_pos[2], dt, constraints,
                                      warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
         return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health)

@@ -94,12 +94,18 @@ def context_observation(obj: SurfaceObject, settings: TrialSettings, surface: Su
                      surface.friction, *direction, float(task.rotation_sense)], dtype=np.float64)
 
 
-def object_left_surface(surface: SurfaceConfig, pos: np.ndarray) -> bool:
-    """True if the object centre dropped to the module bases or left the grid's footprint."""
+def over_surface(surface: SurfaceConfig, pos: np.ndarray) -> np.ndarray:
+    """Per position (..., 3) [m]: the object centre is over the grid's footprint, above the module bases."""
     margin = C.TOP_PLATE_SIZE[0] / 2.0
     hi = surface.extent + margin
-    outside = (pos[:, :2] < -margin).any() or (pos[:, :2] > hi).any()
-    return bool(outside or (pos[:, 2] < B_JOINT_HEIGHT).any())
+    pos = np.asarray(pos, float)
+    inside = np.all((pos[..., :2] >= -margin) & (pos[..., :2] <= hi), axis=-1)
+    return inside & (pos[..., 2] >= B_JOINT_HEIGHT)
+
+
+def object_left_surface(surface: SurfaceConfig, pos: np.ndarray) -> bool:
+    """True if the object centre dropped to the module bases or left the grid's footprint."""
+    return not bool(over_surface(surface, pos).all())
 
 
 def _result(settings: TrialSettings, params: np.ndarray, metrics: dict, cost: float, terms: dict, **extra) -> TrialResult:

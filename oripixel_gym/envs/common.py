@@ -11,6 +11,7 @@ import time
 import warnings
 from typing import Any
 
+import gymnasium as gym
 import mujoco
 import numpy as np
 
@@ -193,3 +194,31 @@ def jsonable(value: Any) -> Any:
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return jsonable(dataclasses.asdict(value))
     return str(value)
+
+
+class SimulatedEnv(gym.Env):
+    """What both simulated envs share around their ``simulator`` and ``_rendering``: the MuJoCo
+    handles, rendering and closing."""
+
+    simulator: SurfaceSimulator
+    _rendering: Rendering
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        """The compiled MuJoCo model (changed in place by context randomisation)."""
+        return self.simulator.model
+
+    @property
+    def data(self) -> mujoco.MjData:
+        """The simulator's ``MjData``."""
+        return self.simulator.data
+
+    def render(self):
+        if self.render_mode == "rgb_array":
+            return self._rendering.rgb(self.simulator.model, self.simulator.data)
+        if self.render_mode == "human":
+            self._rendering.human.frame(self.simulator.model, self.simulator.data)
+        return None
+
+    def close(self):
+        self._rendering.close()

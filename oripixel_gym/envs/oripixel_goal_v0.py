@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import gymnasium as gym
-import mujoco
 import numpy as np
 from gymnasium import spaces
 
@@ -17,7 +15,7 @@ from ..geometry import quat_to_rpy, yaw_of
 from ..simulation import SurfaceSimulator
 from ..tasks import TwistPlan, default_start_xy, make_task
 from ..trial import context_info, object_left_surface
-from .common import EpisodeContext, Rendering, check_normalized
+from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized
 
 ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
 OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
@@ -44,7 +42,7 @@ def goal_default_config() -> dict[str, Any]:
     return {**{f.name: f.default for f in fields(GoalConfig)}, **shared}
 
 
-class OriPixelGoalEnv(gym.Env):
+class OriPixelGoalEnv(SimulatedEnv):
     """Move the object to a goal pose on the Ori-Pixel surface by modulating the CPG, one period at a time.
 
     ## Description
@@ -177,17 +175,6 @@ class OriPixelGoalEnv(gym.Env):
         self.goal_yaw = 0.0
         self._velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
 
-    # --- MuJoCo handles ------------------------------------------------------------------------------
-    @property
-    def model(self) -> mujoco.MjModel:
-        """The compiled MuJoCo model (changed in place by context randomisation)."""
-        return self.simulator.model
-
-    @property
-    def data(self) -> mujoco.MjData:
-        """The simulator's ``MjData``."""
-        return self.simulator.data
-
     # --- pose, goal, observation ----------------------------------------------------------------------
     def _pose(self) -> tuple[np.ndarray, float]:
         pos, quat = self.simulator.object_pose()
@@ -310,13 +297,3 @@ class OriPixelGoalEnv(gym.Env):
             info["trajectory"] = {"t": t0 + self.loop.dt * np.arange(1, len(record.pos) + 1), "pos": record.pos,
                                   "quat": record.quat, "controls": record.controls, "active": record.active}
         return self._observation(), float(sum(terms.values())), terminated, truncated, info
-
-    def render(self):
-        if self.render_mode == "rgb_array":
-            return self._rendering.rgb(self.simulator.model, self.simulator.data)
-        if self.render_mode == "human":
-            self._rendering.human.frame(self.simulator.model, self.simulator.data)
-        return None
-
-    def close(self):
-        self._rendering.close()

@@ -5,8 +5,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-import gymnasium as gym
-import mujoco
 import numpy as np
 from gymnasium import spaces
 
@@ -16,12 +14,12 @@ from ..evaluation import evaluate_trial
 from ..simulation import SurfaceSimulator
 from ..trial import (TrialResult, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
                      trial_spaces)
-from .common import EpisodeContext, Rendering, check_normalized, to_physical
+from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, to_physical
 
 RESET_OPTIONS = ("start_xy", "start_yaw", "task")
 
 
-class OriPixelEnv(gym.Env):
+class OriPixelEnv(SimulatedEnv):
     """The Ori-Pixel surface carrying an object, driven by the paper's 8-parameter CPG.
 
     ## Description
@@ -151,16 +149,6 @@ class OriPixelEnv(gym.Env):
     def task(self):
         return self.settings.task
 
-    @property
-    def model(self) -> mujoco.MjModel:
-        """The compiled MuJoCo model (changed in place by context randomisation)."""
-        return self.simulator.model
-
-    @property
-    def data(self) -> mujoco.MjData:
-        """The simulator's ``MjData``."""
-        return self.simulator.data
-
     def physical_action(self, action) -> np.ndarray:
         """The 8 CPG parameters (Table I units) an action stands for (checked; see the docstring)."""
         low, high = self.settings.action_bounds
@@ -203,13 +191,3 @@ class OriPixelEnv(gym.Env):
         result = self._evaluate(self.physical_action(action))
         info = {**result.info, "context": context_info(self.context.current)}
         return self._observation(), result.reward, True, False, info
-
-    def render(self):
-        if self.render_mode == "rgb_array":
-            return self._rendering.rgb(self.simulator.model, self.simulator.data)
-        if self.render_mode == "human":
-            self._rendering.human.frame(self.simulator.model, self.simulator.data)
-        return None
-
-    def close(self):
-        self._rendering.close()
