@@ -223,7 +223,7 @@ def mass_width_summary(rows: list[dict]) -> dict:
 
 def friction_summary(rows: list[dict]) -> dict:
     """Per direction / mode: speed against friction, and the smallest friction from which the speed
-    stays within 25 % of its median over the 0.3-0.9 band."""
+    stays within 5 % of its median over the 0.3-0.9 band."""
     mus = sorted({r["friction"] for r in rows})
     out = {}
     for mode in MODES:
@@ -234,7 +234,7 @@ def friction_summary(rows: list[dict]) -> dict:
                     speed[mus.index(r["friction"])] = _speed(r) * 1e3
             band = [(FRICTION_BAND[0] - 1e-9) <= m <= FRICTION_BAND[1] + 1e-9 for m in mus]
             ref = float(np.nanmedian(speed[band])) if np.isfinite(speed[band]).any() else float("nan")
-            ok = [bool(abs(s - ref) <= 0.25 * abs(ref)) for s in speed]
+            ok = [bool(abs(s - ref) <= 0.05 * abs(ref)) for s in speed]
             threshold = next((mus[j] for j in range(len(mus)) if all(ok[j:])), None)
             out[f"{mode} {direction}"] = {"speed_mm_s": speed.tolist(), "band_median_mm_s": ref,
                                           "stable_from_friction": threshold}
