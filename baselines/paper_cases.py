@@ -4,8 +4,8 @@ Cases (task, mode): ``fast-x+``, ``fast-x-``, ``fast-y+``, ``fast-y-``, ``smooth
 ``smooth-y+``, ``smooth-y-``, ``rotation-cw``, ``rotation-ccw``. Each (case, optimiser, seed) is an
 ordinary run folder ``OUT/<case>/<optimizer>-seed<seed>`` (run the same command again to continue
 an interrupted table; ``oripixel-optimize --resume --out`` continues one run). The search uses the
-fast physics preset and, by default, a budget of simulated trials (``--infeasible``, see
-:mod:`baselines.runner`); the best set of every complete run is then re-scored with the paper
+fast physics preset and, by default, a budget of simulated trials (``--infeasible free``, see
+:mod:`baselines.runner`; cap 40 x budget suggestions); the best set of every complete run is then re-scored with the paper
 physics (``--rescore-physics paper``). References: the published set scored in the same env
 (both physics) where one exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's
 figures from the paper (smooth: 20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
@@ -76,10 +76,16 @@ TABLE_MD, TABLE_JSON, REFERENCE_FILE, RESCORE_FILE, TIMINGS_FILE = (
 DEG = 180.0 / math.pi
 
 
+CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search on rotation needs about 50)
+
+
 def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace) -> RunConfig:
+    cap = args.max_suggestions
+    if cap is None and args.infeasible != "count":
+        cap = CAP_FACTOR * args.budget
     return RunConfig(env={"task": case.task, "mode": case.mode, "physics": args.physics}, optimizer=optimizer,
                      budget=args.budget, batch=args.batch, seed=seed, infeasible=args.infeasible,
-                     max_suggestions=args.max_suggestions).validated()
+                     max_suggestions=cap).validated()
 
 
 def run_folder(out: Path, case: Case, optimizer: str, seed: int) -> Path:
@@ -266,9 +272,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
     p.add_argument("--budget", type=int, default=200, help="simulated trials per run (default: 200)")
     p.add_argument("--batch", type=int, default=8, help="suggestions per optimiser step (default: 8)")
-    p.add_argument("--infeasible", choices=INFEASIBLE_MODES, default="project",
-                   help="what an infeasible suggestion costs (default: project; see oripixel-optimize --help)")
-    p.add_argument("--max-suggestions", type=int, help="cap on suggestions per run (default: 20 x budget)")
+    p.add_argument("--infeasible", choices=INFEASIBLE_MODES, default="free",
+                   help="what an infeasible suggestion costs (default: free, the budget counts simulated trials; "
+                        "see oripixel-optimize --help)")
+    p.add_argument("--max-suggestions", type=int,
+                   help=f"cap on suggestions per run (default: {CAP_FACTOR} x budget: random search needs about "
+                        f"1 / (feasible fraction), 15 for fast x+, 50 for rotation)")
     p.add_argument("--physics", choices=("fast", "paper"), default="fast", help="physics of the search (default: fast)")
     p.add_argument("--rescore-physics", choices=("paper", "fast", "none"), default="paper",
                    help="physics the best sets are re-scored with (default: paper; none: no re-score)")

@@ -57,6 +57,7 @@ from .run_lock import RunLock
 from .space import SearchSpace
 
 RUN_FORMAT = 1
+OUTPUT_INTERVAL = 10.0  # s between rewrites of best.json, the CSV and the plot when infeasible suggestions are free
 
 
 def early_stopped(rewards: np.ndarray, window: int | None) -> bool:
@@ -480,6 +481,7 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
     always end up showing the journal on disk, even when interrupted."""
     config, journal = loop.config, loop.journal
     written = -1  # number of evaluations the output files show
+    last_write = -math.inf
     bar = ProgressBar(config, journal.records, enabled=progress and not loop.complete)
     backend = None
     try:
@@ -490,8 +492,11 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
             for j, result, wall in loop.evaluate(batch, backend):
                 bar.add(loop.record(batch, j, result, wall))
             loop.tell(batch)
-            _write_outputs(run_dir, config, journal.records, loop.complete, loop.stopped_early, loop.capped)
-            written = len(journal)
+            # Counting simulated trials, a run may make thousands of (cheap) infeasible suggestions:
+            # its outputs are then rewritten at most every OUTPUT_INTERVAL s (always at the end).
+            if loop.complete or not config.counts_simulated or time.monotonic() - last_write >= OUTPUT_INTERVAL:
+                _write_outputs(run_dir, config, journal.records, loop.complete, loop.stopped_early, loop.capped)
+                written, last_write = len(journal), time.monotonic()
     finally:
         bar.close()
         if backend is not None:
