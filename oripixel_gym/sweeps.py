@@ -213,7 +213,8 @@ def mass_width_summary(rows: list[dict]) -> dict:
                 if r["mode"] == mode and r["direction"] == direction:
                     grid[masses.index(r["mass"]), widths.index(r["width_spans"])] = _speed(r) * 1e3
             ref = np.nanmedian(grid[:, len(widths) // 2:]) if np.isfinite(grid).any() else float("nan")
-            ok = [bool(np.all(grid[:, j] >= 0.5 * ref)) for j in range(len(widths))]
+            # cells not run (a sweep cut short) or unhealthy are NaN and do not count (summary["unhealthy"])
+            ok = [bool(np.all(col[np.isfinite(col)] >= 0.5 * ref)) for col in grid.T]
             threshold = next((widths[j] for j in range(len(widths)) if all(ok[j:])), None)
             out[f"{mode} {direction}"] = {"speed_mm_s": grid.tolist(), "reference_mm_s": float(ref),
                                           "robust_from_width_spans": threshold}
