@@ -8,11 +8,12 @@ extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
 
 from gymnasium.envs.registration import register, registry
 
+from . import deformables  # noqa: F401  (its ClothSimulator simulates cloth objects)
 from .config import EnvConfig, SurfaceConfig, TrialConfig, default_config
 from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
 from .envs.common import jsonable
 from .evaluation import BatchEvaluator, evaluate_trial
-from .objects import OBJECTS, BoxObject, CylinderObject
+from .objects import OBJECTS, BoxObject, ClothObject, CylinderObject, HatObject
 from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from .tasks import TASK_NAMES
 
@@ -28,7 +29,7 @@ if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 
 __all__ = [
-    "BatchEvaluator", "BoxObject", "CPGParams", "CylinderObject", "EnvConfig", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES",
+    "BatchEvaluator", "BoxObject", "CPGParams", "ClothObject", "CylinderObject", "HatObject", "EnvConfig", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES",
     "PARAM_UNITS", "PUBLISHED_PARAMS", "PUBLISHED_TASK", "SurfaceConfig", "TASK_NAMES", "TrialConfig", "default_config",
     "evaluate_trial", "jsonable",
 ]

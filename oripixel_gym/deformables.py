@@ -31,72 +31,18 @@ import numpy as np
 
 from . import constants as C
 from .controller import REST, CPGController, module_targets
-from .geometry import B_JOINT_HEIGHT, top_plate_rest_z, yaw_of
+from .geometry import B_JOINT_HEIGHT, yaw_of
 from .health import HealthLimits, ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
 from .metrics import Trajectory
-from .deformable_objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject, is_deformable  # noqa: F401
+from .objects import ClothObject
+from .controller import SurfaceLayout
+from .model import CLOTH_FLEX, build_model
 from .simulation import STATE_SPEC, SettleCache, SettledState, SurfaceSimulator, TrialRecord
 
-CLOTH_PREFIX = "object_"
-CLOTH_FLEX = CLOTH_PREFIX + "cloth"
-CLOTH_DROP = 0.005  # m above the rest-pose plates: a 20 mm drop at 5 ms steps tunnels through 4 mm plates
 # Settle bounds for a cloth (HealthLimits' others unchanged): the centroid of a draped cloth sits up
 # to a few mm below the plate tops and the drop may spread it a little.
 CLOTH_LIMITS = HealthLimits(settle_xy_tolerance=0.02, settle_z_tolerance=0.02, settle_yaw_tolerance=0.1,
                             max_penetration=0.01)
-
-
-# --- model -----------------------------------------------------------------------------------------
-def check_cloth_physics(obj, physics: str) -> None:
-    if is_deformable(obj) and physics != "fast":
-        raise ValueError(f"obj {obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
-                         f"(flex elasticity is integrated only by the discrete integrator), got physics={physics!r}")
-
-
-def cloth_spawn_z(obj: ClothObject) -> float:
-    return top_plate_rest_z() + CLOTH_DROP + obj.radius
-
-
-def cloth_spec(obj: ClothObject, friction: float) -> mujoco.MjSpec:
-    """A spec holding only the cloth (flexcomp grid centred at the origin, at its spawn height)."""
-    nx, ny = obj.resolution
-    sx, sy = obj.spacing
-    xml = f"""<mujoco><worldbody>
-<flexcomp name="cloth" type="grid" count="{nx} {ny} 1" spacing="{sx!r} {sy!r} {min(sx, sy)!r}" mass="{obj.mass!r}"
- radius="{obj.radius!r}" dim="2" pos="0 0 {cloth_spawn_z(obj)!r}" rgba="0.3 0.6 0.9 1">
- <contact condim="3" selfcollide="none" contype="2" conaffinity="1"
-  friction="{friction!r} {C.TORSIONAL_FRICTION!r} {C.ROLLING_FRICTION!r}" solref="{C.CONTACT_SOLREF[0]!r} {C.CONTACT_SOLREF[1]!r}"/>
- <elasticity young="{obj.young!r}" poisson="0.3" thickness="{obj.thickness!r}" damping="{obj.damping!r}" elastic2d="both"/>
-</flexcomp></worldbody></mujoco>"""
-    return mujoco.MjSpec.from_string(xml)
-
-
-def add_cloth(spec: mujoco.MjSpec, obj: ClothObject, config) -> None:
-    check_cloth_physics(obj, config.physics)
-    frame = spec.worldbody.add_frame(pos=[0.0, 0.0, 0.0])
-    spec.attach(cloth_spec(obj, config.friction), frame=frame, prefix=CLOTH_PREFIX)
-
-
-def add_hat(spec: mujoco.MjSpec, obj: HatObject, config) -> None:
-    """The hat as one rigid body whose origin (and pose site) is its centre height/2 above its bottom."""
-    from .model import NO_COLLISION, OBJECT_BITS, object_spawn_z
-    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
-    body.add_freejoint(name="object_free")
-    common = dict(rgba=[0.85, 0.75, 0.45, 1.0], condim=3,
-                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
-    bottom = -obj.height / 2.0
-    cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
-    _BOX = mujoco.mjtGeom.mjGEOM_BOX
-    body.add_geom(name="object", type=_BOX, size=[obj.brim_size[0] / 2, obj.brim_size[1] / 2, obj.brim_thickness / 2],
-                  pos=[0, 0, bottom + obj.brim_thickness / 2], mass=obj.mass * obj.brim_mass_fraction, **common)
-    # the crown never touches the plates (it sits on the brim): mass and looks only
-    crown = {**common, **NO_COLLISION}
-    body.add_geom(name="object_crown", type=cyl, size=[obj.crown_radius, obj.crown_height / 2, 0],
-                  pos=[0, 0, bottom + obj.brim_thickness + obj.crown_height / 2],
-                  mass=obj.mass * (1.0 - obj.brim_mass_fraction), **crown)
-    body.add_site(name="object_centre")
-    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
-        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
 
 
 # --- pose and footprint ----------------------------------------------------------------------------
@@ -136,13 +82,11 @@ class ClothTrialRecord(TrialRecord):
 
 
 
-class ClothSimulator(SurfaceSimulator):
+class ClothSimulator(SurfaceSimulator, object_type=ClothObject):
     """:class:`~oripixel_gym.simulation.SurfaceSimulator` for a cloth: pose from the vertices
     (:func:`cloth_pose`), activation from their footprint (:func:`cloth_contact_ratio`)."""
 
     def __init__(self, config, obj, *, _model=None, _settle_cache=None):
-        from .controller import SurfaceLayout
-        from .model import build_model
         self.config, self.obj = config, obj
         self.model = _model if _model is not None else build_model(config, obj)
         self.data = mujoco.MjData(self.model)

@@ -107,15 +107,22 @@ class SettleCache:
 class SurfaceSimulator:
     """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model.
 
-    A cloth object (:class:`~oripixel_gym.deformable_objects.ClothObject`) gets the subclass
-    :class:`~oripixel_gym.deformables.ClothSimulator` (pose and activation from its vertices).
+    A subclass declared with ``object_type=T`` simulates objects of type ``T`` (a cloth,
+    :class:`~oripixel_gym.objects.ClothObject`, gets :class:`~oripixel_gym.deformables.ClothSimulator`:
+    pose and activation from its vertices); ``SurfaceSimulator(config, obj)`` picks it.
     """
+
+    _for_object_type: dict[type, type] = {}
+
+    def __init_subclass__(cls, object_type: type | None = None, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if object_type is not None:
+            SurfaceSimulator._for_object_type[object_type] = cls
 
     def __new__(cls, *args, **kwargs):
         obj = args[1] if len(args) > 1 else kwargs.get("obj")
-        if cls is SurfaceSimulator and getattr(obj, "deformable", False):
-            from .deformables import ClothSimulator
-            cls = ClothSimulator
+        if cls is SurfaceSimulator:
+            cls = SurfaceSimulator._for_object_type.get(type(obj), cls)
         return super().__new__(cls)
 
     def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,

@@ -40,8 +40,11 @@ from typing import Any
 import numpy as np
 
 from .config import TRIAL_PARTS, EnvConfig
+from .evaluation import evaluate_trial
 from .objects import BoxObject
 from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
+from .simulation import SurfaceSimulator
+from .trial import TrialSettings
 
 DIRECTIONS = ("x+", "x-", "y+", "y-")
 MODES = ("fast", "smooth")
@@ -124,9 +127,6 @@ _SIMULATORS: OrderedDict = OrderedDict()
 
 def run_case(case: dict) -> dict:
     """One trial of a sweep case; the row written to results.jsonl."""
-    from .evaluation import evaluate_trial
-    from .simulation import SurfaceSimulator
-    from .trial import TrialSettings
     config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs(case))
     key = (config.surface, config.trial.obj)
     if key not in _SIMULATORS:

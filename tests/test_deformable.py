@@ -12,7 +12,7 @@ import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.controller import SurfaceLayout
 from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.deformable_objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject
+from oripixel_gym.objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject
 from oripixel_gym.deformables import ClothSimulator, cloth_contact_ratio, cloth_pose
 from oripixel_gym.evaluation import BatchEvaluator
 from oripixel_gym.geometry import quat_to_rpy

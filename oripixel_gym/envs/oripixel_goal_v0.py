@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import math
+from dataclasses import fields
 from typing import Any
 
 import numpy as np
 from gymnasium import spaces
 
-from ..config import GOAL_SETTINGS, EnvConfig, GoalConfig, field_names, validate_start_xy, PARTS
+from ..config import GOAL_SETTINGS, PARTS, EnvConfig, GoalConfig, field_names, iter_settings, validate_start_xy
 from ..cpg import PARAM_NAMES, CPGParams
 from ..closed_loop import ClosedLoopSurface, residual_params, sigma_sign
 from ..geometry import quat_to_rpy, yaw_of
@@ -34,10 +35,6 @@ def _wrap(angle: float) -> float:
 
 def goal_default_config() -> dict[str, Any]:
     """Keyword arguments of ``OriPixelGoal-v0`` and their defaults."""
-    from dataclasses import fields
-
-    from ..config import iter_settings
-
     shared = {name: default for name, default, _ in iter_settings() if name not in NOT_GOAL_ARGUMENTS}
     return {**{f.name: f.default for f in fields(GoalConfig)}, **shared}
 
