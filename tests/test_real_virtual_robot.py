@@ -41,7 +41,7 @@ def test_env_options_are_checked_as_the_config_checks_them(capsys):
         check_setting("start_yaw", 4.0)
     assert str(expected.value) in refusal(capsys, "--start-yaw", "4")
     assert "start_yaw = 4.0 is outside its valid range" in str(expected.value) and f"{math.pi!r}" in str(expected.value)
-    assert "argument --obj: invalid choice: 'v'" in refusal(capsys, "--obj", "v")
+    assert "argument --obj: invalid choice: 'vii'" in refusal(capsys, "--obj", "vii")  # v and vi are Table II objects now
     assert "argument --rows: invalid int value: '2.5'" in refusal(capsys, "--rows", "2.5")
     assert "start_xy must be a point over the surface" in refusal(capsys, "--rows", "3", "--cols", "3",
                                                                    "--start-xy", "0.5", "0.1")
