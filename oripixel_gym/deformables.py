@@ -29,15 +29,12 @@ from dataclasses import asdict
 import mujoco
 import numpy as np
 
-from . import constants as C
-from .controller import REST, CPGController, module_targets
-from .geometry import B_JOINT_HEIGHT, yaw_of
-from .health import HealthLimits, ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
-from .metrics import Trajectory
+from .controller import REST
+from .geometry import B_JOINT_HEIGHT
+from .health import HealthLimits
+from .model import CLOTH_FLEX
 from .objects import ClothObject
-from .controller import SurfaceLayout
-from .model import CLOTH_FLEX, build_model
-from .simulation import STATE_SPEC, SettleCache, SettledState, SurfaceSimulator, TrialRecord
+from .simulation import SurfaceSimulator
 
 # Settle bounds for a cloth (HealthLimits' others unchanged): the centroid of a draped cloth sits up
 # to a few mm below the plate tops and the drop may spread it a little.
@@ -75,23 +72,15 @@ def cloth_contact_ratio(vertices: np.ndarray, areas: np.ndarray, plate_min: np.n
 
 # --- simulator --------------------------------------------------------------------------------------
 
-class ClothTrialRecord(TrialRecord):
-    @property
-    def problem(self):
-        return None if self.health is None else self.health.problem(CLOTH_LIMITS)
-
-
-
 class ClothSimulator(SurfaceSimulator, object_type=ClothObject):
     """:class:`~oripixel_gym.simulation.SurfaceSimulator` for a cloth: pose from the vertices
-    (:func:`cloth_pose`), activation from their footprint (:func:`cloth_contact_ratio`)."""
+    (:func:`cloth_pose`), activation from their footprint (:func:`cloth_contact_ratio`), the
+    cloth's settle bounds (:data:`CLOTH_LIMITS`)."""
+
+    health_limits = CLOTH_LIMITS
 
     def __init__(self, config, obj, *, _model=None, _settle_cache=None):
-        self.config, self.obj = config, obj
-        self.model = _model if _model is not None else build_model(config, obj)
-        self.data = mujoco.MjData(self.model)
-        self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
-        self.layout = SurfaceLayout.from_config(config)
+        super().__init__(config, obj, _model=_model, _settle_cache=_settle_cache)
         m = self.model
         flex = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_FLEX, CLOTH_FLEX)
         bodies = m.flex_vertbodyid[m.flex_vertadr[flex]:m.flex_vertadr[flex] + m.flex_vertnum[flex]]
@@ -100,76 +89,30 @@ class ClothSimulator(SurfaceSimulator, object_type=ClothObject):
         self._vq = np.concatenate([m.jnt_qposadr[m.body_jntadr[b]] + np.arange(3) for b in bodies])
         self._areas = obj.vertex_areas()
 
-    def clone(self):
-        return ClothSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
-
     def vertices(self) -> np.ndarray:
         return self._rest + self.data.qpos[self._vq].reshape(-1, 3)
 
     def object_pose(self):
         return cloth_pose(self._rest_centred, self.vertices())
 
+    def _stepped_pose(self):
+        return self.object_pose()
+
     def contact_ratio(self) -> np.ndarray:
         lay = self.layout
         return cloth_contact_ratio(self.vertices(), self._areas, lay.plate_min, lay.plate_max, lay.plate_area)
 
-    def _settle(self, start_xy, start_yaw, settle_duration):
-        m, d = self.model, self.data
-        mujoco.mj_resetData(m, d)
-        warnings_before = warning_counts(d)
+    def _place_object(self, start_xy, start_yaw) -> None:
         c, s = math.cos(start_yaw), math.sin(start_yaw)
         rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         target = self._rest_centred @ rot.T + [start_xy[0], start_xy[1], self._rest[:, 2].mean()]
-        d.qpos[self._vq] = (target - self._rest).reshape(-1)
-        d.ctrl[:] = C.SETTLE_LEG_ANGLE
-        n_steps = int(round(settle_duration / m.opt.timestep))
-        if n_steps:
-            mujoco.mj_step(m, d, nstep=n_steps)
-        else:
-            mujoco.mj_forward(m, d)
-        state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
-        mujoco.mj_getState(m, d, state, STATE_SPEC)
-        pos, quat = self.object_pose()
-        problem = warning_problem(warnings_before, warning_counts(d)) or settle_problem(
-            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height, CLOTH_LIMITS)
-        return SettledState(state, problem)
+        self.data.qpos[self._vq] = (target - self._rest).reshape(-1)
 
-    def run_trial(self, params, settings, frame_callback=None, frame_rate: float = 30.0):
-        m, d = self.model, self.data
-        settle_problem_found = self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
-        warnings_before = warning_counts(d)
-        constraints = ConstraintMonitor()
-        dt = m.opt.timestep
-        n_steps = int(round(settings.duration / dt))
-        steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
-        steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
-        t = np.arange(n_steps) * dt
-        controller = CPGController(params, settings.task, self.layout, self.obj)
-        role_targets = controller.role_targets(t)
+    def module_roles(self, controller, settings, centre, quat) -> np.ndarray:
         lay = self.layout
-        start_pos, start_quat = self.object_pose()
-        pos = np.empty((n_steps, 3))
-        quat = np.empty((n_steps, 4))
-        roles_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, lay.n_modules), np.int8)
-        for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
-            last = min(first + steps_per_tick, n_steps)
-            centre = pos[first - 1] if first else start_pos
-            constraints.observe(d)
-            active = self.contact_ratio() >= controller.epsilon
-            role = settings.task.plan.assign_roles(lay.grid_index, lay.module_xy, centre[:2])
-            roles = np.where(active, role, REST)
-            roles_log[tick] = roles
-            controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
-            for i, k in enumerate(range(first, last)):
-                d.ctrl[:] = controls[i]
-                mujoco.mj_step(m, d)
-                pos[k], quat[k] = self.object_pose()
-                if frame_callback is not None and k % steps_per_frame == 0:
-                    frame_callback(d)
-        health = TrialHealth.measure(pos, quat, start_pos[2], dt, constraints,
-                                     warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
-        return ClothTrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log,
-                                steps_per_tick, health)
+        active = self.contact_ratio() >= controller.epsilon
+        role = settings.task.plan.assign_roles(lay.grid_index, lay.module_xy, centre[:2])
+        return np.where(active, role, REST)
 
 
 def deformable_to_dict(obj) -> dict:

@@ -23,7 +23,7 @@ from . import constants as C
 from .controller import REST, CPGController, SurfaceLayout, module_targets
 from .config import SurfaceConfig
 from .geometry import yaw_of, yaw_quat
-from .health import ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
+from .health import LIMITS, ConstraintMonitor, HealthLimits, TrialHealth, settle_problem, warning_counts, warning_problem
 from .metrics import Trajectory
 from .model import build_model, object_spawn_z
 from .objects import SurfaceObject
@@ -42,11 +42,12 @@ class TrialRecord:
     roles: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
     steps_per_tick: int
     health: TrialHealth | None = None  # what the physics did (oripixel_gym.health)
+    limits: HealthLimits = LIMITS  # the bounds the health is judged against
 
     @property
     def problem(self) -> str | None:
         """Why the simulation is not healthy, or None."""
-        return None if self.health is None else self.health.problem()
+        return None if self.health is None else self.health.problem(self.limits)
 
     @property
     def active(self) -> np.ndarray:
@@ -132,24 +133,39 @@ class SurfaceSimulator:
         self.data = mujoco.MjData(self.model)
         self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
         self.layout = SurfaceLayout.from_config(config)
-        self._object_qpos = self.model.jnt_qposadr[self.model.joint("object_free").id]
 
     def clone(self) -> "SurfaceSimulator":
         """A simulator sharing this one's model and settle cache, with its own ``MjData``."""
         return SurfaceSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
 
-    # --- object pose and activation --------------------------------------------------------------
+    # --- the object: the hooks a simulator of another object type overrides ------------------------
+    health_limits: HealthLimits = LIMITS
+
     def object_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Object centre (3,) [m] and orientation quaternion (4,) from the pose sensors."""
         return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
+
+    def _stepped_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The pose recorded after each physics step (views; the caller copies them)."""
+        return self.data.sensordata[:3], self.data.sensordata[3:7]
+
+    def _place_object(self, start_xy: tuple[float, float], start_yaw: float) -> None:
+        """Release the object above the rest-pose plates at ``start_xy`` [m], turned by ``start_yaw`` [rad]."""
+        adr = self.model.jnt_qposadr[self.model.joint("object_free").id]
+        self.data.qpos[adr:adr + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
+        self.data.qpos[adr + 3:adr + 7] = yaw_quat(start_yaw)
+
+    def module_roles(self, controller: CPGController, settings: TrialSettings, centre: np.ndarray,
+                     quat: np.ndarray) -> np.ndarray:
+        """Role of every module (REST if inactive) for the object at ``centre`` / ``quat``."""
+        return controller.module_roles(centre[:2], yaw_of(quat))
 
     # --- settling --------------------------------------------------------------------------------
     def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> SettledState:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         warnings_before = warning_counts(d)
-        d.qpos[self._object_qpos:self._object_qpos + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
-        d.qpos[self._object_qpos + 3:self._object_qpos + 7] = yaw_quat(start_yaw)
+        self._place_object(start_xy, start_yaw)
         d.ctrl[:] = C.SETTLE_LEG_ANGLE
         n_steps = int(round(settle_duration / m.opt.timestep))
         if n_steps:
@@ -160,7 +176,7 @@ class SurfaceSimulator:
         mujoco.mj_getState(m, d, state, STATE_SPEC)
         pos, quat = self.object_pose()
         problem = warning_problem(warnings_before, warning_counts(d)) or settle_problem(
-            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height)
+            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height, self.health_limits)
         return SettledState(state, problem)
 
     def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> str | None:
@@ -208,18 +224,18 @@ class SurfaceSimulator:
             centre, q = self.object_pose()
             if over_surface(self.config, centre):  # a fall off the surface is physics, not a failure of it
                 constraints.observe(d)
-            roles = controller.module_roles(centre[:2], yaw_of(q))
+            roles = self.module_roles(controller, settings, centre, q)
             roles_log[tick] = roles
             controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
             for i, k in enumerate(range(first, last)):
                 d.ctrl[:] = controls[i]
                 mujoco.mj_step(m, d)
-                pos[k] = d.sensordata[:3]
-                quat[k] = d.sensordata[3:7]
+                pos[k], quat[k] = self._stepped_pose()
                 if frame_callback is not None and k % steps_per_frame == 0:
                     frame_callback(d)
         on = over_surface(self.config, pos)
         until = len(pos) if on.all() else int(np.argmin(on))  # the object's motion until it left the surface
         health = TrialHealth.measure(pos[:until], quat[:until], start_pos[2], dt, constraints,
                                      warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
-        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health,
+                           self.health_limits)
