@@ -18,6 +18,7 @@ from baselines.runner import RunConfig, load_run, resume_plan
 from baselines.space import SearchSpace
 from oripixel_gym.metrics import METRIC_NAMES
 from oripixel_gym.trial import TrialResult
+from test_optimize_journal import InterruptAfter
 
 TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")
@@ -25,23 +26,6 @@ OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_
 
 def outcome(records):
     return [{k: r[k] for k in OUTCOME} for r in records]
-
-
-class InterruptAfter:
-    """A backend that raises KeyboardInterrupt after ``n`` evaluations (over all batches)."""
-
-    def __init__(self, inner, n):
-        self.inner, self.left = inner, n
-
-    def evaluate(self, params):
-        for item in self.inner.evaluate(params):
-            if self.left == 0:
-                raise KeyboardInterrupt
-            self.left -= 1
-            yield item
-
-    def close(self):
-        self.inner.close()
 
 
 def test_partly_infeasible_run_ends_with_exactly_budget_simulated_trials(tmp_path):

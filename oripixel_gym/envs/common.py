@@ -78,6 +78,15 @@ class EpisodeContext:
         return context
 
 
+def checked_reset_options(options: dict[str, Any] | None, allowed: tuple[str, ...]) -> dict[str, Any]:
+    """``options`` as a dict; ``ValueError`` naming any option not in ``allowed``."""
+    options = dict(options or {})
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        raise ValueError(f"unknown reset option(s) {unknown}; the options are {list(allowed)}")
+    return options
+
+
 # --- rendering ---------------------------------------------------------------------------------------
 def display_available() -> bool:
     """True where MuJoCo's GLFW viewer can open a window (an X11 or Wayland display, or macOS / Windows)."""

@@ -16,7 +16,7 @@ from ..geometry import quat_to_rpy, yaw_of
 from ..simulation import SurfaceSimulator
 from ..tasks import TwistPlan, default_start_xy, make_task
 from ..trial import context_info, object_left_surface
-from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized
+from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, checked_reset_options
 
 ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
 OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
@@ -224,10 +224,7 @@ class OriPixelGoalEnv(SimulatedEnv):
     # --- gym API -------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = sorted(set(options) - set(RESET_OPTIONS))
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {unknown}; the options are {list(RESET_OPTIONS)}")
+        options = checked_reset_options(options, RESET_OPTIONS)
         context = self.context.draw(self.np_random, self._nominal_start, options)
         problem = self.simulator.reset_to_settled(context.start_xy, context.start_yaw, self.env_config.trial.settle)
         self.loop.begin(problem)

@@ -14,7 +14,7 @@ from ..evaluation import evaluate_trial
 from ..simulation import SurfaceSimulator
 from ..trial import (TrialResult, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
                      trial_spaces)
-from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, to_physical
+from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, checked_reset_options, to_physical
 
 RESET_OPTIONS = ("start_xy", "start_yaw", "task")
 
@@ -161,10 +161,7 @@ class OriPixelEnv(SimulatedEnv):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = sorted(set(options) - set(RESET_OPTIONS))
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {unknown}; the options are {list(RESET_OPTIONS)}")
+        options = checked_reset_options(options, RESET_OPTIONS)
         if "task" in options and options["task"] != self.settings.task.name:
             if not self.normalize_actions:
                 raise ValueError("reset option 'task' needs normalize_actions=True (each task has its own "
