@@ -2,35 +2,25 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import fields
 from typing import Any
 
 import numpy as np
-from gymnasium import spaces
 
-from ..config import GOAL_SETTINGS, PARTS, EnvConfig, GoalConfig, field_names, iter_settings, validate_start_xy
-from ..cpg import PARAM_NAMES, CPGParams
-from ..closed_loop import ClosedLoopSurface, residual_params, sigma_sign
-from ..geometry import quat_to_rpy, yaw_of
+from ..config import PARTS, EnvConfig, GoalConfig, iter_settings
+from ..closed_loop import ClosedLoopSurface
+from ..geometry import yaw_of
+from ..goal_task import ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalTask, PeriodMotion, goal_arguments
 from ..simulation import SurfaceSimulator
-from ..tasks import TwistPlan, default_start_xy, make_task
+from ..tasks import default_start_xy
 from ..trial import context_info, object_left_surface
 from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, checked_reset_options
 
-ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
-OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
-                     "yaw_rate", "object_x", "object_y", "phase_sin", "phase_cos", "size_x", "size_y",
-                     "size_z", "mass", "friction")
-RESET_OPTIONS = ("start_xy", "start_yaw", "goal_xy", "goal_yaw")
+__all__ = ["ACTION_NAMES", "OBSERVATION_NAMES", "OriPixelGoalEnv", "goal_default_config"]
+
+RESET_OPTIONS = ("start_xy", "start_yaw", *GOAL_OPTIONS)
 # Trial settings of OriPixel-v0 that have no meaning here (the CPG runs until the goal or the time limit).
 NOT_GOAL_ARGUMENTS = ("task", "mode", "weights", "duration", "normalize_actions")
-MAX_SPEED = 1.0  # m/s, observation bound (the health limit of the object's speed)
-MAX_YAW_RATE = 10.0  # rad/s, observation bound
-
-
-def _wrap(angle: float) -> float:
-    return float(np.angle(np.exp(1j * angle)))
 
 
 def goal_default_config() -> dict[str, Any]:
@@ -127,28 +117,14 @@ class OriPixelGoalEnv(SimulatedEnv):
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
 
     def __init__(self, **kwargs):
-        goal_kwargs = {name: kwargs.pop(name) for name in list(kwargs) if name in GOAL_SETTINGS}
-        rejected = sorted(set(kwargs) & set(NOT_GOAL_ARGUMENTS))
-        allowed = sorted(set(GOAL_SETTINGS) | {n for part in PARTS for n in field_names(part)}
-                         - set(NOT_GOAL_ARGUMENTS))
-        unknown = sorted(set(kwargs) - set(allowed) - set(rejected))
-        if rejected or unknown:
-            raise TypeError(f"unknown argument(s) {rejected + unknown} for OriPixelGoal-v0; the arguments are {allowed}")
-        self.goal_config = GoalConfig(**goal_kwargs)
+        self.goal_config, kwargs = goal_arguments(kwargs, "OriPixelGoal-v0", tuple(PARTS), NOT_GOAL_ARGUMENTS)
         self.env_config = EnvConfig.from_kwargs(**kwargs)
         self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         trial, options = self.env_config.trial, self.env_config.options
         self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
         self.record_trajectory = trial.record_trajectory
-        self.base_params = self.goal_config.params
-        self.sigma_sign = sigma_sign(self.base_params)
-        self.fixed_task = None
-        if self.goal_config.fixed_task is not None:
-            self.fixed_task = make_task(self.goal_config.fixed_task)
-            if self.fixed_task.sigma_sign != self.sigma_sign:
-                raise ValueError(f"base_params has sigma = {self.base_params[5]:.4g} rad, outside the interval task "
-                                 f"{self.fixed_task.name} drives with (oripixel_gym.PUBLISHED_TASK names the task of "
-                                 f"each published set)")
+        self.task = GoalTask(self.goal_config, self.config)
+        self.base_params, self.sigma_sign, self.fixed_task = self.task.base_params, self.task.sigma_sign, self.task.fixed_task
         if trial.start_xy is not None:
             self._nominal_start = trial.start_xy
         elif self.fixed_task is not None:
@@ -161,65 +137,29 @@ class OriPixelGoalEnv(SimulatedEnv):
                                       options.start_noise)
         self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition)
         self._rendering = Rendering(self.render_mode, self.width, self.height)
-        self.action_space = spaces.Box(-1.0, 1.0, (len(ACTION_NAMES),), np.float32)
-        span = float(max(self.config.extent)) + 1.0
-        high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
-                        np.float32)
-        low = np.array([-span, -span, -1, -1, -MAX_SPEED, -MAX_SPEED, -MAX_YAW_RATE, -span, -span, -1, -1, 0, 0, 0, 0, 0],
-                       np.float32)
-        self.observation_space = spaces.Box(low, high, dtype=np.float32)
-        self.goal_xy = np.array(self._nominal_start)
-        self.goal_yaw = 0.0
+        self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
+        self.task.goal_xy = np.array(self._nominal_start)
         self._velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
 
-    # --- pose, goal, observation ----------------------------------------------------------------------
+    @property
+    def goal_xy(self) -> np.ndarray:
+        """The goal's centre x, y [m]."""
+        return self.task.goal_xy
+
+    @property
+    def goal_yaw(self) -> float:
+        """The goal's yaw [rad]."""
+        return self.task.goal_yaw
+
+    # --- pose and observation ------------------------------------------------------------------------
     def _pose(self) -> tuple[np.ndarray, float]:
         pos, quat = self.simulator.object_pose()
         return pos, yaw_of(quat)
 
-    def _errors(self, xy: np.ndarray, yaw: float) -> tuple[float, float]:
-        """Distance [m] to the goal and yaw error [rad] (goal - object, wrapped)."""
-        return float(np.hypot(*(self.goal_xy - xy[:2]))), _wrap(self.goal_yaw - yaw)
-
     def _observation(self) -> np.ndarray:
         pos, yaw = self._pose()
         ctx = self.context.current
-        error = _wrap(self.goal_yaw - yaw)
-        phase = 0.0 if self.loop.segment is None else self.loop.segment.phase(self.loop.k)
-        centre = self.config.extent / 2.0
-        obs = np.array([*(self.goal_xy - pos[:2]), math.sin(error), math.cos(error), *self._velocity,
-                        *(pos[:2] - centre), math.sin(phase), math.cos(phase), *ctx.obj.footprint_xy, ctx.obj.height,
-                        ctx.obj.mass, ctx.friction])
-        obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
-
-    def _draw_goal(self, start_xy: tuple[float, float], start_yaw: float, options: dict[str, Any]) -> None:
-        u = self.np_random.random(3)  # always three draws: distance, direction, yaw
-        g = self.goal_config
-        distance = g.goal_distance_range[0] + u[0] * (g.goal_distance_range[1] - g.goal_distance_range[0])
-        yaw_offset = g.goal_yaw_range[0] + u[2] * (g.goal_yaw_range[1] - g.goal_yaw_range[0])
-        angle = -math.pi + 2.0 * math.pi * u[1]
-        task = self.fixed_task
-        if task is not None and task.is_rotation:
-            distance, yaw_offset = 0.0, task.rotation_sense * abs(yaw_offset)
-        elif task is not None:
-            angle = math.atan2(task.direction[1], task.direction[0])
-        goal = np.asarray(start_xy) + distance * np.array([math.cos(angle), math.sin(angle)])
-        self.goal_xy = np.clip(goal, 0.0, self.config.extent)
-        self.goal_yaw = _wrap(start_yaw + yaw_offset)
-        if "goal_xy" in options:
-            self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.config))
-        if "goal_yaw" in options:
-            value = float(options["goal_yaw"])
-            if not math.isfinite(value):
-                raise ValueError(f"goal_yaw must be a finite angle in rad, got {options['goal_yaw']!r}")
-            self.goal_yaw = _wrap(value)
-
-    def _goal_info(self, xy: np.ndarray, yaw: float) -> dict[str, Any]:
-        distance, error = self._errors(xy, yaw)
-        return {"distance": distance, "yaw_error": error, "object_xy": (float(xy[0]), float(xy[1])),
-                "object_yaw": float(yaw), "goal_xy": (float(self.goal_xy[0]), float(self.goal_xy[1])),
-                "goal_yaw": float(self.goal_yaw)}
+        return self.task.observation(pos, yaw, self._velocity, self.loop.schedule.phase(), ctx.obj, ctx.friction)
 
     # --- gym API -------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -228,57 +168,36 @@ class OriPixelGoalEnv(SimulatedEnv):
         context = self.context.draw(self.np_random, self._nominal_start, options)
         problem = self.simulator.reset_to_settled(context.start_xy, context.start_yaw, self.env_config.trial.settle)
         self.loop.begin(problem)
-        self._draw_goal(context.start_xy, context.start_yaw, options)
+        self.task.draw_goal(self.np_random, context.start_xy, context.start_yaw, options)
         self._velocity = np.zeros(3)
         pos, yaw = self._pose()
-        info = {**self._goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
+        info = {**self.task.goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
         return self._observation(), info
-
-    def _plan(self, action: np.ndarray, centre_xy: np.ndarray):
-        if self.fixed_task is not None:
-            return self.fixed_task.plan, None, 0.0
-        direction, rotation = math.pi * float(action[8]), float(action[9])
-        layout = self.simulator.layout
-        plan = TwistPlan(direction, rotation, self.sigma_sign, layout.grid_index, layout.module_xy, centre_xy)
-        return plan, direction, rotation
 
     def step(self, action):
         a = check_normalized(action, ACTION_NAMES)
-        g = self.goal_config
+        task, g = self.task, self.goal_config
         pos_before, yaw_before = self._pose()
-        d_before, e_before = self._errors(pos_before, yaw_before)
-        plan, direction, rotation = self._plan(a, pos_before[:2])
-        proposed = residual_params(self.base_params, a[:8], g.residual_scale)
-        period = g.decision_period if g.decision_period is not None else 1.0 / CPGParams.from_vector(proposed).f
-        n_ticks = self.loop.ticks_for(period)
-        command, fit = self.loop.fit_command(self.base_params, proposed, plan, n_ticks * self.loop.steps_per_tick)
+        before = task.errors(pos_before, yaw_before)
+        plan, direction, rotation = task.plan(a, self.simulator.layout, pos_before[:2])
+        proposed = task.proposed_params(a)
+        n_ticks = self.loop.ticks_for(task.period(proposed))
+        command, fit = self.loop.fit_command(task.base_params, proposed, plan, n_ticks * self.loop.steps_per_tick)
         self.loop.set_command(command)
         record = self.loop.run(n_ticks, self._rendering.frame_callback(self.simulator.model), self.metadata["render_fps"],
                                record_controls=self.record_trajectory)
         pos, yaw = self._pose()
-        d_after, e_after = self._errors(pos, yaw)
         problem = record.problem
         left = object_left_surface(self.simulator.config, record.pos) if problem is None else False
-        inside = [(np.hypot(*(self.goal_xy - p[:2])) <= g.success_distance) and
-                  abs(_wrap(self.goal_yaw - y)) <= g.success_yaw for p, y in zip(record.tick_pos, record.tick_yaw)]
-        success = problem is None and not left and all(inside)
-        rpy = quat_to_rpy(record.quat)
-        terms = {
-            "position_progress": g.position_weight * (d_before - d_after),
-            "yaw_progress": g.yaw_weight * (abs(e_before) - abs(e_after)),
-            "tilt": -g.tilt_weight * float(np.abs(rpy[:, 0]).max() + np.abs(rpy[:, 1]).max()),
-            "z": -g.z_weight * float(np.abs(record.pos[:, 2] - self.loop.start_pos[2]).max()),
-            "success": g.success_reward if success else 0.0,
-            "failure": -g.failure_penalty if (left or problem is not None) else 0.0,
-        }
-        if problem is not None:
-            terms = {name: (value if name == "failure" else 0.0) for name, value in terms.items()}
-        yaws = np.unwrap(np.concatenate([[yaw_of(record.start_quat)], record.tick_yaw]))
-        self._velocity = np.array([*((record.pos[-1, :2] - record.start_pos[:2]) / record.duration),
-                                   (yaws[-1] - yaws[0]) / record.duration])
+        motion = PeriodMotion(record.start_pos[:2], yaw_of(record.start_quat), record.tick_pos[:, :2], record.tick_yaw,
+                              record.pos, record.quat, record.duration)
+        success = problem is None and not left and task.success(motion)
+        terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.loop.start_pos[2], success,
+                                  left or problem is not None, problem is not None)
+        self._velocity = motion.velocity()
         terminated = bool(success or left or problem is not None)
         truncated = bool(not terminated and self.loop.time >= g.max_time - 1e-9)
-        info = {**self._goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
+        info = {**task.goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
                 "healthy": problem is None, "unhealthy_reason": problem, "health": record.health.figures(),
                 "time": self.loop.time, "period": record.duration,
                 "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
