@@ -19,25 +19,126 @@ import gymnasium as gym
 import numpy as np
 
 from .. import constants as C
-from ..config import TRIAL_PARTS, EnvConfig
+from ..config import TRIAL_PARTS, EnvConfig, SurfaceConfig
 from ..controller import CPGController, SurfaceLayout
 from ..cpg import cpg_feasible, validate_params
 from ..geometry import yaw_of
 from ..metrics import Trajectory
+from ..objects import SurfaceObject
 from ..trial import (Context, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
                      trial_spaces)
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
 from .errors import PoseStreamError
-from .pose import DEFAULT_STALE_AFTER, PoseGate, PoseSource, make_pose_source
+from .pose import DEFAULT_STALE_AFTER, PoseGate, PoseSample, PoseSource, make_pose_source
 
 logger = logging.getLogger(__name__)
 
 HARDWARE_INFO_KEY = "hardware"  # the one info key the real env adds to OriPixel-v0's
 
 
-class OriPixelRealEnv(gym.Env):
+class HardwareEnv(gym.Env):
+    """What the hardware envs share: the servo bus, the pose stream, the control loop and the safety rules.
+
+    On any exception inside :meth:`_safety` (``KeyboardInterrupt`` included) the surface goes to
+    its rest pose and torque is turned off before the exception propagates; :meth:`close` does
+    the same, then closes the port and the pose stream.
+    """
+
+    config: SurfaceConfig
+    obj: SurfaceObject
+
+    def _open_hardware(self, port: str, pose_source: str | PoseSource, calibration: str | Path | Calibration | None,
+                       stale_after: float, pose_timeout: float, rest_time: float, bus_retries: int,
+                       control_rate: float) -> None:
+        """Check the timing arguments, open the pose stream and the bus (verified) and make the control loop."""
+        for name, value, lo, hi in (("pose_timeout", pose_timeout, 0.01, 600.0), ("rest_time", rest_time, 0.0, 10.0)):
+            if not (np.isfinite(value) and lo <= value <= hi):
+                raise ValueError(f"{name} = {value!r} s is outside its valid range [{lo}, {hi}]")
+        self.pose_timeout, self.rest_time = float(pose_timeout), float(rest_time)
+        self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
+        self._ready = False
+        gate = PoseGate.for_surface(self.config.rows, self.config.cols, self.config.pitch, self.obj.height)
+        if isinstance(pose_source, PoseSource):
+            self.poses = pose_source
+            if self.poses.gate is None:  # a source given with a gate of its own keeps it
+                self.poses.gate = gate
+        else:
+            self.poses = make_pose_source(pose_source, stale_after, self.calibration.pose_transform, gate)
+        try:
+            self.bus = ServoBus(port, self.calibration, bus_retries)
+        except BaseException:
+            self.poses.close()
+            raise
+        try:
+            self.bus.verify()
+        except BaseException:
+            self.bus.close()
+            self.poses.close()
+            raise
+        self.loop = ControlLoop(self.bus, self.poses, self.calibration, control_rate)
+        self._closed = False
+
+    # --- safety -----------------------------------------------------------------------------------
+    def _safe_stop(self) -> None:
+        """Rest pose for ``rest_time`` (sync writes only), then torque off; never raises."""
+        try:
+            self.loop.hold_rest(self.config.n_modules, self.rest_time)
+        except Exception as exc:
+            logger.warning("rest pose not reached before torque off: %s", exc)
+        finally:
+            try:
+                self.bus.torque_off()
+            except Exception as exc:
+                logger.error("torque off failed: %s", exc)
+
+    @contextmanager
+    def _safety(self):
+        try:
+            yield
+        except BaseException:
+            self._ready = False
+            self._safe_stop()
+            raise
+
+    def _settle(self, settle: float) -> PoseSample:
+        """Torque on, the rest pose for ``settle`` [s], then the first fresh pose of the object
+        (within ``pose_timeout``); fails safe."""
+        if self._closed:
+            raise RuntimeError("the env is closed")
+        with self._safety():
+            self.bus.torque_on()
+            self.loop.run(rest_command(self.config.n_modules), int(round(settle * self.loop.rate)), require_pose=False)
+            return self.poses.wait_fresh(self.pose_timeout)
+
+    def _bus_info(self, log: TickLog | None) -> dict[str, Any]:
+        """Tick timing and log, bus retries and their causes, pose-stream statistics."""
+        return {
+            "timing": log.summary() if log is not None else {},
+            "log": log.as_arrays(self.calibration) if log is not None else {},
+            "bus_retries": self.bus.stats.retries,
+            "bus_retry_causes": dict(self.bus.stats.retry_causes),
+            "pose_rejected": self.poses.rejected,
+            "pose_source": self.poses.name,
+        }
+
+    def close(self):
+        """Rest pose, torque off, port closed, pose stream closed (idempotent)."""
+        if getattr(self, "_closed", True):
+            return
+        self._closed = True
+        self._ready = False
+        try:
+            self._safe_stop()
+        finally:
+            try:
+                self.bus.close()
+            finally:
+                self.poses.close()
+
+
+class OriPixelRealEnv(HardwareEnv):
     """The Ori-Pixel prototype carrying an object, driven by the paper's 8-parameter CPG.
 
     ``reset`` enables torque, holds the rest pose (every leg at 45 deg) for ``settle`` seconds
@@ -80,40 +181,16 @@ class OriPixelRealEnv(gym.Env):
                  calibration: str | Path | Calibration | None = None, stale_after: float = DEFAULT_STALE_AFTER,
                  pose_timeout: float = 10.0, rest_time: float = 0.5, bus_retries: int = 2,
                  log_dir: str | Path | None = None, control_rate: float = C.HARDWARE_CONTROL_RATE, **kwargs):
-        for name, value, lo, hi in (("pose_timeout", pose_timeout, 0.01, 600.0), ("rest_time", rest_time, 0.0, 10.0)):
-            if not (np.isfinite(value) and lo <= value <= hi):
-                raise ValueError(f"{name} = {value!r} s is outside its valid range [{lo}, {hi}]")
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
         self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         self.settings = TrialSettings.from_config(self.env_config)
         self.mode = self.env_config.trial.resolved_weights()[1]
-        self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
         self.layout = SurfaceLayout.from_config(self.config)
         self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
-        self.pose_timeout, self.rest_time = float(pose_timeout), float(rest_time)
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self._episode = 0
-        self._ready = False
-        gate = PoseGate.for_surface(self.config.rows, self.config.cols, self.config.pitch, self.obj.height)
-        if isinstance(pose_source, PoseSource):
-            self.poses = pose_source
-            if self.poses.gate is None:  # a source given with a gate of its own keeps it
-                self.poses.gate = gate
-        else:
-            self.poses = make_pose_source(pose_source, stale_after, self.calibration.pose_transform, gate)
-        try:
-            self.bus = ServoBus(port, self.calibration, bus_retries)
-        except BaseException:
-            self.poses.close()
-            raise
-        try:
-            self.bus.verify()
-        except BaseException:
-            self.bus.close()
-            self.poses.close()
-            raise
-        self.loop = ControlLoop(self.bus, self.poses, self.calibration, self.settings.control_rate)
-        self._closed = False
+        self._open_hardware(port, pose_source, calibration, stale_after, pose_timeout, rest_time, bus_retries,
+                            self.settings.control_rate)
 
     @property
     def task(self):
@@ -127,41 +204,13 @@ class OriPixelRealEnv(gym.Env):
         the start measured at ``reset``."""
         return Context(self.obj, self.config.friction, self.settings.start_xy, self.settings.start_yaw)
 
-    # --- safety -----------------------------------------------------------------------------------
-    def _safe_stop(self) -> None:
-        """Rest pose for ``rest_time`` (sync writes only), then torque off; never raises."""
-        try:
-            self.loop.hold_rest(self.config.n_modules, self.rest_time)
-        except Exception as exc:
-            logger.warning("rest pose not reached before torque off: %s", exc)
-        finally:
-            try:
-                self.bus.torque_off()
-            except Exception as exc:
-                logger.error("torque off failed: %s", exc)
-
-    @contextmanager
-    def _safety(self):
-        try:
-            yield
-        except BaseException:
-            self._ready = False
-            self._safe_stop()
-            raise
-
     # --- gym API ----------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        if self._closed:
-            raise RuntimeError("the env is closed")
         if options:
             raise ValueError(f"OriPixelReal-v0 takes no reset options (the object's start is measured, not set), "
                              f"got {sorted(options)}")
-        n_settle = int(round(self.settings.settle * self.loop.rate))
-        with self._safety():
-            self.bus.torque_on()
-            self.loop.run(rest_command(self.config.n_modules), n_settle, require_pose=False)
-            pose = self.poses.wait_fresh(self.pose_timeout)
+        pose = self._settle(self.settings.settle)
         yaw = yaw_of(pose.quat)
         self.settings = replace(self.settings, start_xy=(float(pose.pos[0]), float(pose.pos[1])), start_yaw=yaw)
         self._ready = True
@@ -202,15 +251,8 @@ class OriPixelRealEnv(gym.Env):
         return self._observation(), result.reward, True, False, info
 
     def _hardware_info(self, log: TickLog | None) -> dict[str, Any]:
-        return {
-            "timing": log.summary() if log is not None else {},
-            "log": log.as_arrays(self.calibration) if log is not None else {},
-            "bus_retries": self.bus.stats.retries,
-            "bus_retry_causes": dict(self.bus.stats.retry_causes),
-            "pose_rejected": self.poses.rejected,
-            "pose_source": self.poses.name,
-            "log_file": str(self._log_path()) if (self.log_dir is not None and log is not None) else None,
-        }
+        return {**self._bus_info(log),
+                "log_file": str(self._log_path()) if (self.log_dir is not None and log is not None) else None}
 
     def _log_path(self) -> Path:
         return self.log_dir / f"episode_{self._episode:04d}.npz"
@@ -225,17 +267,3 @@ class OriPixelRealEnv(gym.Env):
             stream_t=np.array([s.t - log.t0 for s in samples]), stream_pos=np.array([s.pos for s in samples]).reshape(-1, 3),
             stream_quat=np.array([s.quat for s in samples]).reshape(-1, 4),
             **{f"timing_{k}": v for k, v in timing.items()})
-
-    def close(self):
-        """Rest pose, torque off, port closed, pose stream closed (idempotent)."""
-        if getattr(self, "_closed", True):
-            return
-        self._closed = True
-        self._ready = False
-        try:
-            self._safe_stop()
-        finally:
-            try:
-                self.bus.close()
-            finally:
-                self.poses.close()
