@@ -1,9 +1,9 @@
 """oripixel-gym: the Ori-Pixel origami robot surface as Gymnasium environments.
 
 ``import oripixel_gym`` registers ``OriPixel-v0`` (simulation, one CPG trial per episode),
-``OriPixelGoal-v0`` (simulation, closed loop: a decision every CPG period towards a goal pose) and
-``OriPixelReal-v0`` (the prototype over dynamixel-sdk, or the virtual Ori-Pixel; needs the ``real``
-extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
+``OriPixelGoal-v0`` (simulation, closed loop: a decision every CPG period towards a goal pose),
+``OriPixelReal-v0`` and ``OriPixelRealGoal-v0`` (the prototype over dynamixel-sdk, or the virtual
+Ori-Pixel; need the ``real`` extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
 """
 
 from gymnasium.envs.registration import register, registry
@@ -27,6 +27,8 @@ if "OriPixelGoal-v0" not in registry:
              vector_entry_point="oripixel_gym.envs.vector:make_goal_vector")
 if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
+if "OriPixelRealGoal-v0" not in registry:
+    register(id="OriPixelRealGoal-v0", entry_point="oripixel_gym.real.goal_env:OriPixelRealGoalEnv")
 
 __all__ = [
     "BatchEvaluator", "BoxObject", "CPGParams", "ClothObject", "CylinderObject", "HatObject", "EnvConfig", "OBJECTS", "PARAM_BOUNDS", "PARAM_NAMES",

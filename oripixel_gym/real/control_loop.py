@@ -20,6 +20,7 @@ import numpy as np
 from .. import constants as C
 from ..controller import REST, CPGController, module_targets
 from ..geometry import LEGS_PER_MODULE, yaw_of
+from ..goal_task import PeriodTargets
 from .bus import ServoBus
 from .calibration import Calibration
 from .errors import PoseStreamError
@@ -49,6 +50,18 @@ def cpg_command(controller: CPGController, rate: float, duration: float) -> Comm
         tick = min(int(round(t * rate)), n_ticks - 1)
         roles = controller.module_roles(pose.pos[:2], yaw_of(pose.quat))
         return module_targets(role_targets[tick:tick + 1], roles)[0], roles != REST
+
+    return command
+
+
+def period_command(targets: PeriodTargets, rate: float, n_ticks: int) -> Command:
+    """One decision period of the goal env's command schedule at the tick instants: each tick's
+    leg angles are the schedule's at that tick (step = tick), for the activation of its pose."""
+
+    def command(t: float, pose: PoseSample | None) -> tuple[np.ndarray, np.ndarray]:
+        tick = min(int(round(t * rate)), n_ticks - 1)
+        theta, roles = targets.module_targets(tick, tick + 1, pose.pos[:2], yaw_of(pose.quat))
+        return theta[0], roles != REST
 
     return command
 
