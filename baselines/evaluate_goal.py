@@ -1,0 +1,333 @@
+"""``oripixel-evaluate-goal``: the hybrid agent and the two baselines on one fixed, seeded held-out set.
+
+    oripixel-evaluate-goal --out runs/eval [--model runs/hybrid/final.zip] [--controllers hybrid open-loop scripted]
+                           [--objects i ii iv] [--episodes 20] [--env NAME=VALUE ...] [--video] [--workers N]
+
+The held-out set: Table II objects i, ii and iv (sizes and masses outside what
+``oripixel-train`` draws, see the README), ``--episodes`` per object, each episode reset with
+seed ``HELD_OUT_SEED + 1000 * object index + episode`` (friction, start offset and yaw, goal
+drawn from it as :data:`HELD_OUT_ENV` says), so every controller meets the same episodes.
+A controller succeeds when the env reports success (within ``success_distance`` and
+``success_yaw`` of the goal over a whole decision period) or, for the open-loop controller, which
+stops at its expected time, when its final pose is within both tolerances.
+
+Writes into ``--out``: ``episodes.jsonl`` (one line per controller and episode, written as it
+goes; a rerun skips what is there), ``summary.json`` and ``table.md`` (per controller and
+object: success rate, final position and yaw error, time to goal, the paper's smoothness terms
+z std and roll / pitch std), ``paths.png`` (object paths of the first episodes) and, with
+``--video``, ``episode.mp4`` of the first hybrid episode (``MUJOCO_GL=egl`` on a headless machine).
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import json
+import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, Callable
+
+import gymnasium as gym
+import numpy as np
+
+import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.geometry import quat_to_rpy
+
+from .goal_controllers import OpenLoopController, ScriptedController, calibrate_open_loop, run_controller_episode
+from .hybrid import HybridConfig, load_agent, wrap_hybrid
+from .train import TRAINING_ENV, parse_env_argument
+
+CONTROLLERS = ("hybrid", "open-loop", "scripted")
+HELD_OUT_OBJECTS = ("i", "ii", "iv")
+HELD_OUT_SEED = 10_000  # training resets are seeded from small numbers; none reaches this range
+# The held-out episodes: the training distribution's friction, start and goal ranges, on Table II objects as they are.
+HELD_OUT_ENV: dict[str, Any] = {name: value for name, value in TRAINING_ENV.items()
+                                if name not in ("obj", "object_scale_range", "object_mass_range")}
+PATH_EPISODES = 4  # episodes per object drawn in paths.png
+EPISODES_PER_JOB = 5  # episodes one worker runs before their results are written
+
+
+def episode_seed(object_index: int, episode: int) -> int:
+    return HELD_OUT_SEED + 1000 * object_index + episode
+
+
+def smoothness(trajectory: list[dict[str, np.ndarray]]) -> dict[str, float]:
+    """The paper's smoothness terms over a whole episode: std of the object's height [mm] and the
+    mean of the std of roll and of pitch [rad]; and Eq. 4's tilt term max|roll| + max|pitch| [rad]."""
+    pos = np.concatenate([t["pos"] for t in trajectory])
+    rpy = quat_to_rpy(np.concatenate([t["quat"] for t in trajectory]))
+    return {"z_std_mm": float(pos[:, 2].std() * 1e3), "tilt_std_rad": float((rpy[:, 0].std() + rpy[:, 1].std()) / 2.0),
+            "max_tilt_rad": float(np.abs(rpy[:, 0]).max() + np.abs(rpy[:, 1]).max())}
+
+
+class TrajectoryLog(gym.Wrapper):
+    """Keeps ``info["trajectory"]`` of every step (the env runs with ``record_trajectory=True``) out of the
+    returned info, so an episode's infos stay small."""
+
+    def reset(self, **kwargs):
+        self.trajectory: list[dict[str, np.ndarray]] = []
+        return self.env.reset(**kwargs)
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        self.trajectory.append(info.pop("trajectory"))
+        return obs, reward, terminated, truncated, info
+
+
+def episode_record(controller: str, obj: str, episode: int, seed: int, result: dict[str, Any],
+                   trajectory: list[dict[str, np.ndarray]], goal: dict[str, float]) -> dict[str, Any]:
+    info = result["info"]
+    reached = info["distance"] <= goal["success_distance"] and abs(info["yaw_error"]) <= goal["success_yaw"]
+    success = bool(info.get("is_success", False) or (result["stopped"] and reached))
+    record = {"controller": controller, "object": obj, "episode": episode, "seed": seed, "success": success,
+              "final_distance_mm": info["distance"] * 1e3, "final_yaw_error_deg": math.degrees(abs(info["yaw_error"])),
+              "time_to_goal_s": info["time"] if success else None, "time_s": info["time"], "decisions": result["steps"],
+              "stopped": result["stopped"], "return": result["return"],
+              "object_left_surface": bool(info.get("object_left_surface", False)),
+              "healthy": bool(info.get("healthy", True)), "context": info.get("context"),
+              "goal_xy": info["goal_xy"], "goal_yaw": info["goal_yaw"],
+              "path_xy": result["xy"].round(5).tolist(), "path_yaw": result["yaw"].round(5).tolist()}
+    if trajectory:
+        record.update(smoothness(trajectory))
+    return record
+
+
+def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any]) -> dict[str, Any]:
+    return {**HELD_OUT_ENV, **env_overrides, "obj": obj, "record_trajectory": True}
+
+
+def make_policy(controller: str, env: gym.Env, model: Any, calibration: dict[str, float] | None,
+                decision_period: float) -> tuple[gym.Env, Callable | Any]:
+    """The env as the controller sees it and the controller."""
+    if controller == "scripted":
+        return env, ScriptedController()
+    if controller == "open-loop":
+        return env, OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period)
+    agent, hybrid = model
+    wrapped = wrap_hybrid(env, hybrid)
+    return wrapped, lambda obs: agent.predict(obs, deterministic=True)[0]
+
+
+def evaluate_object(controller: str, obj: str, object_index: int, episodes: list[int], env_overrides: dict[str, Any],
+                    model_path: str | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
+    """The given episodes of one controller on one object (one process)."""
+    kwargs = held_out_env_kwargs(obj, env_overrides)
+    base = TrajectoryLog(gym.make("OriPixelGoal-v0", **kwargs))
+    model = None
+    if controller == "hybrid":
+        settings = json.loads(train_json_beside(model_path).read_text())
+        model = (load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
+    goal = base.unwrapped.goal_config
+    period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
+    env, policy = make_policy(controller, base, model, calibration, period)
+    records = []
+    for episode in episodes:
+        seed = episode_seed(object_index, episode)
+        result = run_controller_episode(env, policy, seed=seed)
+        records.append(episode_record(controller, obj, episode, seed, result, base.trajectory,
+                                      {"success_distance": goal.success_distance, "success_yaw": goal.success_yaw}))
+    env.close()
+    return records
+
+
+def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Per controller, per object and over all objects: success rate and mean / median figures."""
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in records:
+        groups.setdefault((r["controller"], r["object"]), []).append(r)
+        groups.setdefault((r["controller"], "all"), []).append(r)
+    summary: dict[str, dict[str, Any]] = {}
+    for (controller, obj), rs in sorted(groups.items()):
+        times = [r["time_to_goal_s"] for r in rs if r["time_to_goal_s"] is not None]
+        row = {"episodes": len(rs), "success_rate": float(np.mean([r["success"] for r in rs])),
+               "mean_final_distance_mm": float(np.mean([r["final_distance_mm"] for r in rs])),
+               "median_final_distance_mm": float(np.median([r["final_distance_mm"] for r in rs])),
+               "mean_final_yaw_error_deg": float(np.mean([r["final_yaw_error_deg"] for r in rs])),
+               "mean_time_to_goal_s": float(np.mean(times)) if times else None,
+               "left_surface": int(sum(r["object_left_surface"] for r in rs)),
+               "unhealthy": int(sum(not r["healthy"] for r in rs))}
+        for name in ("z_std_mm", "tilt_std_rad", "max_tilt_rad"):
+            values = [r[name] for r in rs if name in r]
+            row[f"mean_{name}"] = float(np.mean(values)) if values else None
+        summary.setdefault(controller, {})[obj] = row
+    return summary
+
+
+def _fmt(value: Any, digits: int = 2) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def table_markdown(summary: dict[str, dict[str, Any]]) -> str:
+    lines = ["| controller | object | episodes | success rate | mean final error [mm] | median [mm] | mean yaw error [deg] "
+             "| mean time to goal [s] | z std [mm] | roll/pitch std [rad] | left surface |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for controller, objects in summary.items():
+        for obj, r in objects.items():
+            lines.append(f"| {controller} | {obj} | {r['episodes']} | {r['success_rate']:.2f} | "
+                         f"{_fmt(r['mean_final_distance_mm'], 1)} | {_fmt(r['median_final_distance_mm'], 1)} | "
+                         f"{_fmt(r['mean_final_yaw_error_deg'], 1)} | {_fmt(r['mean_time_to_goal_s'])} | "
+                         f"{_fmt(r['mean_z_std_mm'])} | {_fmt(r['mean_tilt_std_rad'], 4)} | {r['left_surface']} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_paths(records: list[dict[str, Any]], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    objects = sorted({r["object"] for r in records}, key=HELD_OUT_OBJECTS.index if all(
+        r["object"] in HELD_OUT_OBJECTS for r in records) else str)
+    controllers = [c for c in CONTROLLERS if any(r["controller"] == c for r in records)]
+    fig, axes = plt.subplots(1, len(objects), figsize=(5 * len(objects), 5), squeeze=False)
+    colours = dict(zip(CONTROLLERS, ("tab:blue", "tab:orange", "tab:green")))
+    for ax, obj in zip(axes[0], objects):
+        for r in records:
+            if r["object"] != obj or r["episode"] >= PATH_EPISODES:
+                continue
+            xy = np.array(r["path_xy"]) * 1e3
+            ax.plot(xy[:, 0], xy[:, 1], color=colours[r["controller"]], lw=1.2,
+                    label=r["controller"] if r["episode"] == 0 else None)
+            ax.plot(*xy[0], "k.", ms=6)
+            ax.plot(*(np.array(r["goal_xy"]) * 1e3), "rx", ms=8)
+        ax.set_title(f"object {obj} (first {PATH_EPISODES} episodes; x: goal)")
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("y [mm]")
+        ax.set_aspect("equal")
+        ax.legend(handles=[plt.Line2D([], [], color=colours[c], label=c) for c in controllers])
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides: dict[str, Any]) -> dict[str, Any]:
+    """An mp4 of one hybrid episode (one frame per decision, played at real time)."""
+    import imageio.v2 as imageio
+
+    settings = json.loads(train_json_beside(model_path).read_text())
+    agent = load_agent(model_path, settings["algo"])
+    kwargs = {**HELD_OUT_ENV, **env_overrides, "obj": obj, "render_mode": "rgb_array"}
+    env = wrap_hybrid(gym.make("OriPixelGoal-v0", **kwargs), HybridConfig(**settings["hybrid"]))
+    frames = []
+    obs, _ = env.reset(seed=seed)
+    frames.append(env.render())
+    while True:
+        obs, _, terminated, truncated, info = env.step(agent.predict(obs, deterministic=True)[0])
+        frames.append(env.render())
+        if terminated or truncated:
+            break
+    env.close()
+    fps = 1.0 / env.unwrapped.goal_config.decision_period
+    imageio.mimsave(path, frames, fps=fps, macro_block_size=1)
+    return {"frames": len(frames), "fps": fps, "is_success": bool(info["is_success"]), "distance_mm": info["distance"] * 1e3}
+
+
+def load_records(path: Path) -> list[dict[str, Any]]:
+    if not path.exists():
+        return []
+    records = []
+    for line in path.read_text().splitlines():
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            break  # a line cut by a kill: it is run again
+    return records
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="oripixel-evaluate-goal", description=__doc__.split("\n\n")[0])
+    p.add_argument("--out", required=True, help="results folder (reused: episodes already there are skipped)")
+    p.add_argument("--model", help="a model saved by oripixel-train (final.zip or a checkpoint; train.json beside "
+                                   "it or one folder up); needed for the hybrid controller")
+    p.add_argument("--controllers", nargs="+", choices=CONTROLLERS, default=list(CONTROLLERS))
+    p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS), help="Table II objects (default: i ii iv)")
+    p.add_argument("--episodes", type=int, default=20, help="episodes per object (default: 20)")
+    p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
+                   help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    p.add_argument("--video", action="store_true", help="also write episode.mp4 of the first hybrid episode")
+    return p
+
+
+def train_json_beside(model_path: str) -> Path:
+    """The ``train.json`` of a model: in its folder or the one above (checkpoints/)."""
+    for folder in (Path(model_path).parent, Path(model_path).parent.parent):
+        if (folder / "train.json").exists():
+            return folder / "train.json"
+    raise FileNotFoundError(f"no train.json beside {model_path} or one folder up")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.episodes < 1 or args.workers < 1:
+        parser.error("--episodes and --workers must be positive integers")
+    if "hybrid" in args.controllers and not args.model:
+        parser.error("the hybrid controller needs --model (or leave it out of --controllers)")
+    model_path = None
+    if args.model:
+        if not Path(args.model).exists():
+            parser.error(f"--model: no file {args.model}")
+        model_path = str(Path(args.model).resolve())
+        try:
+            train_json_beside(model_path)
+        except FileNotFoundError as exc:
+            parser.error(f"--model: {exc}")
+    env_overrides = dict(args.env)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    episodes_path = out / "episodes.jsonl"
+    records = load_records(episodes_path)
+    done = {(r["controller"], r["object"], r["episode"]) for r in records}
+    calibrations: dict[str, dict[str, float]] = {}
+    if "open-loop" in args.controllers:
+        for obj in args.objects:
+            make = functools.partial(gym.make, "OriPixelGoal-v0", **{**HELD_OUT_ENV, **env_overrides, "obj": obj,
+                                                                     "friction_range": None, "start_offset_range": None,
+                                                                     "start_yaw_range": None})
+            calibrations[obj] = calibrate_open_loop(make)
+            print(f"open loop, object {obj}: {calibrations[obj]['speed'] * 1e3:.1f} mm/s heading straight, "
+                  f"{calibrations[obj]['yaw_rate']:.3f} rad/s turning (nominal friction)", flush=True)
+    jobs = []
+    for controller in args.controllers:
+        for k, obj in enumerate(args.objects):
+            todo = [e for e in range(args.episodes) if (controller, obj, e) not in done]
+            for i in range(0, len(todo), EPISODES_PER_JOB):
+                jobs.append((controller, obj, k, todo[i:i + EPISODES_PER_JOB]))
+    start = time.perf_counter()
+    from tqdm import tqdm
+
+    with ProcessPoolExecutor(max_workers=args.workers) as pool, open(episodes_path, "a") as log:
+        futures = [pool.submit(evaluate_object, c, obj, k, eps, env_overrides, model_path if c == "hybrid" else None,
+                               calibrations.get(obj)) for c, obj, k, eps in jobs]
+        with tqdm(total=sum(len(j[3]) for j in jobs), desc="held-out episodes", unit="ep") as bar:
+            for future in futures:
+                for record in future.result():
+                    log.write(json.dumps(record) + "\n")
+                    log.flush()
+                    records.append(record)
+                    bar.update(1)
+    wall = time.perf_counter() - start
+    records = [r for r in records if r["controller"] in args.controllers and r["object"] in args.objects
+               and r["episode"] < args.episodes]
+    summary = summarize(records)
+    (out / "summary.json").write_text(json.dumps({"summary": summary, "calibration": calibrations,
+                                                  "held_out_env": {**HELD_OUT_ENV, **env_overrides},
+                                                  "model": model_path, "wall_s": wall}, indent=2) + "\n")
+    table = table_markdown(summary)
+    (out / "table.md").write_text(table)
+    plot_paths(records, out / "paths.png")
+    print(table)
+    print(f"{sum(len(j[3]) for j in jobs)} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
+    if args.video and model_path:
+        video = write_video(out / "episode.mp4", model_path, args.objects[0], episode_seed(0, 0), env_overrides)
+        print(f"video: {out / 'episode.mp4'} ({video})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
