@@ -1,4 +1,4 @@
-"""A bare ``import oripixel_gym`` registers both environments with gymnasium."""
+"""A bare ``import oripixel_gym`` registers every environment with gymnasium."""
 
 import json
 import subprocess
@@ -8,7 +8,7 @@ import textwrap
 from small_envs import SMALL_SURFACE
 
 
-def test_bare_import_registers_both_envs():
+def test_bare_import_registers_every_env():
     """In a fresh interpreter, so no other test's import or registration can stand in for it."""
     code = textwrap.dedent(f"""
         import json
@@ -25,7 +25,9 @@ def test_bare_import_registers_both_envs():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-3000:]
     found = json.loads(out.stdout.strip().splitlines()[-1])
-    assert {"OriPixel-v0", "OriPixelReal-v0"} <= set(found["ids"]), found["ids"]
+    assert {"OriPixel-v0", "OriPixelGoal-v0", "OriPixelReal-v0", "OriPixelRealGoal-v0"} <= set(found["ids"]), found["ids"]
     assert found["classes"]["OriPixel-v0"] == "OriPixelEnv"
+    assert found["classes"]["OriPixelGoal-v0"] == "OriPixelGoalEnv"
     assert found["classes"]["OriPixelReal-v0"] == "OriPixelRealEnv"
+    assert found["classes"]["OriPixelRealGoal-v0"] == "OriPixelRealGoalEnv"
     assert found["made"] == "OriPixelEnv" and found["all_are_envs"]
