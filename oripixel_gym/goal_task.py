@@ -457,27 +457,29 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
     """One episode of ``policy(obs) -> action`` on a goal env (``OriPixelGoal-v0`` or ``OriPixelRealGoal-v0``).
 
     Returns arrays over the decisions: ``obs`` (n + 1, 16), ``action`` (n, 10), ``reward`` (n,),
-    ``object_xy`` (n + 1, 2) [m], ``object_yaw`` (n + 1,) [rad], ``distance`` (n + 1,) [m],
-    ``time`` (n + 1,) [s of CPG]; and ``goal_xy``, ``goal_yaw``, ``start_xy``, ``start_yaw``,
-    ``terminated``, ``truncated``, ``is_success``, ``infos`` (every step's ``info``) and
-    ``reset_info``. Stops at termination, truncation or after ``max_steps`` decisions.
+    ``object_xy`` (n + 1, 2) [m], ``object_yaw`` (n + 1,) [rad], ``distance`` (n + 1,) [m] and
+    ``time`` (n + 1,) [s of CPG], the reset's first; ``goal_xy``, ``goal_yaw``, ``start_xy``,
+    ``start_yaw``, ``terminated``, ``truncated``, ``is_success``; ``infos`` (every step's
+    ``info``) and ``reset_info``. Stops at termination, truncation or after ``max_steps`` decisions.
     """
-    obs, info = env.reset(seed=seed, options=options)
-    out: dict[str, list] = {"obs": [obs], "action": [], "reward": [], "object_xy": [info["object_xy"]],
-                            "object_yaw": [info["object_yaw"]], "distance": [info["distance"]], "time": [0.0],
-                            "infos": []}
+    obs, reset_info = env.reset(seed=seed, options=options)
+    observations, actions, rewards, infos = [obs], [], [], []
     terminated = truncated = False
-    while not (terminated or truncated) and (max_steps is None or len(out["action"]) < max_steps):
+    while not (terminated or truncated) and (max_steps is None or len(actions) < max_steps):
         action = np.asarray(policy(obs), np.float32)
-        obs, reward, terminated, truncated, step_info = env.step(action)
-        for name, value in (("obs", obs), ("action", action), ("reward", reward), ("infos", step_info),
-                            *((key, step_info[key]) for key in ("object_xy", "object_yaw", "distance", "time"))):
-            out[name].append(value)
-    episode: dict[str, Any] = {name: (values if name == "infos" else np.array(values)) for name, values in out.items()}
-    last = out["infos"][-1] if out["infos"] else {}
-    context = info["context"]
-    episode.update(goal_xy=np.array(info["goal_xy"]), goal_yaw=float(info["goal_yaw"]),
-                   start_xy=np.array(context["start_xy"]), start_yaw=float(context["start_yaw"]),
-                   terminated=bool(terminated), truncated=bool(truncated),
-                   is_success=bool(last.get("is_success", False)), reset_info=info)
-    return episode
+        obs, reward, terminated, truncated, info = env.step(action)
+        observations.append(obs)
+        actions.append(action)
+        rewards.append(reward)
+        infos.append(info)
+    poses = [reset_info, *infos]
+    context = reset_info["context"]
+    return {
+        "obs": np.array(observations), "action": np.array(actions).reshape(-1, len(ACTION_NAMES)),
+        "reward": np.array(rewards, float), "object_xy": np.array([i["object_xy"] for i in poses]),
+        "object_yaw": np.array([i["object_yaw"] for i in poses]), "distance": np.array([i["distance"] for i in poses]),
+        "time": np.array([i["time"] for i in poses]), "goal_xy": np.array(reset_info["goal_xy"]),
+        "goal_yaw": float(reset_info["goal_yaw"]), "start_xy": np.array(context["start_xy"]),
+        "start_yaw": float(context["start_yaw"]), "terminated": bool(terminated), "truncated": bool(truncated),
+        "is_success": bool(infos and infos[-1]["is_success"]), "infos": infos, "reset_info": reset_info,
+    }

@@ -124,7 +124,8 @@ class OriPixelGoalEnv(SimulatedEnv):
         self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
         self.record_trajectory = trial.record_trajectory
         self.task = GoalTask(self.goal_config, self.config)
-        self.base_params, self.sigma_sign, self.fixed_task = self.task.base_params, self.task.sigma_sign, self.task.fixed_task
+        self.base_params, self.sigma_sign = self.task.base_params, self.task.sigma_sign
+        self.fixed_task = self.task.fixed_task
         if trial.start_xy is not None:
             self._nominal_start = trial.start_xy
         elif self.fixed_task is not None:

@@ -151,7 +151,8 @@ class OriPixelRealGoalEnv(HardwareEnv):
     def step(self, action):
         a = check_normalized(action, ACTION_NAMES)
         if not self._ready:
-            raise RuntimeError("call reset() before step(): each episode starts from a reset (the object is measured there)")
+            raise RuntimeError("call reset() before step(): each episode starts from a reset (the object is measured "
+                               "there), also after the last one ended")
         task = self.task
         with self._safety():
             start = self._pose  # the pose the policy saw
