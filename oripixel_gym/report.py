@@ -22,7 +22,7 @@ set. It never runs an optimiser.
 
 Agreement: a figure agrees with the paper's when it lies within :data:`RELATIVE_TOLERANCE` of it
 (the paper compares its simulation with the prototype by eye, Fig. 7a); a threshold read off a
-sweep agrees when it lies within one step of that sweep's grid of the paper's value.
+sweep agrees when the paper's value lies between the sweep's grid points either side of it.
 """
 
 from __future__ import annotations
@@ -120,12 +120,15 @@ def relative_row(claim: str, paper: float, simulation: float, unit: str, source:
                source)
 
 
-def threshold_row(claim: str, paper: float, simulation: float, unit: str, step: float, source: str) -> Row:
-    """The row of a threshold read off a sweep whose grid step is ``step``: agrees within one step."""
+def threshold_row(claim: str, paper: float, simulation: float, grid: list[float], unit: str, source: str) -> Row:
+    """The row of a threshold read off a sweep over ``grid``: it agrees when the paper's value lies
+    between the grid points either side of the simulated threshold (the sweep cannot tell them apart)."""
+    k = int(np.argmin(np.abs(np.asarray(grid) - simulation)))
+    low, high = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
     difference = simulation - paper
     return Row(claim, f"{_num(paper)} {unit}".strip(), f"{_num(simulation)} {unit}".strip(),
-               f"{difference:+.3g} {unit} (grid step {_num(step)})".replace("  ", " "), abs(difference) <= step + 1e-9,
-               source)
+               f"{difference:+.3g} {unit} (grid points either side: {_num(low)}, {_num(high)})".replace("  ", " "),
+               low - 1e-9 <= paper <= high + 1e-9, source)
 
 
 def missing_row(claim: str, paper: str, command: str) -> Row:
@@ -390,12 +393,12 @@ def mass_width_section(runs: Path, out: Path) -> Section:
         return Section("Mass and width (Fig. 6a)", [missing_row(claim, paper, COMMANDS["mass-width"])], "")
     summary, first = load_sweep(folder, "mass-width")
     widths = _thresholds(summary, "robust_from_width_spans")
-    step = float(np.diff(summary["widths_spans"]).min())
     figure = sweep_figure(folder, out, "mass-width", summary)
     if not widths:
         row = Row(claim, paper, "no width is robust in any case", "", False, sweep_setup(folder, first))
     else:
-        row = threshold_row(claim, PAPER_COVERAGE_SPANS, max(widths), "spans", step, sweep_setup(folder, first))
+        row = threshold_row(claim, PAPER_COVERAGE_SPANS, max(widths), summary["widths_spans"], "spans",
+                            sweep_setup(folder, first))
     body = "\n".join([
         "Smallest width from which every mass moves at least half the median speed of the wider half of the",
         "widths (`oripixel-sweep mass-width`), per direction and mode; the row takes the largest over the cases.",
@@ -414,12 +417,12 @@ def friction_section(runs: Path, out: Path) -> Section:
         return Section("Friction (Fig. 6b)", [missing_row(claim, paper, COMMANDS["friction"])], "")
     summary, first = load_sweep(folder, "friction")
     mus = _thresholds(summary, "stable_from_friction")
-    step = float(np.diff(summary["frictions"]).min())
     figure = sweep_figure(folder, out, "friction", summary)
     if not mus:
         row = Row(claim, paper, "no friction gives a stable speed in any case", "", False, sweep_setup(folder, first))
     else:
-        row = threshold_row(claim, PAPER_FRICTION_THRESHOLD, max(mus), "", step, sweep_setup(folder, first))
+        row = threshold_row(claim, PAPER_FRICTION_THRESHOLD, max(mus), summary["frictions"], "",
+                            sweep_setup(folder, first))
     body = "\n".join([
         "Smallest friction from which the speed stays within 5 % of its median over the 0.3-0.9 band",
         "(`oripixel-sweep friction`), per direction and mode; the row takes the largest over the cases.", "",
@@ -665,7 +668,8 @@ def render_page(sections: list[Section], wall_s: float) -> str:
     disagree = [r.claim for r in rows if r.agrees is False]
     lines = ["# Ori-Pixel: this simulation next to the paper's claims", "",
              "Written by `oripixel-report` (`oripixel_gym/report.py`). A figure agrees when it is within "
-             f"{RELATIVE_TOLERANCE:.0%} of the paper's; a threshold read off a sweep when it is within one grid step. "
+             f"{RELATIVE_TOLERANCE:.0%} of the paper's; a threshold read off a sweep when the paper's value lies between "
+             "the sweep's grid points either side of it. "
              "The paper's figures are the prototype's (Sec. IV) unless the claim names a figure of its simulation.", "",
              "| claim | paper | simulation | difference | agrees | source |", "|---|---|---|---|---|---|",
              *(r.markdown() for r in rows), "",
