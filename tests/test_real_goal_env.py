@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ast
 import math
+import time
 from pathlib import Path
 
 import gymnasium as gym
@@ -23,7 +24,9 @@ from oripixel_gym.goal_task import (CommandSchedule, CPGCommand, GoalTask, Perio
                                     run_goal_episode)
 from oripixel_gym.published import PUBLISHED_PARAMS
 from oripixel_gym.real.env import HARDWARE_INFO_KEY
+from oripixel_gym.real.errors import ServoHardwareError
 from oripixel_gym.real.replay import running_virtual_robot, sim_and_virtual_episode
+from oripixel_gym.real.virtual_servos import Faults
 from oripixel_gym.tasks import make_task
 
 RATE = 20.0  # Hz, the hardware's control ticks
@@ -211,3 +214,23 @@ def test_run_goal_episode_in_simulation():
 def test_bad_arguments_name_the_env_and_its_arguments():
     with pytest.raises(TypeError, match=r"unknown argument\(s\) \['duration', 'start_xy'\] for OriPixelRealGoal-v0"):
         gym.make("OriPixelRealGoal-v0", port="/dev/null", start_xy=(0.1, 0.1), duration=2.0)
+
+
+def test_servo_fault_mid_episode_stops_with_torque_off_and_needs_a_reset():
+    faults = Faults(hardware_error={14: (1, 0.9)})  # overload 0.9 s after torque-on: in the second decision
+    robot_kw = {name: KW[name] for name in ("rows", "cols", "obj", "settle")}
+    with running_virtual_robot(start_xy=START_XY, faults=faults, **robot_kw) as (robot, path, pose_url):
+        env = gym.make("OriPixelRealGoal-v0", port=path, pose_source=pose_url, rest_time=0.1, **KW)
+        try:
+            obs, _ = env.reset(seed=0)
+            with pytest.raises(ServoHardwareError, match=r"servo id 14 \(module \(1, 1\), leg 1\) .*overload"):
+                for _ in range(N_DECISIONS):
+                    obs, *_ = env.step(towards_goal(obs))
+            deadline = time.monotonic() + 1.0  # the broadcast torque-off has no answer: the servos take it in their time
+            while robot.servos.goals(robot.ids)[1].any() and time.monotonic() < deadline:
+                time.sleep(0.01)
+            assert not robot.servos.goals(robot.ids)[1].any()
+            with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
+                env.step(towards_goal(obs))
+        finally:
+            env.close()
