@@ -9,8 +9,8 @@ figures into ``OUT``.
 What it runs by default (cheap, about a minute on one core): the published fast sets and the
 smooth set of every direction on object i with the paper physics (Sec. II-B), the X+ direction's
 sets on objects i-iv in the modes Table II tested them in (physics ``fast``, as the deformables ran),
-and the four fast sets with the authors' leg order (section "Leg assignment"). Every trial's figures are cached in ``OUT/trials.json`` by
-their full description, so a second run simulates nothing.
+and the four fast sets with the authors' leg order (section "Leg assignment"). Every trial's
+figures are cached in ``OUT/trials.json`` by its full description, so a second run simulates nothing.
 
 What it reads from ``--runs`` (each optional; a missing one gives the row "not available: run
 <command>"): ``sweep-mass-width/`` and ``sweep-friction/`` (``oripixel-sweep``; ``sweep-*-quick/``
@@ -21,7 +21,7 @@ optimiser table and the rotation cases), ``deformables/results_*.json`` (objects
 set. It never runs an optimiser.
 
 Agreement: a figure agrees with the paper's when it lies within :data:`RELATIVE_TOLERANCE` of it
-(the paper compares its simulation with the prototype by eye, Fig. 7a); a threshold read off a
+(the paper states no tolerance; this is the report's choice); a threshold read off a
 sweep agrees when the paper's value lies between the sweep's grid points either side of it.
 """
 
@@ -39,13 +39,13 @@ from pathlib import Path
 from typing import Callable, Iterator
 
 import numpy as np
+from tqdm import tqdm
 
 from . import kinematics, sweeps
 from .config import TRIAL_PARTS, EnvConfig, SurfaceConfig
 from .evaluation import evaluate_trial
 from .geometry import quat_to_rpy
 from .kinematics import canfield_ik, workspace_map
-from .published import PUBLISHED_PARAMS
 from .simulation import SurfaceSimulator
 from .tasks import default_start_xy, make_task
 from .trial import TrialSettings
@@ -200,7 +200,6 @@ TrialRunner = Callable[[dict], dict]
 
 def cached_trials(specs: list[dict], runner: TrialRunner, cache_path: Path, progress: bool) -> list[dict]:
     """The figures of every spec: from ``cache_path`` (JSON) where there, else run and stored at once."""
-    from tqdm import tqdm
     cache = json.loads(cache_path.read_text()) if cache_path.exists() else {}
     todo = [s for s in specs if trial_key(s) not in cache]
     for spec in tqdm(todo, desc="oripixel-report trials", unit="trial", disable=not (progress and todo)):
