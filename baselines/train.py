@@ -5,7 +5,8 @@
 
 Writes into ``--out`` as it goes: ``train.json`` (everything the run was made with), ``monitor/``
 (one SB3 ``*.monitor.csv`` per env: every training episode's return, length and success),
-``progress.csv`` (SB3's training figures), ``checkpoints/`` (the model every ``--checkpoint-every``
+``progress.csv`` (SB3's training figures; a resumed run keeps the earlier ones as
+``progress.before_<decisions>.csv``), ``checkpoints/`` (the model every ``--checkpoint-every``
 decisions, the SAC replay buffer with the newest one), ``final.zip`` and ``learning_curve.png`` /
 ``.csv`` at the end. ``--resume`` continues from the newest checkpoint with the stored settings
 (a Ctrl-C or SIGTERM saves one first). Envs run in ``SubprocVecEnv`` workers, one per CPU by
@@ -245,8 +246,10 @@ def write_learning_curve(out: Path, window: int = 50) -> dict[str, np.ndarray]:
 
 def train(settings: dict[str, Any], out: Path, resume: bool) -> Path:
     """Run (or continue) training; returns the path of ``final.zip``."""
+    import torch
     from stable_baselines3.common.logger import configure
 
+    torch.set_num_threads(1)  # the env workers use the other cores; more threads only contend for them
     checkpoints = out / "checkpoints"
     found = newest_checkpoint(checkpoints) if resume else None
     venv = make_training_venv(settings, out, seed_offset=found[1] if found else 0, append=found is not None)
@@ -262,6 +265,9 @@ def train(settings: dict[str, Any], out: Path, resume: bool) -> Path:
             if resume:
                 print(f"no checkpoint in {checkpoints} yet: starting from scratch", flush=True)
             model = make_agent(settings["algo"], venv, settings["seed"])
+        progress = out / "progress.csv"
+        if found and progress.exists():  # SB3's CSV logger starts the file anew
+            progress.rename(out / f"progress.before_{found[1]}.csv")
         model.set_logger(configure(str(out), ["csv"]))
         remaining = settings["timesteps"] - model.num_timesteps
         if remaining > 0:

@@ -160,6 +160,7 @@ def test_train_writes_checkpoints_and_resumes_after_an_interrupt(tmp_path, monke
 
     assert SAC.load(out / "final.zip").num_timesteps == 20
     assert train.newest_checkpoint(out / "checkpoints")[1] == 20
+    assert (out / "progress.before_12.csv").exists() and (out / "progress.csv").exists()
     stored = json.loads((out / "train.json").read_text())
     assert stored["timesteps"] == 20 and stored["env"]["obj"] == "ii" and stored["env"]["physics"] == "fast"
     assert (out / "learning_curve.png").exists()
