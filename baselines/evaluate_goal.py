@@ -14,8 +14,11 @@ stops at its expected time, when its final pose is within both tolerances.
 Writes into ``--out``: ``episodes.jsonl`` (one line per controller and episode, written as it
 goes; a rerun skips what is there), ``summary.json`` and ``table.md`` (per controller and
 object: success rate, final position and yaw error, time to goal, the paper's smoothness terms
-z std and roll / pitch std), ``paths.png`` (object paths of the first episodes) and, with
-``--video``, ``episode.mp4`` of the first hybrid episode (``MUJOCO_GL=egl`` on a headless machine).
+z std and roll / pitch std), ``paths.png`` (object paths of the first episodes); with
+``--video``, ``episode.mp4`` of the first hybrid episode (``MUJOCO_GL=egl`` on a headless machine);
+with ``--virtual [EPISODE]``, ``virtual.json`` / ``virtual.png``: that held-out episode of the first
+object run by the hybrid agent in simulation and on the in-process virtual Ori-Pixel
+(``OriPixelRealGoal-v0``, real time).
 """
 
 from __future__ import annotations
@@ -37,8 +40,10 @@ import numpy as np
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym.geometry import quat_to_rpy
 
-from .goal_controllers import OpenLoopController, ScriptedController, calibrate_open_loop, run_controller_episode
-from .hybrid import HybridConfig, load_agent, wrap_hybrid
+from oripixel_gym.goal_task import run_goal_episode
+
+from .goal_controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
+from .hybrid import HybridConfig, HybridPolicy, load_agent
 from .train import TRAINING_ENV, parse_env_argument
 
 CONTROLLERS = ("hybrid", "open-loop", "scripted")
@@ -80,17 +85,19 @@ class TrajectoryLog(gym.Wrapper):
 
 def episode_record(controller: str, obj: str, episode: int, seed: int, result: dict[str, Any],
                    trajectory: list[dict[str, np.ndarray]], goal: dict[str, float]) -> dict[str, Any]:
-    info = result["info"]
+    """One line of ``episodes.jsonl`` from an episode of :func:`~oripixel_gym.goal_task.run_goal_episode`."""
+    info = {**result["reset_info"], **(result["infos"][-1] if result["infos"] else {})}
     reached = info["distance"] <= goal["success_distance"] and abs(info["yaw_error"]) <= goal["success_yaw"]
     success = bool(info.get("is_success", False) or (result["stopped"] and reached))
     record = {"controller": controller, "object": obj, "episode": episode, "seed": seed, "success": success,
               "final_distance_mm": info["distance"] * 1e3, "final_yaw_error_deg": math.degrees(abs(info["yaw_error"])),
-              "time_to_goal_s": info["time"] if success else None, "time_s": info["time"], "decisions": result["steps"],
-              "stopped": result["stopped"], "return": result["return"],
+              "time_to_goal_s": info["time"] if success else None, "time_s": info["time"],
+              "decisions": len(result["infos"]), "stopped": result["stopped"], "return": float(result["reward"].sum()),
               "object_left_surface": bool(info.get("object_left_surface", False)),
               "healthy": bool(info.get("healthy", True)), "context": info.get("context"),
               "goal_xy": info["goal_xy"], "goal_yaw": info["goal_yaw"],
-              "path_xy": result["xy"].round(5).tolist(), "path_yaw": result["yaw"].round(5).tolist()}
+              "path_xy": np.asarray(result["object_xy"]).round(5).tolist(),
+              "path_yaw": np.asarray(result["object_yaw"]).round(5).tolist()}
     if trajectory:
         record.update(smoothness(trajectory))
     return record
@@ -100,35 +107,31 @@ def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any]) -> dict[str, An
     return {**HELD_OUT_ENV, **env_overrides, "obj": obj, "record_trajectory": True}
 
 
-def make_policy(controller: str, env: gym.Env, model: Any, calibration: dict[str, float] | None,
-                decision_period: float) -> tuple[gym.Env, Callable | Any]:
-    """The env as the controller sees it and the controller."""
+def make_controller(controller: str, model_path: str | None, calibration: dict[str, float] | None,
+                    decision_period: float) -> GoalController | HybridPolicy:
     if controller == "scripted":
-        return env, ScriptedController()
+        return ScriptedController()
     if controller == "open-loop":
-        return env, OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period)
-    agent, hybrid = model
-    wrapped = wrap_hybrid(env, hybrid)
-    return wrapped, lambda obs: agent.predict(obs, deterministic=True)[0]
+        return OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period)
+    settings = json.loads(train_json_beside(model_path).read_text())
+    return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
 
 
 def evaluate_object(controller: str, obj: str, object_index: int, episodes: list[int], env_overrides: dict[str, Any],
                     model_path: str | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
     """The given episodes of one controller on one object (one process)."""
-    kwargs = held_out_env_kwargs(obj, env_overrides)
-    base = TrajectoryLog(gym.make("OriPixelGoal-v0", **kwargs))
-    model = None
-    if controller == "hybrid":
-        settings = json.loads(train_json_beside(model_path).read_text())
-        model = (load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
-    goal = base.unwrapped.goal_config
+    env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides)))
+    goal = env.unwrapped.goal_config
     period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
-    env, policy = make_policy(controller, base, model, calibration, period)
+    policy = make_controller(controller, model_path, calibration, period)
+    act = policy.act if hasattr(policy, "act") else policy
     records = []
     for episode in episodes:
         seed = episode_seed(object_index, episode)
-        result = run_controller_episode(env, policy, seed=seed)
-        records.append(episode_record(controller, obj, episode, seed, result, base.trajectory,
+        if hasattr(policy, "reset"):
+            policy.reset()
+        result = run_goal_episode(env, act, seed=seed)
+        records.append(episode_record(controller, obj, episode, seed, result, env.trajectory,
                                       {"success_distance": goal.success_distance, "success_yaw": goal.success_yaw}))
     env.close()
     return records
@@ -208,15 +211,13 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
     """An mp4 of one hybrid episode (one frame per decision, played at real time)."""
     import imageio.v2 as imageio
 
-    settings = json.loads(train_json_beside(model_path).read_text())
-    agent = load_agent(model_path, settings["algo"])
-    kwargs = {**HELD_OUT_ENV, **env_overrides, "obj": obj, "render_mode": "rgb_array"}
-    env = wrap_hybrid(gym.make("OriPixelGoal-v0", **kwargs), HybridConfig(**settings["hybrid"]))
+    policy = make_controller("hybrid", model_path, None, 0.0)
+    env = gym.make("OriPixelGoal-v0", **{**HELD_OUT_ENV, **env_overrides, "obj": obj, "render_mode": "rgb_array"})
     frames = []
     obs, _ = env.reset(seed=seed)
     frames.append(env.render())
     while True:
-        obs, _, terminated, truncated, info = env.step(agent.predict(obs, deterministic=True)[0])
+        obs, _, terminated, truncated, info = env.step(policy(obs))
         frames.append(env.render())
         if terminated or truncated:
             break
@@ -224,6 +225,72 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
     fps = 1.0 / env.unwrapped.goal_config.decision_period
     imageio.mimsave(path, frames, fps=fps, macro_block_size=1)
     return {"frames": len(frames), "fps": fps, "is_success": bool(info["is_success"]), "distance_mm": info["distance"] * 1e3}
+
+
+CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")
+
+
+def virtual_comparison(model_path: str, obj: str, object_index: int, episode: int, env_overrides: dict[str, Any],
+                       out: Path) -> dict[str, Any]:
+    """Held-out ``episode`` of ``obj`` with the hybrid agent in simulation and on the in-process virtual
+    Ori-Pixel (the drawn friction, start and goal fixed for both; the hardware env at its 20 Hz ticks):
+    ``virtual.json`` and ``virtual.png``."""
+    from oripixel_gym.real.replay import sim_and_virtual_episode
+
+    seed = episode_seed(object_index, episode)
+    kwargs = {**HELD_OUT_ENV, **env_overrides, "obj": obj}
+    probe = gym.make("OriPixelGoal-v0", **kwargs)
+    _, info = probe.reset(seed=seed)
+    probe.close()
+    context = info["context"]
+    fixed = {**{k: v for k, v in kwargs.items() if k not in CONTEXT_RANGES}, "friction": context["friction"],
+             "start_xy": tuple(context["start_xy"]), "start_yaw": context["start_yaw"]}
+    goal = {"goal_xy": tuple(info["goal_xy"]), "goal_yaw": info["goal_yaw"]}
+    period = fixed["decision_period"]
+    start = time.perf_counter()
+    both = sim_and_virtual_episode(make_controller("hybrid", model_path, None, period), seed, fixed, goal,
+                                   max_steps=int(round(fixed["max_time"] / period)))
+    wall = time.perf_counter() - start
+    summary = {"object": obj, "episode": episode, "seed": seed, "goal_xy": goal["goal_xy"], "goal_yaw": goal["goal_yaw"],
+               "friction": context["friction"], "wall_s": wall}
+    for name, ep in both.items():
+        final = ep["infos"][-1] if ep["infos"] else ep["reset_info"]
+        summary[name] = {"is_success": ep["is_success"], "decisions": len(ep["infos"]),
+                         "final_distance_mm": float(ep["distance"][-1] * 1e3),
+                         "final_yaw_error_deg": math.degrees(abs(final["yaw_error"])), "time_s": float(ep["time"][-1]),
+                         "path_xy": np.asarray(ep["object_xy"]).round(5).tolist(),
+                         "path_yaw": np.asarray(ep["object_yaw"]).round(5).tolist()}
+    (out / "virtual.json").write_text(json.dumps(summary, indent=2) + "\n")
+    plot_virtual(summary, out / "virtual.png")
+    return summary
+
+
+def plot_virtual(summary: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 5))
+    for name, colour in (("sim", "tab:blue"), ("virtual", "tab:red")):
+        xy = np.array(summary[name]["path_xy"]) * 1e3
+        label = (f"{name}: {'success' if summary[name]['is_success'] else 'no success'}, "
+                 f"{summary[name]['final_distance_mm']:.1f} mm, {summary[name]['decisions']} decisions")
+        ax.plot(xy[:, 0], xy[:, 1], ".-", color=colour, ms=3, label=label)
+        distance = np.hypot(*(xy - np.array(summary["goal_xy"]) * 1e3).T)
+        ax2.plot(np.arange(len(distance)), distance, color=colour, label=name)
+    ax.plot(*(np.array(summary["goal_xy"]) * 1e3), "kx", ms=10, label="goal")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.legend(fontsize=8)
+    ax.set_title(f"object {summary['object']}, held-out episode {summary['episode']}")
+    ax2.set_xlabel("decision")
+    ax2.set_ylabel("distance to goal [mm]")
+    ax2.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def load_records(path: Path) -> list[dict[str, Any]]:
@@ -250,6 +317,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
     p.add_argument("--video", action="store_true", help="also write episode.mp4 of the first hybrid episode")
+    p.add_argument("--virtual", type=int, nargs="?", const=0, metavar="EPISODE",
+                   help="also run held-out episode EPISODE (default 0) of the first object with the hybrid agent on "
+                        "the in-process virtual Ori-Pixel and in simulation: virtual.json, virtual.png")
     return p
 
 
@@ -326,6 +396,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.video and model_path:
         video = write_video(out / "episode.mp4", model_path, args.objects[0], episode_seed(0, 0), env_overrides)
         print(f"video: {out / 'episode.mp4'} ({video})")
+    if args.virtual is not None and model_path:
+        v = virtual_comparison(model_path, args.objects[0], 0, args.virtual, env_overrides, out)
+        for name in ("sim", "virtual"):
+            r = v[name]
+            print(f"{name}: success {r['is_success']}, final error {r['final_distance_mm']:.1f} mm / "
+                  f"{r['final_yaw_error_deg']:.1f} deg after {r['decisions']} decisions")
+        print(f"virtual robot comparison in {v['wall_s']:.0f} s: {out / 'virtual.json'}, {out / 'virtual.png'}")
     return 0
 
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Protocol
+from typing import Callable, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -130,32 +130,3 @@ def calibrate_open_loop(make_env: Callable[[], gym.Env], seconds: float = 4.0, s
         return rates
     finally:
         env.close()
-
-
-def run_controller_episode(env: gym.Env, controller: Callable[[np.ndarray], np.ndarray | None] | GoalController,
-                           seed: int | None = None, options: dict[str, Any] | None = None) -> dict[str, Any]:
-    """One episode; a controller returning ``None`` ends it there (the final pose is then the last one).
-
-    Returns the final ``info``, the episode return, the number of decisions, and the object path
-    (``xy`` (n + 1, 2) [m], ``yaw`` (n + 1,) [rad]) at every decision.
-    """
-    act = controller.act if hasattr(controller, "act") else controller
-    if hasattr(controller, "reset"):
-        controller.reset()
-    obs, info = env.reset(seed=seed, options=options)
-    xy, yaw = [info["object_xy"]], [info["object_yaw"]]
-    episode_return, steps, stopped = 0.0, 0, False
-    while True:
-        action = act(obs)
-        if action is None:
-            stopped = True
-            break
-        obs, reward, terminated, truncated, step_info = env.step(action)
-        info = {**info, **step_info}
-        episode_return, steps = episode_return + float(reward), steps + 1
-        xy.append(step_info["object_xy"])
-        yaw.append(step_info["object_yaw"])
-        if terminated or truncated:
-            break
-    return {"info": info, "return": episode_return, "steps": steps, "stopped": stopped,
-            "xy": np.array(xy, float), "yaw": np.array(yaw, float)}

@@ -57,6 +57,17 @@ class HybridConfig:
         return asdict(self)
 
 
+def combine_actions(prior_action: np.ndarray, policy_action: np.ndarray, config: HybridConfig) -> np.ndarray:
+    """The env's action: the policy's CPG residuals, the prior's heading turned by ``direction_gain``
+    times the policy's (wrapped onto [-1, 1]) and its rotation shifted by ``rotation_gain`` times the policy's."""
+    a = np.clip(np.asarray(policy_action, np.float32), -1.0, 1.0)
+    out = np.asarray(prior_action, np.float32).copy()
+    out[:DIRECTION] = a[:DIRECTION]
+    out[DIRECTION] = (out[DIRECTION] + config.direction_gain * a[DIRECTION] + 1.0) % 2.0 - 1.0
+    out[ROTATION] = np.clip(out[ROTATION] + config.rotation_gain * a[ROTATION], -1.0, 1.0)
+    return out
+
+
 class ScaledObservation(gym.ObservationWrapper):
     """The observation divided by :data:`OBSERVATION_SCALE` (every entry of order 1)."""
 
@@ -87,18 +98,30 @@ class ResidualPrior(gym.Wrapper):
         """The env's action for the policy's ``action`` given the last observation."""
         if self._obs is None:
             raise RuntimeError("call reset() before step()")
-        a = np.clip(np.asarray(action, np.float32), -1.0, 1.0)
-        out = self.prior.act(self._obs).astype(np.float32)
-        out[:DIRECTION] = a[:DIRECTION]
-        out[DIRECTION] = (out[DIRECTION] + self.config.direction_gain * a[DIRECTION] + 1.0) % 2.0 - 1.0
-        out[ROTATION] = np.clip(out[ROTATION] + self.config.rotation_gain * a[ROTATION], -1.0, 1.0)
-        return out
+        return combine_actions(self.prior.act(self._obs), action, self.config)
 
     def step(self, action):
         env_action = self.combine(action)
         self._obs, reward, terminated, truncated, info = self.env.step(env_action)
         info["env_action"] = [float(v) for v in env_action]
         return self._obs, reward, terminated, truncated, info
+
+
+class HybridPolicy:
+    """A trained agent as ``policy(obs) -> action`` on the raw observation and action of
+    ``OriPixelGoal-v0`` / ``OriPixelRealGoal-v0`` (what :func:`wrap_hybrid` does around the env,
+    done around the model instead); deterministic."""
+
+    def __init__(self, model, config: HybridConfig):
+        self.model, self.config = model, config
+        self.prior = ScriptedController()
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        scaled = (np.asarray(obs, np.float32) / OBSERVATION_SCALE).astype(np.float32)
+        action, _ = self.model.predict(scaled, deterministic=True)
+        if self.config.prior == "none":
+            return np.asarray(action, np.float32)
+        return combine_actions(self.prior.act(obs), action, self.config)
 
 
 def wrap_hybrid(env: gym.Env, config: HybridConfig) -> gym.Env:

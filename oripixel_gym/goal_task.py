@@ -449,7 +449,7 @@ class CommandSchedule:
 
 
 # --- one episode --------------------------------------------------------------------------------------
-Policy = Callable[[np.ndarray], np.ndarray]
+Policy = Callable[[np.ndarray], "np.ndarray | None"]  # None: stop the episode here (a controller that is done)
 
 
 def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, options: dict[str, Any] | None = None,
@@ -459,14 +459,19 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
     Returns arrays over the decisions: ``obs`` (n + 1, 16), ``action`` (n, 10), ``reward`` (n,),
     ``object_xy`` (n + 1, 2) [m], ``object_yaw`` (n + 1,) [rad], ``distance`` (n + 1,) [m] and
     ``time`` (n + 1,) [s of CPG], the reset's first; ``goal_xy``, ``goal_yaw``, ``start_xy``,
-    ``start_yaw``, ``terminated``, ``truncated``, ``is_success``; ``infos`` (every step's
-    ``info``) and ``reset_info``. Stops at termination, truncation or after ``max_steps`` decisions.
+    ``start_yaw``, ``terminated``, ``truncated``, ``is_success``, ``stopped``; ``infos`` (every
+    step's ``info``) and ``reset_info``. Stops at termination, truncation, after ``max_steps``
+    decisions, or when the policy returns None (``stopped``).
     """
     obs, reset_info = env.reset(seed=seed, options=options)
     observations, actions, rewards, infos = [obs], [], [], []
-    terminated = truncated = False
+    terminated = truncated = stopped = False
     while not (terminated or truncated) and (max_steps is None or len(actions) < max_steps):
-        action = np.asarray(policy(obs), np.float32)
+        action = policy(obs)
+        if action is None:
+            stopped = True
+            break
+        action = np.asarray(action, np.float32)
         obs, reward, terminated, truncated, info = env.step(action)
         observations.append(obs)
         actions.append(action)
@@ -481,5 +486,6 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
         "time": np.array([i["time"] for i in poses]), "goal_xy": np.array(reset_info["goal_xy"]),
         "goal_yaw": float(reset_info["goal_yaw"]), "start_xy": np.array(context["start_xy"]),
         "start_yaw": float(context["start_yaw"]), "terminated": bool(terminated), "truncated": bool(truncated),
-        "is_success": bool(infos and infos[-1]["is_success"]), "infos": infos, "reset_info": reset_info,
+        "stopped": stopped, "is_success": bool(infos and infos[-1]["is_success"]), "infos": infos,
+        "reset_info": reset_info,
     }

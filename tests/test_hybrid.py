@@ -11,7 +11,8 @@ pytest.importorskip("stable_baselines3")
 
 from baselines import evaluate_goal, train  # noqa: E402
 from baselines.goal_controllers import (DIRECTION, ROTATION, OpenLoopController, ScriptedController,  # noqa: E402
-                                        goal_errors, run_controller_episode)
+                                        goal_errors)
+from oripixel_gym.goal_task import run_goal_episode  # noqa: E402
 from baselines.hybrid import (OBSERVATION_SCALE, HybridConfig, ResidualPrior, ScaledObservation,  # noqa: E402
                               make_hybrid_env)
 
@@ -200,7 +201,8 @@ def test_summary_counts_success_and_averages_over_objects():
 def test_a_stopped_controller_succeeds_only_within_both_tolerances():
     goal = {"success_distance": 0.01, "success_yaw": math.radians(3.0)}
     info = {"distance": 0.008, "yaw_error": math.radians(2.0), "time": 3.0, "goal_xy": (0, 0), "goal_yaw": 0.0}
-    result = {"info": info, "stopped": True, "steps": 12, "return": 1.0, "xy": np.zeros((2, 2)), "yaw": np.zeros(2)}
+    result = {"reset_info": {}, "infos": [info], "stopped": True, "reward": np.ones(1), "object_xy": np.zeros((2, 2)),
+              "object_yaw": np.zeros(2)}
     assert evaluate_goal.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
     info["yaw_error"] = math.radians(4.0)
     assert not evaluate_goal.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
@@ -230,7 +232,7 @@ def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_pat
     assert len(evaluate_goal.load_records(out / "episodes.jsonl")) == 4
 
 
-def test_run_controller_episode_stops_when_the_controller_does():
+def test_an_episode_stops_when_the_controller_returns_none():
     env = gym.make("OriPixelGoal-v0", **SMALL_GOAL_ENV)
     calls = []
 
@@ -238,7 +240,50 @@ def test_run_controller_episode_stops_when_the_controller_does():
         calls.append(obs)
         return np.zeros(10, np.float32) if len(calls) <= 2 else None
 
-    result = run_controller_episode(env, two_steps, seed=0)
-    assert result["stopped"] and result["steps"] == 2
-    assert result["xy"].shape == (3, 2) and result["info"]["time"] == pytest.approx(0.5)
+    result = run_goal_episode(env, two_steps, seed=0)
+    assert result["stopped"] and len(result["infos"]) == 2 and len(calls) == 3
+    assert result["object_xy"].shape == (3, 2) and result["time"][-1] == pytest.approx(0.5)
     env.close()
+
+
+class FixedModel:
+    """Stands in for an SB3 model: remembers what it was shown, answers with one action."""
+
+    def __init__(self, action):
+        self.action, self.seen = np.asarray(action, np.float32), None
+
+    def predict(self, obs, deterministic=False):
+        self.seen = obs
+        return self.action, None
+
+
+def test_hybrid_policy_is_the_wrapped_env_around_the_model():
+    from baselines.hybrid import HybridPolicy, combine_actions
+
+    obs = goal_obs(0.02, -0.04, 0.1)
+    model = FixedModel(np.linspace(-1, 1, 10))
+    config = HybridConfig()
+    action = HybridPolicy(model, config)(obs)
+    np.testing.assert_allclose(model.seen, obs / OBSERVATION_SCALE, rtol=1e-6)
+    np.testing.assert_allclose(action, combine_actions(ScriptedController().act(obs), model.action, config), atol=1e-7)
+    env = ResidualPrior(LastAction(obs), config)
+    env.reset()
+    env.step(model.action)
+    np.testing.assert_allclose(action, env.unwrapped.action, atol=1e-7)
+    alone = HybridPolicy(model, HybridConfig(prior="none"))(obs)
+    np.testing.assert_allclose(alone, model.action)
+
+
+def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypatch):
+    monkeypatch.setattr(evaluate_goal, "make_controller", lambda *args: ScriptedController().act)
+    summary = evaluate_goal.virtual_comparison("unused.zip", "ii", 0, 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
+    assert summary["seed"] == evaluate_goal.episode_seed(0, 1)
+    sim, virtual = summary["sim"], summary["virtual"]
+    assert sim["decisions"] == virtual["decisions"] == 2
+    np.testing.assert_allclose(sim["path_xy"][0], virtual["path_xy"][0], atol=2e-3)  # the same settled start
+    env = gym.make("OriPixelGoal-v0", **evaluate_goal.held_out_env_kwargs("ii", {"settle": 0.2}))  # its held-out draw
+    _, info = env.reset(seed=summary["seed"])
+    env.close()
+    assert tuple(summary["goal_xy"]) == pytest.approx(info["goal_xy"])
+    assert summary["friction"] == pytest.approx(info["context"]["friction"])
+    assert (tmp_path / "virtual.png").exists() and json.loads((tmp_path / "virtual.json").read_text())["episode"] == 1
