@@ -27,7 +27,7 @@ from oripixel_gym.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from oripixel_gym.config import given_arguments
 
 from .cli import add_env_options, add_execution_options, add_run_options, cli_message
-from .journal import RUN_FILE, JournalError, read_json, write_json_atomic
+from .journal import RUN_FILE, JournalError, best_so_far, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
 from .run_config import RunConfig, validate_execution
@@ -35,7 +35,7 @@ from .run_lock import RunLockedError
 from .runner import OptimizationResult, create_run, load_run, resume
 
 # The run options one comparison shares across its runs (each run has its own optimizer and seed).
-SHARED_RUN_OPTIONS = ("budget", "batch", "early_stop")
+SHARED_RUN_OPTIONS = ("budget", "batch", "early_stop", "infeasible", "max_suggestions")
 
 PUBLISHED_FILE = "published.json"
 
@@ -68,8 +68,10 @@ def published_reward(env: dict[str, Any], out: Path) -> dict[str, Any] | None:
 
 
 def curve(result: OptimizationResult, budget: int) -> np.ndarray:
-    """Best reward so far after 1..budget evaluations; a run stopped early keeps its last value."""
-    history = result.history
+    """Best reward so far after 1..budget of what the run's budget counts (evaluations, or simulated
+    trials with ``infeasible`` free / project); a run that stopped short keeps its last value
+    (NaN throughout if it has none)."""
+    history = best_so_far([r for r in result.records if result.config.counted(r)])[:budget]
     if len(history) == 0:
         return np.full(budget, np.nan)
     return np.concatenate([history, np.full(budget - len(history), history[-1])])

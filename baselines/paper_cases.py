@@ -5,10 +5,12 @@ Cases (task, mode): ``fast-x+``, ``fast-x-``, ``fast-y+``, ``fast-y-``, ``smooth
 ordinary run folder ``OUT/<case>/<optimizer>-seed<seed>`` (run the same command again to continue
 an interrupted table; ``oripixel-optimize --resume --out`` continues one run). The search uses the
 fast physics preset and, by default, a budget of simulated trials (``--infeasible free``, see
-:mod:`baselines.runner`; cap 40 x budget suggestions); the best set of every complete run is then re-scored with the paper
-physics (``--rescore-physics paper``). References: the published set scored in the same env
-(both physics) where one exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's
-figures from the paper (smooth: 20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
+:mod:`baselines.runner`; cap 40 x budget suggestions, 60 x for rotation, whose workspace is
+smaller); the best set of every complete run is then re-scored with the paper physics
+(``--rescore-physics paper``). Each case's J is in its mode's cost units (smooth: mm, see
+``cost_units``). References: the published set scored in the same env (both physics) where one
+exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's figures from the paper (smooth:
+20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
 
 Writes ``OUT/table.md`` and ``OUT/table.json`` (medians over seeds, references, paper-physics
 re-scores, wall times, the best sets with psi in degrees too) and ``OUT/<case>/convergence.png``
@@ -32,18 +34,25 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from oripixel_gym.config import TrialConfig
 from oripixel_gym.cpg import PARAM_NAMES
 from oripixel_gym.evaluation import BatchEvaluator
 from oripixel_gym.published import PUBLISHED_PARAMS
 
 from .cli import add_execution_options, cli_message
-from .compare import published_label
+from .compare import curve, published_label
 from .journal import RUN_FILE, JournalError, params_vector, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
 from .run_config import INFEASIBLE_MODES, RunConfig, validate_execution
 from .run_lock import RunLockedError
 from .runner import OptimizationResult, create_run, load_run, resume
+
+
+CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search needs 8 on y-, 12 on x+)
+# Rotation: 4.4 % of Table I's box is feasible for cw / ccw (5000 uniform points), so random search
+# needs about 23 suggestions per simulated trial; 60 x leaves it 2.6 times that (12000 at budget 200).
+ROTATION_CAP_FACTOR = 60
 
 
 @dataclass(frozen=True)
@@ -54,6 +63,7 @@ class Case:
     task: str
     mode: str
     prototype: tuple[str, float] | None = None  # (metric, value) the paper's prototype measured
+    cap_factor: int = CAP_FACTOR  # default cap on suggestions when only simulated trials count, times the budget
 
     @property
     def metric(self) -> str:
@@ -66,7 +76,8 @@ CASES: dict[str, Case] = {c.name: c for c in (
     Case("fast-y+", "y+", "fast"), Case("fast-y-", "y-", "fast"),
     Case("smooth-x+", "x+", "smooth", ("v", 0.017)), Case("smooth-x-", "x-", "smooth", ("v", 0.017)),
     Case("smooth-y+", "y+", "smooth", ("v", 0.020)), Case("smooth-y-", "y-", "smooth", ("v", 0.020)),
-    Case("rotation-cw", "cw", "rotation", ("omega", 0.079)), Case("rotation-ccw", "ccw", "rotation", ("omega", 0.063)),
+    Case("rotation-cw", "cw", "rotation", ("omega", 0.079), ROTATION_CAP_FACTOR),
+    Case("rotation-ccw", "ccw", "rotation", ("omega", 0.063), ROTATION_CAP_FACTOR),
 )}
 # The cases the authors published a parameter set for (in our env's directions, PUBLISHED_TASK).
 PUBLISHED_CASES = tuple(name for name, c in CASES.items() if published_label(c.task, c.mode) is not None)
@@ -76,14 +87,17 @@ TABLE_MD, TABLE_JSON, REFERENCE_FILE, RESCORE_FILE, TIMINGS_FILE = (
 DEG = 180.0 / math.pi
 
 
-CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search on rotation needs about 50)
+def case_env(case: Case, physics: str) -> dict[str, Any]:
+    """The env ``case`` runs in with ``physics``, its cost units resolved (the caches are keyed by it)."""
+    units = TrialConfig(task=case.task, mode=case.mode).resolved_cost_units()
+    return {"task": case.task, "mode": case.mode, "physics": physics, "cost_units": units}
 
 
 def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace) -> RunConfig:
     cap = args.max_suggestions
     if cap is None and args.infeasible != "count":
-        cap = CAP_FACTOR * args.budget
-    return RunConfig(env={"task": case.task, "mode": case.mode, "physics": args.physics}, optimizer=optimizer,
+        cap = case.cap_factor * args.budget
+    return RunConfig(env=case_env(case, args.physics), optimizer=optimizer,
                      budget=args.budget, batch=args.batch, seed=seed, infeasible=args.infeasible,
                      max_suggestions=cap).validated()
 
@@ -123,9 +137,9 @@ def reference(out: Path, case: Case, physics: Sequence[str], workers: int) -> di
     cached = read_json(path) if path.exists() else {}
     params = PUBLISHED_PARAMS[(case.mode, label)]
     for name in physics:
-        if cached.get(name, {}).get("params") != params.tolist():
-            env = {"task": case.task, "mode": case.mode, "physics": name}
-            cached[name] = {"params": params.tolist(), **score_sets(env, [params], 1)[0]}
+        env = case_env(case, name)
+        if cached.get(name, {}).get("params") != params.tolist() or cached[name].get("env") != env:
+            cached[name] = {"env": env, "params": params.tolist(), **score_sets(env, [params], 1)[0]}
     path.parent.mkdir(parents=True, exist_ok=True)
     write_json_atomic(path, cached)
     entry["published"] = cached
@@ -137,27 +151,18 @@ def rescore(out: Path, case: Case, runs: dict[str, OptimizationResult], physics:
     """The best set of each complete run scored with ``physics`` (cached in ``<case>/rescore.json``)."""
     path = out / case.name / RESCORE_FILE
     cached = read_json(path) if path.exists() else {}
+    env = case_env(case, physics)
     todo = {}
     for key, r in runs.items():
         if r.complete and r.records:
             have = cached.get(key, {})
-            if have.get("params") != r.best_params.tolist() or have.get("physics") != physics:
+            if have.get("params") != r.best_params.tolist() or have.get("env") != env:
                 todo[key] = r.best_params
     if todo:
-        env = {"task": case.task, "mode": case.mode, "physics": physics}
         for (key, params), scored in zip(todo.items(), score_sets(env, list(todo.values()), workers)):
-            cached[key] = {"physics": physics, "params": params.tolist(), **scored}
+            cached[key] = {"physics": physics, "env": env, "params": params.tolist(), **scored}
         write_json_atomic(path, cached)
     return cached
-
-
-def simulated_curve(result: OptimizationResult, budget: int) -> np.ndarray:
-    """Best reward so far after 1..budget simulated trials (the last value held if fewer)."""
-    rewards = [r["reward"] for r in result.records if r["feasible"]]
-    if not rewards:
-        return np.full(budget, -1.0)
-    history = np.maximum.accumulate(np.array(rewards[:budget], float))
-    return np.concatenate([history, np.full(budget - len(history), history[-1])])
 
 
 def _median(values: list[float]) -> float | None:
@@ -276,8 +281,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="what an infeasible suggestion costs (default: free, the budget counts simulated trials; "
                         "see oripixel-optimize --help)")
     p.add_argument("--max-suggestions", type=int,
-                   help=f"cap on suggestions per run (default: {CAP_FACTOR} x budget: random search needs about "
-                        f"1 / (feasible fraction), 15 for fast x+, 50 for rotation)")
+                   help=f"cap on suggestions per run, every case (default: {CAP_FACTOR} x budget, "
+                        f"{ROTATION_CAP_FACTOR} x for rotation: random search needs about 1 / (feasible fraction), "
+                        f"12 for fast x+, 23 for rotation)")
     p.add_argument("--physics", choices=("fast", "paper"), default="fast", help="physics of the search (default: fast)")
     p.add_argument("--rescore-physics", choices=("paper", "fast", "none"), default="paper",
                    help="physics the best sets are re-scored with (default: paper; none: no re-score)")
@@ -324,7 +330,7 @@ def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
         timings = read_json(timings_path) if timings_path.exists() else {}
         row = summarize_case(case, runs, args.budget, ref, rescored, timings, args.physics)
         table["cases"].append(row)
-        curves = {opt: np.array([simulated_curve(r, args.budget) for r in by_seed.values()])
+        curves = {opt: np.array([curve(r, args.budget) for r in by_seed.values()])
                   for opt, by_seed in runs.items() if by_seed}
         pub = ref["published"].get(args.physics)
         plot_median_curves(curves, args.out / case.name / "convergence.png",

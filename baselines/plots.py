@@ -12,18 +12,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from oripixel_gym.constants import INFEASIBLE_COST  # noqa: E402
+from oripixel_gym.constants import COST_UNITS  # noqa: E402
+from oripixel_gym.metrics import infeasible_cost  # noqa: E402
 
 from .journal import best_so_far  # noqa: E402
 
-INFEASIBLE_REWARD = -INFEASIBLE_COST
+# The reward of a set that was not scored (infeasible or unhealthy), in each of J's units.
+INFEASIBLE_REWARDS = tuple(-infeasible_cost(units) for units in COST_UNITS)
 
 
 def _focus(ax, values: np.ndarray, reference: tuple[str, float] | None) -> float | None:
-    """Limit the y axis to the rewards of simulated trials (the -1 of infeasible ones would flatten
-    them); returns the lower limit, or None if nothing was simulated."""
+    """Limit the y axis to the rewards of scored trials (the reward of infeasible ones would flatten
+    them); returns the lower limit, or None if nothing was scored."""
     values = np.asarray(values, float)
-    shown = values[np.isfinite(values) & (values > INFEASIBLE_REWARD)]
+    shown = values[np.isfinite(values) & ~np.isin(values, INFEASIBLE_REWARDS)]
     if reference is not None:
         shown = np.append(shown, reference[1])
     if shown.size == 0:
@@ -45,7 +47,7 @@ def plot_convergence(records: list[dict[str, Any]], path: Path, title: str,
                      reference: tuple[str, float] | None = None) -> None:
     """Best reward so far (line) and every evaluation's reward (dots).
 
-    The y axis covers the simulated trials; infeasible suggestions (reward -1, not simulated) are
+    The y axis covers the simulated trials; infeasible suggestions (not simulated) are
     crosses along its bottom edge. ``records`` in index order; ``reference`` is an optional
     (label, reward) horizontal line.
     """
@@ -58,8 +60,8 @@ def plot_convergence(records: list[dict[str, Any]], path: Path, title: str,
     if len(records):
         bottom = _focus(ax, rewards, reference)
         ax.plot(n[feasible], rewards[feasible], ".", color="0.45", label="evaluation")
-        ax.plot(n[~feasible], np.full((~feasible).sum(), INFEASIBLE_REWARD if bottom is None else bottom), "x",
-                color="0.6", ms=4, clip_on=False, label="infeasible (reward -1, not simulated)")
+        ax.plot(n[~feasible], rewards[~feasible] if bottom is None else np.full((~feasible).sum(), bottom), "x",
+                color="0.6", ms=4, clip_on=False, label="infeasible (not simulated)")
         ax.step(n, best_so_far(records), where="post", color="C0", lw=2, label="best so far")
     _finish(fig, ax, path, "reward = -J", title)
 
@@ -68,7 +70,7 @@ def plot_median_curves(curves: Mapping[str, np.ndarray], path: Path, title: str,
                        reference: tuple[str, float] | None = None) -> None:
     """Median (line) and range over seeds (band) of best-so-far curves, one per optimiser.
 
-    ``curves[name]`` has shape (seeds, evaluations); the y axis covers rewards above -1.
+    ``curves[name]`` has shape (seeds, evaluations); the y axis covers the rewards of scored trials.
     """
     fig, ax = plt.subplots(figsize=(7, 4.2))
     _focus(ax, np.concatenate([np.asarray(c, float).ravel() for c in curves.values()]), reference)

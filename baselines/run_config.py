@@ -51,7 +51,8 @@ class RunConfig:
 
     env: dict[str, Any]
     optimizer: str = run_option("hebo", "black-box optimiser", choices=OPTIMIZER_NAMES)
-    budget: int = run_option(200, "number of evaluations, infeasible suggestions included", low=1)
+    budget: int = run_option(200, "number of evaluations, infeasible suggestions included (with --infeasible "
+                                  "free or project: of simulated trials)", low=1)
     batch: int = run_option(8, "suggestions evaluated in parallel per optimiser step (cmaes: its population, "
                                ">= 2)", low=1)
     seed: int = run_option(0, "optimiser seed", low=0)
@@ -66,10 +67,13 @@ class RunConfig:
 
     # Fields a run.json written before them may lack (read with their default).
     OPTIONAL_FIELDS: ClassVar[tuple[str, ...]] = ("infeasible", "max_suggestions")
+    # Env settings a run.json written before them may lack, with the value those runs used.
+    OPTIONAL_ENV: ClassVar[dict[str, Any]] = {"cost_units": "si"}
 
     def validated(self) -> "RunConfig":
         """This config checked (``ValueError`` naming the argument and its valid range) and
-        normalised: the env's task and mode resolved, every value a plain JSON type. Starts no simulation."""
+        normalised: the env's task, mode and cost units resolved, every value a plain JSON type.
+        Starts no simulation."""
         unknown = sorted(set(self.env) - set(ENV_ARGUMENTS))
         if unknown:
             raise ValueError(f"unknown env argument(s) {unknown}; a run takes {list(ENV_ARGUMENTS)}")
@@ -84,6 +88,7 @@ class RunConfig:
         mode = trial.resolved_weights()[1]
         if mode != "custom":
             env["mode"] = mode
+        env["cost_units"] = trial.resolved_cost_units()
         if self.optimizer not in OPTIMIZER_NAMES:
             raise ValueError(f"optimizer must be one of {OPTIMIZER_NAMES}, got {self.optimizer!r}")
         _check_option("budget", self.budget)
@@ -140,11 +145,13 @@ class RunConfig:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> "RunConfig":
-        """The config ``to_json`` wrote (``KeyError`` naming a missing field, ``TypeError`` if not a dict)."""
+        """The config ``to_json`` wrote (``KeyError`` naming a missing field, ``TypeError`` if not a dict);
+        env settings it predates (:attr:`OPTIONAL_ENV`) read as the value its run used."""
         if not isinstance(data, dict) or not isinstance(data["env"], dict):
             raise TypeError("the run configuration and its env must be JSON objects")
-        return cls(**{f.name: data[f.name] for f in fields(cls)
-                      if f.name in data or f.name not in cls.OPTIONAL_FIELDS})
+        values = {f.name: data[f.name] for f in fields(cls) if f.name in data or f.name not in cls.OPTIONAL_FIELDS}
+        values["env"] = {**cls.OPTIONAL_ENV, **data["env"]}
+        return cls(**values)
 
 
 def run_option_fields() -> dict[str, Any]:

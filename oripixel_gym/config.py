@@ -55,7 +55,7 @@ def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float,
     """A dataclass field that carries its unit, type, range and help text.
 
     ``kind``: ``int``, ``float``, ``bool``, ``str`` or a name checked by its class
-    (``"task"``, ``"mode"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``); ``cli``: offered as a
+    (``"task"``, ``"mode"``, ``"cost_units"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``); ``cli``: offered as a
     command-line option.
     """
     meta = {"doc": doc, "unit": unit, "kind": kind, "low": low, "high": high, "choices": choices, "cli": cli}
@@ -165,6 +165,10 @@ class TrialConfig:
     weights: tuple[float, float, float, float] | None = setting(
         None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode (default: the mode's)",
         kind="weights")
+    cost_units: str | None = setting(
+        None, "units of v and max z in Eq. 4's J: si (m/s, m) or mm (mm/s, mm); angles in rad either way "
+        "(default: the mode's, mm for smooth, si for fast, rotation and explicit weights)", kind="cost_units",
+        choices=C.COST_UNITS)
     duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
     settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
     obj: str | SurfaceObject = setting("i", "object of Table II (in Python also a BoxObject / CylinderObject)", kind="obj",
@@ -181,6 +185,8 @@ class TrialConfig:
         object.__setattr__(self, "task", make_task(self.task).name)
         if self.mode is not None and self.mode not in MODE_NAMES:
             raise ValueError(f"mode must be one of {MODE_NAMES} or weights given explicitly, got {self.mode!r}")
+        if self.cost_units is not None and self.cost_units not in C.COST_UNITS:
+            raise ValueError(f"cost_units must be one of {C.COST_UNITS} or None (the mode's), got {self.cost_units!r}")
         if self.weights is not None:
             try:
                 w = tuple(float(x) for x in np.asarray(self.weights, float).reshape(-1))
@@ -205,6 +211,12 @@ class TrialConfig:
             return self.weights, "custom"
         mode = self.mode or ("rotation" if self.the_task.is_rotation else "fast")
         return C.MODE_WEIGHTS[mode], mode
+
+    def resolved_cost_units(self) -> str:
+        """Units of v and max z in J: ``cost_units``, or the mode's (``MODE_COST_UNITS``; si for explicit weights)."""
+        if self.cost_units is not None:
+            return self.cost_units
+        return C.MODE_COST_UNITS.get(self.resolved_weights()[1], "si")
 
 
 def _float_pair(name: str, value: Any) -> tuple[float, float]:

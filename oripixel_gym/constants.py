@@ -78,4 +78,20 @@ MODE_WEIGHTS = {
     "smooth": (-0.2, 0.3, 0.3, 0.3),
     "rotation": (1.0, -1.0, 0.0, 0.0),
 }
-INFEASIBLE_COST = 1.0  # J of a parameter set whose CPG leaves the IK workspace (reward -1)
+
+# --- Units of Eq. 4's terms ----------------------------------------------------------------------
+# The paper does not state the units of v and max z in J. Per choice of ``cost_units``: the factor
+# that turns metres into the cost's length unit, applied to v [m/s] and max z [m]; omega, roll and
+# pitch stay in rad/s and rad. "si": m/s and m; "mm": mm/s and mm.
+COST_LENGTH_SCALE = {"si": 1.0, "mm": 1000.0}
+COST_UNITS = tuple(COST_LENGTH_SCALE)
+# Default units per mode (explicit weights: si). Smooth mode in si optimises to standing still
+# (0.01 rad of tilt weighs as much as 15 mm/s of speed); in mm its optimum moves and the published
+# smooth set beats a still one. Fast mode's J is -v, so its optimum is the same in any unit: it
+# stays in m/s. Rotation stays in si: in mm, 1 mm/s of drift weighs as much as 1 rad/s of turning,
+# and a set that barely moves beats one that turns (tests/test_cost_units.py).
+MODE_COST_UNITS = {"fast": "si", "smooth": "mm", "rotation": "si"}
+# J of a parameter set whose CPG leaves the IK workspace, or whose simulation is unhealthy, in si
+# (reward -1); scaled as v and max z are (1000 in mm: every feasible smooth J measured lies in
+# -1.5 .. 7 in mm units, so 1 would rank infeasible sets above most feasible ones).
+INFEASIBLE_COST = 1.0

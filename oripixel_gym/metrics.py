@@ -1,6 +1,7 @@
 """Trajectory metrics of a trial and the paper's cost J (Eq. 4), one small function per term.
 
-Units: v [m/s], omega [rad/s], roll / pitch [rad], z [m].
+Metrics in SI: v [m/s], omega [rad/s], roll / pitch [rad], z [m]. J takes v and max z in the
+trial's ``cost_units`` (:data:`~oripixel_gym.constants.COST_LENGTH_SCALE`), converted here only.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import constants as C
 from .geometry import quat_to_rpy
 from .tasks import Task
 
@@ -39,14 +41,29 @@ def tilt_term(max_roll: float, max_pitch: float) -> float:
     return max_roll + max_pitch
 
 
-def cost_terms(metrics: dict, weights: tuple[float, float, float, float]) -> dict[str, float]:
-    """The four weighted terms of Eq. 4, named after their weights."""
+def cost_length_scale(units: str) -> float:
+    """Factor from metres to the length unit of J in ``units`` ("si": 1, "mm": 1000)."""
+    if units not in C.COST_LENGTH_SCALE:
+        raise ValueError(f"cost_units must be one of {C.COST_UNITS}, got {units!r}")
+    return C.COST_LENGTH_SCALE[units]
+
+
+def infeasible_cost(units: str) -> float:
+    """J of a set that is not scored (CPG outside the IK workspace, or an unhealthy simulation), in
+    ``units``: ``INFEASIBLE_COST`` scaled as v and max z are."""
+    return C.INFEASIBLE_COST * cost_length_scale(units)
+
+
+def cost_terms(metrics: dict, weights: tuple[float, float, float, float], units: str = "si") -> dict[str, float]:
+    """The four weighted terms of Eq. 4, named after their weights, with v and max z in ``units``
+    (si: m/s and m; mm: mm/s and mm) and omega, roll, pitch in rad/s and rad."""
     alpha, beta, gamma, varsigma = weights
+    scale = cost_length_scale(units)
     return {
-        "alpha_v": alpha * metrics["v"],
+        "alpha_v": alpha * scale * metrics["v"],
         "beta_omega": beta * metrics["omega"],
         "gamma_tilt": gamma * tilt_term(metrics["max_roll"], metrics["max_pitch"]),
-        "varsigma_z": varsigma * metrics["max_z"],
+        "varsigma_z": varsigma * scale * metrics["max_z"],
     }
 
 

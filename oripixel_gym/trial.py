@@ -17,14 +17,14 @@ from . import constants as C
 from .config import EnvConfig, SurfaceConfig
 from .cpg import parameter_bounds
 from .geometry import B_JOINT_HEIGHT
-from .metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
+from .metrics import METRIC_NAMES, Trajectory, cost_terms, infeasible_cost, trajectory_metrics
 from .objects import SurfaceObject, object_to_dict
 from .tasks import Task
 
 
 @dataclass(frozen=True)
 class TrialSettings:
-    """Everything about a trial that is not physics, resolved: task, cost weights, timing and start pose."""
+    """Everything about a trial that is not physics, resolved: task, cost weights and units, timing and start pose."""
 
     task: Task
     weights: tuple[float, float, float, float]
@@ -34,13 +34,14 @@ class TrialSettings:
     start_yaw: float = 0.0  # rad
     control_rate: float = C.CONTROL_RATE  # Hz, activation updates
     record_trajectory: bool = False
+    cost_units: str = "si"  # units of v and max z in J (constants.COST_LENGTH_SCALE); from_config: the mode's
 
     @classmethod
     def from_config(cls, config: EnvConfig) -> "TrialSettings":
         t = config.trial
         weights, _ = t.resolved_weights()
         return cls(t.the_task, weights, t.duration, t.settle, config.start_xy(), t.start_yaw, t.control_rate,
-                   t.record_trajectory)
+                   t.record_trajectory, t.resolved_cost_units())
 
     @property
     def action_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -109,7 +110,8 @@ def object_left_surface(surface: SurfaceConfig, pos: np.ndarray) -> bool:
 
 
 def _result(settings: TrialSettings, params: np.ndarray, metrics: dict, cost: float, terms: dict, **extra) -> TrialResult:
-    info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "task": settings.task.name}
+    info: dict[str, Any] = {"params": params.copy(), "weights": settings.weights, "cost_units": settings.cost_units,
+                            "task": settings.task.name}
     info.update(metrics, **extra)
     info["J"] = cost
     info["reward_terms"] = {name: -value for name, value in terms.items()}
@@ -117,10 +119,11 @@ def _result(settings: TrialSettings, params: np.ndarray, metrics: dict, cost: fl
 
 
 def infeasible_result(settings: TrialSettings, params: np.ndarray) -> TrialResult:
-    """The answer to a parameter set whose CPG leaves the IK workspace: nothing runs, J = INFEASIBLE_COST."""
+    """The answer to a parameter set whose CPG leaves the IK workspace: nothing runs, J = the
+    infeasible cost in the trial's units (``INFEASIBLE_COST`` in si)."""
     metrics = {name: 0.0 for name in METRIC_NAMES}  # not run: the object stays put
     terms = {name: 0.0 for name in cost_terms(metrics, settings.weights)}
-    return _result(settings, params, metrics, C.INFEASIBLE_COST, terms, feasible=False, healthy=True,
+    return _result(settings, params, metrics, infeasible_cost(settings.cost_units), terms, feasible=False, healthy=True,
                    unhealthy_reason=None, health={}, object_left_surface=False, mean_active_modules=0.0)
 
 
@@ -130,17 +133,17 @@ def score_trial(settings: TrialSettings, surface: SurfaceConfig, params: np.ndar
     """Reward and ``info`` of a trial that ran, from the object trajectory and the activation log
     (``active``: (n_ticks, n_modules) bool).
 
-    A trial whose simulation was not healthy (``problem``: why) is never scored: it gets
-    ``J = INFEASIBLE_COST`` (every reward term 0) with ``info["healthy"] = False`` and the reason in
-    ``info["unhealthy_reason"]``; its metrics stay in ``info`` as measured, for diagnosis.
+    A trial whose simulation was not healthy (``problem``: why) is never scored: it gets the
+    infeasible cost (``INFEASIBLE_COST`` in si; every reward term 0) with ``info["healthy"] = False``
+    and the reason in ``info["unhealthy_reason"]``; its metrics stay in ``info`` as measured.
     ``health``: the figures the check measured (``info["health"]``; empty where none were).
     """
     metrics = trajectory_metrics(settings.task, trajectory, start_pos, start_quat, settings.duration)
-    terms = cost_terms(metrics, settings.weights)
+    terms = cost_terms(metrics, settings.weights, settings.cost_units)
     cost = float(sum(terms.values()))
     if problem is not None:
         terms = {name: 0.0 for name in terms}
-        cost = C.INFEASIBLE_COST
+        cost = infeasible_cost(settings.cost_units)
     result = _result(settings, params, metrics, cost, terms, feasible=True, healthy=problem is None,
                      unhealthy_reason=problem, health=dict(health or {}),
                      object_left_surface=object_left_surface(surface, trajectory.pos),

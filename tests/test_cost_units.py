@@ -1,0 +1,153 @@
+"""Units of Eq. 4's J (``cost_units``): applied in one place, the mode's default, and why each mode has it.
+
+The ranking tests run 5 s trials of object i on the fast physics preset (about 0.6 s each).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK, BatchEvaluator
+from oripixel_gym.config import TrialConfig
+from oripixel_gym.constants import MODE_WEIGHTS
+from oripixel_gym.metrics import cost_terms, infeasible_cost
+
+from baselines import compare, paper_cases
+from baselines.compare import curve
+from baselines.run_config import RunConfig
+from baselines.runner import OptimizationResult
+
+METRICS = {"v": 0.02, "omega": 0.1, "max_roll": 0.08, "max_pitch": 0.06, "max_z": 0.003}
+# HEBO's best smooth-y- set when J was in si (runs/paper-cases, seed 0): the object moves 0.37 mm/s.
+STILL_SMOOTH_SET = [0.011510621040343744, 0.37574517639367067, 0.4594305727936411, 0.03074078144170062,
+                    0.1752816137084256, 3.031595501736736, 6.2804620986400455, 0.4973162779020742]
+# Two random feasible rotation sets: one turns cw at 0.029 rad/s, one barely moves (0.0002 rad/s).
+TURNING_CW_SET = [0.014739205492848625, 0.4195414483865828, 0.5799551026913589, 0.02759920505816555,
+                  -0.05685711505064875, 1.815346512322236, 4.090736369148695, 0.4113505524957576]
+STILL_CW_SET = [0.006834681153975384, 0.39787419247751443, 0.1433645657992681, 0.03404729434515453,
+                0.09789654020777677, 0.4785626152953264, 1.7061505345804253, 0.1563805054470307]
+
+
+def test_mm_scales_v_and_max_z_by_1000_and_nothing_else():
+    si, mm = cost_terms(METRICS, (-2.0, 0.5, 3.0, 10.0), "si"), cost_terms(METRICS, (-2.0, 0.5, 3.0, 10.0), "mm")
+    assert mm["alpha_v"] == pytest.approx(1000 * si["alpha_v"], rel=1e-12) == -40.0  # -2 * 20 mm/s
+    assert mm["varsigma_z"] == pytest.approx(1000 * si["varsigma_z"], rel=1e-12) == 30.0  # 10 * 3 mm
+    assert mm["beta_omega"] == si["beta_omega"] and mm["gamma_tilt"] == si["gamma_tilt"]  # rad/s and rad
+    assert infeasible_cost("si") == 1.0 and infeasible_cost("mm") == 1000.0
+    with pytest.raises(ValueError, match=r"cost_units must be one of \('si', 'mm'\), got 'cm'"):
+        cost_terms(METRICS, (-1.0, 0.0, 0.0, 0.0), "cm")
+
+
+def test_each_mode_has_its_default_units_and_an_explicit_choice_wins():
+    assert TrialConfig(task="y-", mode="smooth").resolved_cost_units() == "mm"
+    assert TrialConfig(task="y-", mode="fast").resolved_cost_units() == "si"
+    assert TrialConfig(task="cw").resolved_cost_units() == "si"  # rotation mode
+    assert TrialConfig(weights=(-1.0, 0.0, 0.0, 0.3)).resolved_cost_units() == "si"
+    assert TrialConfig(mode="smooth", cost_units="si").resolved_cost_units() == "si"
+    with pytest.raises(ValueError, match=r"cost_units must be one of \('si', 'mm'\) or None"):
+        TrialConfig(cost_units="mm/s")
+
+
+def _smooth_scores(units: str):
+    sets = [PUBLISHED_PARAMS["smooth", "Y+"], PUBLISHED_PARAMS["fast", "Y+"], np.array(STILL_SMOOTH_SET),
+            np.array([0.04, 0.5, 0.5, 0.04, 0.0, 2.0, 3.0, 0.2])]  # the last is infeasible
+    with BatchEvaluator(task=PUBLISHED_TASK["Y+"], mode="smooth", physics="fast", cost_units=units, workers=1) as batch:
+        return batch.evaluate(sets)
+
+
+@pytest.fixture(scope="module")
+def smooth_scores():
+    return {units: _smooth_scores(units) for units in ("si", "mm")}
+
+
+def test_smooth_reward_in_mm_is_the_si_terms_rescaled(smooth_scores):
+    for si, mm in zip(smooth_scores["si"][:3], smooth_scores["mm"][:3]):
+        assert mm.info["v"] == si.info["v"] and mm.info["max_z"] == si.info["max_z"]  # same trial
+        assert mm.info["cost_units"] == "mm" and si.info["cost_units"] == "si"
+        t_si, t_mm = si.info["reward_terms"], mm.info["reward_terms"]
+        assert t_mm["alpha_v"] == pytest.approx(1000 * t_si["alpha_v"], rel=1e-12)
+        assert t_mm["varsigma_z"] == pytest.approx(1000 * t_si["varsigma_z"], rel=1e-12)
+        assert t_mm["gamma_tilt"] == t_si["gamma_tilt"] and t_mm["beta_omega"] == t_si["beta_omega"]
+        assert mm.reward == pytest.approx(sum(t_mm.values()), rel=1e-12)
+    infeasible_si, infeasible_mm = smooth_scores["si"][3], smooth_scores["mm"][3]
+    assert not infeasible_mm.info["feasible"] and infeasible_mm.reward == -1000.0 and infeasible_si.reward == -1.0
+
+
+def test_smooth_mode_in_mm_prefers_the_moving_published_set_to_standing_still(smooth_scores):
+    """In si the still set wins (tilt in rad outweighs speed in m/s); in mm the published smooth
+    set wins. Neither ranks it above the published fast set in this model (README, Cost units)."""
+    smooth, fast, still = (r.reward for r in smooth_scores["si"][:3])
+    assert still > smooth and still > fast
+    smooth, fast, still = (r.reward for r in smooth_scores["mm"][:3])
+    assert smooth > still and fast > smooth
+    moving, standing = smooth_scores["mm"][0].info["v"], smooth_scores["mm"][2].info["v"]
+    assert moving > 0.008 and abs(standing) < 0.001  # m/s
+
+
+def test_fast_mode_ranks_sets_the_same_in_any_units(smooth_scores):
+    """Fast mode's J is -v: mm multiplies every J by 1000, so the optimum is the same; its default stays si."""
+    metrics = [r.info for r in smooth_scores["si"][:3]]
+    costs = {u: [sum(cost_terms(m, MODE_WEIGHTS["fast"], u).values()) for m in metrics] for u in ("si", "mm")}
+    assert list(np.argsort(costs["si"])) == list(np.argsort(costs["mm"]))
+    np.testing.assert_allclose(costs["mm"], 1000 * np.array(costs["si"]), rtol=1e-12)
+    assert costs["si"] == [-m["v"] for m in metrics]
+
+
+def test_rotation_mode_in_mm_would_prefer_a_set_that_does_not_turn():
+    """Rotation's J = v - omega: in mm a drift of 0.1 mm/s outweighs 0.03 rad/s of turning, so
+    rotation mode keeps si, where the turning set wins."""
+    with BatchEvaluator(task="cw", physics="fast", workers=1) as batch:
+        turning, still = batch.evaluate([np.array(TURNING_CW_SET), np.array(STILL_CW_SET)])
+    assert turning.info["cost_units"] == "si" and turning.info["omega"] > 0.02 > 0.001 > still.info["omega"]
+    assert turning.reward > still.reward  # si, the default
+    mm = [sum(cost_terms(r.info, MODE_WEIGHTS["rotation"], "mm").values()) for r in (turning, still)]
+    assert mm[1] < mm[0]  # J in mm: the still set would win
+
+
+def test_a_run_records_its_cost_units_and_an_older_run_file_reads_si():
+    env = RunConfig(env={"task": "y-", "mode": "smooth"}).validated().env
+    assert env == {"task": "y-", "mode": "smooth", "cost_units": "mm"}
+    old = RunConfig(env={"task": "y-", "mode": "smooth"}).to_json()  # a run.json written before the setting
+    assert RunConfig.from_json(json.loads(json.dumps(old))).validated().env["cost_units"] == "si"
+    assert RunConfig(env={"task": "y-", "mode": "smooth", "cost_units": "si"}).validated().env["cost_units"] == "si"
+
+
+def test_compare_passes_infeasible_and_max_suggestions_to_every_run(tmp_path, monkeypatch):
+    folders = []
+
+    def stop(folder, **kwargs):
+        folders.append(folder)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(compare, "resume", stop)
+    out = tmp_path / "cmp"
+    args = ["--out", str(out), "--task", "x+", "--optimizers", "random", "hebo", "--seeds", "0", "--budget", "5",
+            "--infeasible", "free", "--max-suggestions", "50", "--no-progress"]
+    assert compare.main(args) == 130
+    assert folders == [out / "random-seed0"]
+    for name in ("random", "hebo"):
+        config = json.loads((out / f"{name}-seed0" / "run.json").read_text())["config"]
+        assert config["infeasible"] == "free" and config["max_suggestions"] == 50 and config["budget"] == 5
+
+
+def test_compare_curve_counts_what_the_budget_counts():
+    records = [{"reward": r, "feasible": f} for r, f in ((-1.0, False), (-0.5, True), (-1.0, False), (-0.2, True))]
+    free = OptimizationResult(None, RunConfig(env={"task": "x+"}, budget=3, infeasible="free"), records, True, False,
+                              False)
+    count = OptimizationResult(None, RunConfig(env={"task": "x+"}, budget=4), records, True, False, False)
+    np.testing.assert_array_equal(curve(free, 3), [-0.5, -0.2, -0.2])  # simulated trials
+    np.testing.assert_array_equal(curve(count, 4), [-1.0, -0.5, -0.5, -0.2])  # evaluations
+
+
+def test_paper_cases_give_rotation_a_larger_suggestion_cap_and_smooth_mm():
+    args = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200"])
+    cap = {name: paper_cases.run_config(case, "hebo", 0, args).max_suggestions for name, case in paper_cases.CASES.items()}
+    assert cap["rotation-cw"] == cap["rotation-ccw"] == 12000 and cap["fast-x+"] == cap["smooth-y-"] == 8000
+    given = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200", "--max-suggestions", "9000"])
+    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, given).max_suggestions == 9000
+    counted = paper_cases.build_parser().parse_args(["--out", "x", "--infeasible", "count"])
+    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, counted).max_suggestions is None
+    assert paper_cases.case_env(paper_cases.CASES["smooth-y-"], "fast")["cost_units"] == "mm"
