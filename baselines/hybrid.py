@@ -146,8 +146,9 @@ def make_agent(algo: str, venv, seed: int, tensorboard_log: str | None = None, *
                       train_freq=1, gradient_steps=1, policy_kwargs=dict(net_arch=[128, 128]))
         cls = SAC
     elif algo == "ppo":
+        # log_std_init -1: exploration std 0.37; the initial mean is about 0, so the untrained agent is the prior
         kwargs = dict(learning_rate=3e-4, n_steps=512, batch_size=128, n_epochs=5, gamma=0.98, gae_lambda=0.95,
-                      policy_kwargs=dict(net_arch=[128, 128]))
+                      policy_kwargs=dict(net_arch=[128, 128], log_std_init=-1.0))
         cls = PPO
     else:
         raise ValueError(f"algo must be one of {ALGORITHMS}, got {algo!r}")
