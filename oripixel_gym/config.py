@@ -166,8 +166,9 @@ class TrialConfig:
         None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode (default: the mode's)",
         kind="weights")
     cost_units: str | None = setting(
-        None, "units of v and max z in Eq. 4's J: si (m/s, m) or mm (mm/s, mm); angles in rad either way "
-        "(default: the mode's, mm for smooth, si for fast, rotation and explicit weights)", kind="cost_units",
+        None, "units of Eq. 4's terms v, max z, omega, tilt: si (m/s, m, rad/s, rad), mm (mm/s, mm, rad/s, rad) "
+        "or mm-deg (mm/s, mm, deg/s, deg) (default: the mode's, mm-deg for smooth, si for fast, rotation and "
+        "explicit weights)", kind="cost_units",
         choices=C.COST_UNITS)
     duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
     settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
@@ -213,7 +214,7 @@ class TrialConfig:
         return C.MODE_WEIGHTS[mode], mode
 
     def resolved_cost_units(self) -> str:
-        """Units of v and max z in J: ``cost_units``, or the mode's (``MODE_COST_UNITS``; si for explicit weights)."""
+        """Units of J's terms: ``cost_units``, or the mode's (``MODE_COST_UNITS``; si for explicit weights)."""
         if self.cost_units is not None:
             return self.cost_units
         return C.MODE_COST_UNITS.get(self.resolved_weights()[1], "si")

@@ -80,18 +80,21 @@ MODE_WEIGHTS = {
 }
 
 # --- Units of Eq. 4's terms ----------------------------------------------------------------------
-# The paper does not state the units of v and max z in J. Per choice of ``cost_units``: the factor
-# that turns metres into the cost's length unit, applied to v [m/s] and max z [m]; omega, roll and
-# pitch stay in rad/s and rad. "si": m/s and m; "mm": mm/s and mm.
-COST_LENGTH_SCALE = {"si": 1.0, "mm": 1000.0}
-COST_UNITS = tuple(COST_LENGTH_SCALE)
-# Default units per mode (explicit weights: si). Smooth mode in si optimises to standing still
-# (0.01 rad of tilt weighs as much as 15 mm/s of speed); in mm its optimum moves and the published
-# smooth set beats a still one. Fast mode's J is -v, so its optimum is the same in any unit: it
-# stays in m/s. Rotation stays in si: in mm, 1 mm/s of drift weighs as much as 1 rad/s of turning,
-# and a set that barely moves beats one that turns (tests/test_cost_units.py).
-MODE_COST_UNITS = {"fast": "si", "smooth": "mm", "rotation": "si"}
+# The paper does not state the units of J's terms. Per choice of ``cost_units``: the factors that
+# turn metres and radians into the cost's units, (length, angle), applied to v [m/s] and max z [m],
+# and to omega [rad/s], roll and pitch [rad]. "si": m/s, m, rad/s, rad; "mm": mm/s, mm, rad/s, rad;
+# "mm-deg": mm/s, mm, deg/s, deg.
+COST_UNIT_SCALES = {"si": (1.0, 1.0), "mm": (1000.0, 1.0), "mm-deg": (1000.0, 180.0 / math.pi)}
+COST_UNITS = tuple(COST_UNIT_SCALES)
+# Default units per mode (explicit weights: si), measured on fast physics (tests/test_cost_units.py,
+# README "Cost units"). Smooth mode in si optimises to standing still: tilt [rad] makes most of J's
+# spread and 0.01 rad weighs as much as 15 mm/s. In mm a moving set wins but tilt and yaw no
+# longer count (their spread is at most 1/150 of the others'); in mm-deg a moving set wins and v,
+# max z and tilt all count, as the paper's "minimizing rotation, tilting, and shaking" asks. Fast mode's J is -v,
+# the same optimum in any units: it stays in m/s. Rotation stays in si (its optimum unchanged; in
+# mm, 1 mm/s of drift weighs as much as 1 rad/s of turning and a set that does not turn wins).
+MODE_COST_UNITS = {"fast": "si", "smooth": "mm-deg", "rotation": "si"}
 # J of a parameter set whose CPG leaves the IK workspace, or whose simulation is unhealthy, in si
-# (reward -1); scaled as v and max z are (1000 in mm: every feasible smooth J measured lies in
-# -1.5 .. 7 in mm units, so 1 would rank infeasible sets above most feasible ones).
+# (reward -1); scaled as v and max z are (1000 in mm and mm-deg: every feasible smooth J measured
+# lies in -1.5 .. 7.1 there, so 1 would rank infeasible sets above most feasible ones).
 INFEASIBLE_COST = 1.0

@@ -1,7 +1,7 @@
 """Trajectory metrics of a trial and the paper's cost J (Eq. 4), one small function per term.
 
-Metrics in SI: v [m/s], omega [rad/s], roll / pitch [rad], z [m]. J takes v and max z in the
-trial's ``cost_units`` (:data:`~oripixel_gym.constants.COST_LENGTH_SCALE`), converted here only.
+Metrics in SI: v [m/s], omega [rad/s], roll / pitch [rad], z [m]. J takes them in the trial's
+``cost_units`` (:data:`~oripixel_gym.constants.COST_UNIT_SCALES`), converted here only.
 """
 
 from __future__ import annotations
@@ -41,29 +41,29 @@ def tilt_term(max_roll: float, max_pitch: float) -> float:
     return max_roll + max_pitch
 
 
-def cost_length_scale(units: str) -> float:
-    """Factor from metres to the length unit of J in ``units`` ("si": 1, "mm": 1000)."""
-    if units not in C.COST_LENGTH_SCALE:
+def cost_unit_scales(units: str) -> tuple[float, float]:
+    """Factors from metres and from radians to J's length and angle units in ``units``."""
+    if units not in C.COST_UNIT_SCALES:
         raise ValueError(f"cost_units must be one of {C.COST_UNITS}, got {units!r}")
-    return C.COST_LENGTH_SCALE[units]
+    return C.COST_UNIT_SCALES[units]
 
 
 def infeasible_cost(units: str) -> float:
     """J of a set that is not scored (CPG outside the IK workspace, or an unhealthy simulation), in
     ``units``: ``INFEASIBLE_COST`` scaled as v and max z are."""
-    return C.INFEASIBLE_COST * cost_length_scale(units)
+    return C.INFEASIBLE_COST * cost_unit_scales(units)[0]
 
 
 def cost_terms(metrics: dict, weights: tuple[float, float, float, float], units: str = "si") -> dict[str, float]:
-    """The four weighted terms of Eq. 4, named after their weights, with v and max z in ``units``
-    (si: m/s and m; mm: mm/s and mm) and omega, roll, pitch in rad/s and rad."""
+    """The four weighted terms of Eq. 4, named after their weights, in ``units`` (si: v [m/s],
+    omega [rad/s], tilt [rad], max z [m]; mm: mm/s and mm; mm-deg: mm/s, deg/s, deg, mm)."""
     alpha, beta, gamma, varsigma = weights
-    scale = cost_length_scale(units)
+    length, angle = cost_unit_scales(units)
     return {
-        "alpha_v": alpha * scale * metrics["v"],
-        "beta_omega": beta * metrics["omega"],
-        "gamma_tilt": gamma * tilt_term(metrics["max_roll"], metrics["max_pitch"]),
-        "varsigma_z": varsigma * scale * metrics["max_z"],
+        "alpha_v": alpha * length * metrics["v"],
+        "beta_omega": beta * angle * metrics["omega"],
+        "gamma_tilt": gamma * angle * tilt_term(metrics["max_roll"], metrics["max_pitch"]),
+        "varsigma_z": varsigma * length * metrics["max_z"],
     }
 
 

@@ -34,7 +34,7 @@ class TrialSettings:
     start_yaw: float = 0.0  # rad
     control_rate: float = C.CONTROL_RATE  # Hz, activation updates
     record_trajectory: bool = False
-    cost_units: str = "si"  # units of v and max z in J (constants.COST_LENGTH_SCALE); from_config: the mode's
+    cost_units: str = "si"  # units of J's terms (constants.COST_UNIT_SCALES); from_config: the mode's
 
     @classmethod
     def from_config(cls, config: EnvConfig) -> "TrialSettings":
