@@ -318,8 +318,12 @@ def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
         runs = {opt: {} for opt in args.optimizers}
         for opt in args.optimizers:
             for seed in args.seeds:
-                result = load_result(run_folder(args.out, case, opt, seed))
-                if result is not None:
+                folder = run_folder(args.out, case, opt, seed)
+                result = load_result(folder)
+                if result is not None and result.config != run_config(case, opt, seed, args):
+                    print(f"paper_cases: {folder} holds a run with other settings (e.g. an older cost_units); "
+                          f"left out of the table", file=sys.stderr)
+                elif result is not None:
                     runs[opt][seed] = result
         if not any(runs.values()):
             continue

@@ -54,9 +54,9 @@ def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float,
             high: float | None = None, choices: Sequence[Any] | None = None, cli: bool = True):
     """A dataclass field that carries its unit, type, range and help text.
 
-    ``kind``: ``int``, ``float``, ``bool``, ``str`` or a name checked by its class
-    (``"task"``, ``"mode"``, ``"cost_units"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``); ``cli``: offered as a
-    command-line option.
+    ``kind``: ``int``, ``float``, ``bool``, ``str`` or a name checked by its class (``"task"``,
+    ``"mode"``, ``"cost_units"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``);
+    ``cli``: offered as a command-line option.
     """
     meta = {"doc": doc, "unit": unit, "kind": kind, "low": low, "high": high, "choices": choices, "cli": cli}
     return field(default=default, metadata=meta)

@@ -173,7 +173,8 @@ def test_compare_curve_counts_what_the_budget_counts():
 
 def test_paper_cases_give_rotation_a_larger_suggestion_cap_and_smooth_its_units():
     args = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200"])
-    cap = {name: paper_cases.run_config(case, "hebo", 0, args).max_suggestions for name, case in paper_cases.CASES.items()}
+    cap = {name: paper_cases.run_config(case, "hebo", 0, args).max_suggestions
+           for name, case in paper_cases.CASES.items()}
     assert cap["rotation-cw"] == cap["rotation-ccw"] == 12000 and cap["fast-x+"] == cap["smooth-y-"] == 8000
     given = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200", "--max-suggestions", "9000"])
     assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, given).max_suggestions == 9000
