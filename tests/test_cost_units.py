@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -19,7 +20,7 @@ from oripixel_gym.metrics import cost_terms, infeasible_cost
 from baselines import compare, paper_cases
 from baselines.compare import curve
 from baselines.run_config import RunConfig
-from baselines.runner import OptimizationResult
+from baselines.runner import OptimizationResult, create_run
 
 METRICS = {"v": 0.02, "omega": 0.1, "max_roll": 0.08, "max_pitch": 0.06, "max_z": 0.003}
 # HEBO's best smooth-y- set when J was in si (runs/paper-cases, seed 0): the object moves 0.37 mm/s.
@@ -181,3 +182,14 @@ def test_paper_cases_give_rotation_a_larger_suggestion_cap_and_smooth_its_units(
     counted = paper_cases.build_parser().parse_args(["--out", "x", "--infeasible", "count"])
     assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, counted).max_suggestions is None
     assert paper_cases.case_env(paper_cases.CASES["smooth-y-"], "fast")["cost_units"] == "mm-deg"
+
+
+def test_paper_cases_leave_a_run_scored_in_older_units_out_of_the_table(tmp_path, capsys):
+    case = paper_cases.CASES["smooth-y-"]
+    args = paper_cases.build_parser().parse_args(["--out", str(tmp_path), "--cases", case.name, "--seeds", "0",
+                                                  "--optimizers", "random", "--budget", "2"])
+    current = paper_cases.run_config(case, "random", 0, args)
+    create_run(paper_cases.run_folder(tmp_path, case, "random", 0),
+               replace(current, env={**current.env, "cost_units": "si"}))
+    assert paper_cases.write_table(args, workers=1)["cases"] == []
+    assert "holds a run with other settings (e.g. an older cost_units); left out" in capsys.readouterr().err
