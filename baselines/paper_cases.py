@@ -7,7 +7,7 @@ an interrupted table; ``oripixel-optimize --resume --out`` continues one run). T
 fast physics preset and, by default, a budget of simulated trials (``--infeasible free``, see
 :mod:`baselines.runner`; cap 40 x budget suggestions, 60 x for rotation, whose workspace is
 smaller); the best set of every complete run is then re-scored with the paper physics
-(``--rescore-physics paper``). Each case's J is in its mode's cost units (smooth: mm, see
+(``--rescore-physics paper``). Each case's J is in its mode's cost units (smooth: mm-deg, see
 ``cost_units``). References: the published set scored in the same env (both physics) where one
 exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's figures from the paper (smooth:
 20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
