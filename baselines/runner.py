@@ -7,7 +7,7 @@ J = -reward, and repeats until the budget is spent or (optionally) the best rewa
 improved for a window of evaluations.
 
 Budget (``RunConfig.infeasible``): suggestions whose CPG leaves the IK workspace are not
-simulated (the env scores them J = 1, reward -1, ``feasible`` False); they are journaled and told
+simulated (the env scores them with the infeasible cost, J = 1 in si units, ``feasible`` False); they are journaled and told
 to the optimiser like any other, so it learns where the feasible region is. With ``"count"`` (the
 default) they count towards the budget, which then bounds the number of suggestions. With
 ``"free"`` the budget counts simulated trials only: each batch is cut to what is left of the
@@ -112,7 +112,7 @@ class OptimizationResult:
 
     @property
     def n_infeasible(self) -> int:
-        """Evaluations whose CPG left the IK workspace (not simulated, J = 1)."""
+        """Evaluations whose CPG left the IK workspace (not simulated, scored with the infeasible cost)."""
         return sum(not r["feasible"] for r in self.records)
 
     @property

@@ -49,7 +49,8 @@ class OriPixelEnv(SimulatedEnv):
     action space and one policy can serve several). A NaN, infinite or out-of-range action raises
     ``ValueError`` naming the parameter and range; a value outside by rounding only (1e-6 of the
     bound, as ``RescaleAction`` or a float32 cast produce) is clipped onto it. An action whose CPG
-    leaves the IK workspace is not simulated: ``J = 1.0`` (reward -1), ``info["feasible"] = False``.
+    leaves the IK workspace is not simulated: ``J = 1.0`` (reward -1; 1000 in mm units),
+    ``info["feasible"] = False``.
 
     ## Observation space
     ``Box(11,)`` float64, the context of the trial (constant within an episode, drawn per episode
@@ -61,7 +62,9 @@ class OriPixelEnv(SimulatedEnv):
     ``reward = -J``, Eq. 4: ``J = alpha v + beta omega + gamma (max|roll| + max|pitch|) + varsigma max|dz|``
     with v [m/s] the net displacement along the task direction per second (net planar distance per
     second for rotation tasks), omega [rad/s] the yaw change in the commanded sense per second
-    (its magnitude for translation tasks), roll / pitch [rad] and dz [m] relative to the start.
+    (its magnitude for translation tasks), roll / pitch [rad] and dz [m] relative to the start,
+    in these units with ``cost_units="si"``; ``"mm"`` takes v in mm/s and dz in mm, ``"mm-deg"`` also
+    omega in deg/s and the angles in deg (smooth mode's default; see the README's "Cost units").
     Weights: ``fast`` (-1, 0, 0, 0), ``smooth`` (-0.2, 0.3, 0.3, 0.3), ``rotation`` (1, -1, 0, 0), or
     ``weights=(alpha, beta, gamma, varsigma)``. ``info["reward_terms"]`` holds each term of -J.
 
@@ -79,7 +82,7 @@ class OriPixelEnv(SimulatedEnv):
     J, reward_terms, weights, feasible, object_left_surface, params, task``; ``healthy``,
     ``unhealthy_reason`` and ``health`` (the simulation-health figures: peak object speed [m/s],
     rise [m], penetration [m], weld error): a trial whose physics went non-physical is scored like an
-    infeasible one (J = 1) with ``healthy=False`` and the reason; ``context`` (object, friction,
+    infeasible one (J = 1, or 1000 in mm units) with ``healthy=False`` and the reason; ``context`` (object, friction,
     start pose of the episode); with ``record_trajectory=True``, ``trajectory`` (object pose every
     physics step, activation log). ``params`` is a numpy array: ``oripixel_gym.jsonable(info)``
     makes any info JSON-friendly. ``reset`` returns ``start_xy``, ``start_yaw``, ``object``,
