@@ -6,16 +6,16 @@ parallel on a backend, journals each evaluation as it finishes, tells the optimi
 J = -reward, and repeats until the budget is spent or (optionally) the best reward has not
 improved for a window of evaluations.
 
-Budget (``RunConfig.infeasible``): suggestions whose CPG leaves the IK workspace are not
-simulated (the env scores them with the infeasible cost, J = 1 in si units, ``feasible`` False);
-they are journaled and told to the optimiser like any other, so it learns where the feasible
-region is. With ``"count"`` (the default) they count towards the budget, which then bounds the
-number of suggestions. With ``"free"`` the budget counts simulated trials only: each batch is cut to what is left of the
-budget, so a run ends with exactly ``budget`` simulated trials, or at the cap of
+Budget (``RunConfig.infeasible``): suggestions whose CPG leaves the IK workspace are not simulated
+(the env scores them with the infeasible cost, J = 1 in si units, ``feasible`` False); they are
+journaled and told to the optimiser like any other, so it learns where the feasible region is. With
+``"count"`` (the default) they count towards the budget, which then bounds the number of
+suggestions. With ``"free"`` the budget counts simulated trials only: each batch is cut to what is
+left of the budget, so a run ends with exactly ``budget`` simulated trials, or at the cap of
 ``max_suggestions`` suggestions (``OptimizationResult.capped``, with a warning) if the optimiser
-keeps suggesting infeasible sets. ``"project"`` counts the same way but first moves each
-infeasible suggestion into the workspace (:mod:`baselines.feasibility`); the journal and the
-optimiser get the projected point (``projected`` True in its line).
+keeps suggesting infeasible sets. ``"project"`` counts the same way but first moves each infeasible
+suggestion into the workspace (:mod:`baselines.feasibility`); the journal and the optimiser get the
+projected point (``projected`` True in its line).
 
 Resume guarantees every index 0..budget-1 is evaluated exactly once: the batch being evaluated
 is saved (``pending_batch.json``) before its first evaluation starts, so a resumed run finishes
