@@ -8,11 +8,11 @@ Writes into ``--out`` as it goes: ``train.json`` (everything the run was made wi
 ``progress.csv`` (SB3's training figures; a resumed run keeps the earlier ones as
 ``progress.before_<decisions>.csv``), ``checkpoints/`` (the model every ``--checkpoint-every``
 decisions, the SAC replay buffer with the newest one), ``final.zip`` and ``learning_curve.png`` /
-``.csv`` at the end. ``--resume`` continues from the newest checkpoint with the stored settings
-(a Ctrl-C or SIGTERM saves one first). Envs run in ``SubprocVecEnv`` workers, one per CPU by
-default. ``--env`` passes any ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``,
-``--env friction_range='[0.3, 0.7]'``); they are laid over :data:`TRAINING_ENV`, the training
-distribution of the README.
+``.csv`` at the end. ``--resume`` continues from the newest checkpoint with the stored settings (a
+Ctrl-C or SIGTERM saves one first, and the learning curve so far). Envs run in ``SubprocVecEnv``
+workers, one per CPU by default. ``--env`` passes any ``OriPixelGoal-v0`` argument (JSON values:
+``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``); they are laid over
+:data:`TRAINING_ENV`, the training distribution of the README.
 """
 
 from __future__ import annotations
@@ -316,6 +316,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         final = train(settings, out, args.resume)
     except KeyboardInterrupt:
+        write_learning_curve(out)
         return 130
     curve = write_learning_curve(out)
     last = f", success rate of the last 50 episodes {curve['success_rate'][-1]:.2f}" if len(curve["decisions"]) else ""

@@ -151,6 +151,7 @@ def test_train_writes_checkpoints_and_resumes_after_an_interrupt(tmp_path, monke
     steps = sorted(int(train.CHECKPOINT_RE.search(p.name).group(1)) for p in (out / "checkpoints").glob("*_steps.zip"))
     assert steps == [5, 10, 12]  # every 5 decisions, and the interrupted one
     assert len(list((out / "checkpoints").glob("*_replay_buffer.pkl"))) == 1
+    assert (out / "learning_curve.csv").exists()  # the curve so far, written on the interrupt
     monkeypatch.setattr(train, "make_checkpoint_callback", make_callback)
     with pytest.raises(SystemExit):
         train.main(["--out", str(out), "--resume", "--algo", "ppo", *TRAIN_ARGS])  # would change what is learned
