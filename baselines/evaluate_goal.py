@@ -5,7 +5,7 @@
 
 The held-out set: Table II objects i, ii and iv (sizes and masses outside what
 ``oripixel-train`` draws, see the README), ``--episodes`` per object, each episode reset with
-seed ``HELD_OUT_SEED + 1000 * object index + episode`` (friction, start offset and yaw, goal
+seed ``HELD_OUT_SEED + 1000 * k + episode`` for the k-th Table II object (i: 0, ii: 1, iv: 3) (friction, start offset and yaw, goal
 drawn from it as :data:`HELD_OUT_ENV` says), so every controller meets the same episodes.
 A controller succeeds when the env reports success (within ``success_distance`` and
 ``success_yaw`` of the goal over a whole decision period) or, for the open-loop controller, which
@@ -39,6 +39,7 @@ import numpy as np
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym.geometry import quat_to_rpy
+from oripixel_gym.objects import OBJECTS
 
 from oripixel_gym.goal_task import run_goal_episode
 
@@ -56,8 +57,9 @@ PATH_EPISODES = 4  # episodes per object drawn in paths.png
 EPISODES_PER_JOB = 5  # episodes one worker runs before their results are written
 
 
-def episode_seed(object_index: int, episode: int) -> int:
-    return HELD_OUT_SEED + 1000 * object_index + episode
+def episode_seed(obj: str, episode: int) -> int:
+    """The reset seed of held-out ``episode`` of Table II object ``obj`` (the same whatever else is evaluated)."""
+    return HELD_OUT_SEED + 1000 * list(OBJECTS).index(obj) + episode
 
 
 def smoothness(trajectory: list[dict[str, np.ndarray]]) -> dict[str, float]:
@@ -117,7 +119,7 @@ def make_controller(controller: str, model_path: str | None, calibration: dict[s
     return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
 
 
-def evaluate_object(controller: str, obj: str, object_index: int, episodes: list[int], env_overrides: dict[str, Any],
+def evaluate_object(controller: str, obj: str, episodes: list[int], env_overrides: dict[str, Any],
                     model_path: str | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
     """The given episodes of one controller on one object (one process)."""
     env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides)))
@@ -127,7 +129,7 @@ def evaluate_object(controller: str, obj: str, object_index: int, episodes: list
     act = policy.act if hasattr(policy, "act") else policy
     records = []
     for episode in episodes:
-        seed = episode_seed(object_index, episode)
+        seed = episode_seed(obj, episode)
         if hasattr(policy, "reset"):
             policy.reset()
         result = run_goal_episode(env, act, seed=seed)
@@ -230,14 +232,14 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
 CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")
 
 
-def virtual_comparison(model_path: str, obj: str, object_index: int, episode: int, env_overrides: dict[str, Any],
+def virtual_comparison(model_path: str, obj: str, episode: int, env_overrides: dict[str, Any],
                        out: Path) -> dict[str, Any]:
     """Held-out ``episode`` of ``obj`` with the hybrid agent in simulation and on the in-process virtual
     Ori-Pixel (the drawn friction, start and goal fixed for both; the hardware env at its 20 Hz ticks):
     ``virtual.json`` and ``virtual.png``."""
     from oripixel_gym.real.replay import sim_and_virtual_episode
 
-    seed = episode_seed(object_index, episode)
+    seed = episode_seed(obj, episode)
     kwargs = {**HELD_OUT_ENV, **env_overrides, "obj": obj}
     probe = gym.make("OriPixelGoal-v0", **kwargs)
     _, info = probe.reset(seed=seed)
@@ -311,7 +313,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", help="a model saved by oripixel-train (final.zip or a checkpoint; train.json beside "
                                    "it or one folder up); needed for the hybrid controller")
     p.add_argument("--controllers", nargs="+", choices=CONTROLLERS, default=list(CONTROLLERS))
-    p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS), help="Table II objects (default: i ii iv)")
+    p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS), choices=list(OBJECTS),
+                   help="Table II objects (default: i ii iv)")
     p.add_argument("--episodes", type=int, default=20, help="episodes per object (default: 20)")
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
                    help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
@@ -364,17 +367,17 @@ def main(argv: list[str] | None = None) -> int:
                   f"{calibrations[obj]['yaw_rate']:.3f} rad/s turning (nominal friction)", flush=True)
     jobs = []
     for controller in args.controllers:
-        for k, obj in enumerate(args.objects):
+        for obj in args.objects:
             todo = [e for e in range(args.episodes) if (controller, obj, e) not in done]
             for i in range(0, len(todo), EPISODES_PER_JOB):
-                jobs.append((controller, obj, k, todo[i:i + EPISODES_PER_JOB]))
+                jobs.append((controller, obj, todo[i:i + EPISODES_PER_JOB]))
     start = time.perf_counter()
     from tqdm import tqdm
 
     with ProcessPoolExecutor(max_workers=args.workers) as pool, open(episodes_path, "a") as log:
-        futures = [pool.submit(evaluate_object, c, obj, k, eps, env_overrides, model_path if c == "hybrid" else None,
-                               calibrations.get(obj)) for c, obj, k, eps in jobs]
-        with tqdm(total=sum(len(j[3]) for j in jobs), desc="held-out episodes", unit="ep") as bar:
+        futures = [pool.submit(evaluate_object, c, obj, eps, env_overrides, model_path if c == "hybrid" else None,
+                               calibrations.get(obj)) for c, obj, eps in jobs]
+        with tqdm(total=sum(len(j[2]) for j in jobs), desc="held-out episodes", unit="ep") as bar:
             for future in futures:
                 for record in future.result():
                     log.write(json.dumps(record) + "\n")
@@ -392,12 +395,13 @@ def main(argv: list[str] | None = None) -> int:
     (out / "table.md").write_text(table)
     plot_paths(records, out / "paths.png")
     print(table)
-    print(f"{sum(len(j[3]) for j in jobs)} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
+    print(f"{sum(len(j[2]) for j in jobs)} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
     if args.video and model_path:
-        video = write_video(out / "episode.mp4", model_path, args.objects[0], episode_seed(0, 0), env_overrides)
+        first = args.objects[0]
+        video = write_video(out / "episode.mp4", model_path, first, episode_seed(first, 0), env_overrides)
         print(f"video: {out / 'episode.mp4'} ({video})")
     if args.virtual is not None and model_path:
-        v = virtual_comparison(model_path, args.objects[0], 0, args.virtual, env_overrides, out)
+        v = virtual_comparison(model_path, args.objects[0], args.virtual, env_overrides, out)
         for name in ("sim", "virtual"):
             r = v[name]
             print(f"{name}: success {r['is_success']}, final error {r['final_distance_mm']:.1f} mm / "

@@ -221,7 +221,7 @@ def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_pat
     by = {(r["controller"], r["episode"]): r for r in records}
     for episode in range(2):
         a, b = by[("open-loop", episode)], by[("scripted", episode)]
-        assert a["seed"] == b["seed"] == evaluate_goal.episode_seed(0, episode)
+        assert a["seed"] == b["seed"] == evaluate_goal.episode_seed("ii", episode)
         assert a["goal_xy"] == b["goal_xy"] and a["context"] == b["context"]
         assert a["path_xy"][0] == b["path_xy"][0]
         assert a["z_std_mm"] >= 0.0 and b["tilt_std_rad"] >= 0.0
@@ -277,8 +277,8 @@ def test_hybrid_policy_is_the_wrapped_env_around_the_model():
 
 def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypatch):
     monkeypatch.setattr(evaluate_goal, "make_controller", lambda *args: ScriptedController().act)
-    summary = evaluate_goal.virtual_comparison("unused.zip", "ii", 0, 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
-    assert summary["seed"] == evaluate_goal.episode_seed(0, 1)
+    summary = evaluate_goal.virtual_comparison("unused.zip", "ii", 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
+    assert summary["seed"] == evaluate_goal.episode_seed("ii", 1) == 11001
     sim, virtual = summary["sim"], summary["virtual"]
     assert sim["decisions"] == virtual["decisions"] == 2
     np.testing.assert_allclose(sim["path_xy"][0], virtual["path_xy"][0], atol=2e-3)  # the same settled start
