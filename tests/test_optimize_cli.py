@@ -32,6 +32,7 @@ TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--wor
 AFTER_LINES = """
 import os, signal, sys
 from baselines import cli, journal
+signal.signal(signal.SIGINT, signal.default_int_handler)  # a shell's background job starts with SIGINT ignored
 lines, act = int(sys.argv[1]), sys.argv[2]
 append = journal.Journal.append
 def append_then_act(self, record):
