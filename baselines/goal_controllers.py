@@ -23,10 +23,11 @@ from typing import Callable, Protocol
 import gymnasium as gym
 import numpy as np
 
-# Observation entries of OriPixelGoal-v0 (oripixel_gym.envs.oripixel_goal_v0.OBSERVATION_NAMES).
-OBS = {"goal_dx": 0, "goal_dy": 1, "yaw_error_sin": 2, "yaw_error_cos": 3}
-ACTION_SIZE = 10  # 8 CPG residuals, direction, rotation
-DIRECTION, ROTATION = 8, 9
+from oripixel_gym.goal_task import ACTION_NAMES, OBSERVATION_NAMES
+
+OBS = {name: i for i, name in enumerate(OBSERVATION_NAMES)}
+ACTION_SIZE = len(ACTION_NAMES)  # 8 CPG residuals, direction, rotation
+DIRECTION, ROTATION = ACTION_NAMES.index("direction"), ACTION_NAMES.index("rotation")
 
 
 class GoalController(Protocol):

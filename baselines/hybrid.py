@@ -27,14 +27,17 @@ import numpy as np
 from gymnasium import spaces
 
 import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.goal_task import OBSERVATION_NAMES
 
 from .goal_controllers import DIRECTION, ROTATION, ScriptedController
 
 ALGORITHMS = ("sac", "ppo")
 PRIORS = ("scripted", "none")
-# Divisors of OriPixelGoal-v0's 16 observation entries: goal offset [m], yaw error sin/cos, velocity [m/s],
-# yaw rate [rad/s], object offset from the surface centre [m], CPG phase sin/cos, size [m], mass [kg], friction.
-OBSERVATION_SCALE = np.array([0.1, 0.1, 1, 1, 0.03, 0.03, 0.2, 0.1, 0.1, 1, 1, 0.3, 0.3, 0.01, 0.3, 0.5], np.float32)
+# Divisor of each observation entry of the goal envs (units as the observation's: m, m/s, rad/s, kg).
+OBSERVATION_SCALES = {"goal_dx": 0.1, "goal_dy": 0.1, "yaw_error_sin": 1.0, "yaw_error_cos": 1.0, "velocity_x": 0.03,
+                      "velocity_y": 0.03, "yaw_rate": 0.2, "object_x": 0.1, "object_y": 0.1, "phase_sin": 1.0,
+                      "phase_cos": 1.0, "size_x": 0.3, "size_y": 0.3, "size_z": 0.01, "mass": 0.3, "friction": 0.5}
+OBSERVATION_SCALE = np.array([OBSERVATION_SCALES[name] for name in OBSERVATION_NAMES], np.float32)
 
 
 @dataclass(frozen=True)
