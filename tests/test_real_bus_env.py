@@ -10,6 +10,7 @@ import _thread
 import json
 import math
 import re
+import signal
 import socket
 import termios
 import threading
@@ -534,11 +535,15 @@ def test_reset_waits_for_the_object_then_fails_safe(real_env):
 def test_keyboard_interrupt_goes_to_rest_and_torque_off(real_env):
     env, servos, _ = real_env(rest_time=0.2)
     env.reset()
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        env.step(PARAMS)
-    timer.join()
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)  # a background job starts with it ignored
+    try:
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            env.step(PARAMS)
+        timer.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert_safe(servos)
 
 
