@@ -15,7 +15,7 @@ Writes into ``--out``: ``episodes.jsonl`` (one line per controller and episode, 
 goes; a rerun skips what is there), ``summary.json`` and ``table.md`` (per controller and
 object: success rate, final position and yaw error, time to goal, the paper's smoothness terms
 z std and roll / pitch std), ``paths.png`` (object paths of the first episodes); with
-``--video``, ``episode.mp4`` of the first hybrid episode (``MUJOCO_GL=egl`` on a headless machine);
+``--video``, ``episode.mp4`` of the first object's first hybrid episode (``MUJOCO_GL=egl`` on a headless machine);
 with ``--virtual [EPISODE]``, ``virtual.json`` / ``virtual.png``: that held-out episode of the first
 object run by the hybrid agent in simulation and on the in-process virtual Ori-Pixel
 (``OriPixelRealGoal-v0``, real time).
@@ -190,13 +190,14 @@ def plot_paths(records: list[dict[str, Any]], path: Path) -> None:
     controllers = [c for c in CONTROLLERS if any(r["controller"] == c for r in records)]
     fig, axes = plt.subplots(1, len(objects), figsize=(5 * len(objects), 5), squeeze=False)
     colours = dict(zip(CONTROLLERS, ("tab:blue", "tab:orange", "tab:green")))
+    first = min(r["episode"] for r in records)
     for ax, obj in zip(axes[0], objects):
         for r in records:
-            if r["object"] != obj or r["episode"] >= PATH_EPISODES:
+            if r["object"] != obj or r["episode"] >= first + PATH_EPISODES:
                 continue
             xy = np.array(r["path_xy"]) * 1e3
             ax.plot(xy[:, 0], xy[:, 1], color=colours[r["controller"]], lw=1.2,
-                    label=r["controller"] if r["episode"] == 0 else None)
+                    label=r["controller"] if r["episode"] == first else None)
             ax.plot(*xy[0], "k.", ms=6)
             ax.plot(*(np.array(r["goal_xy"]) * 1e3), "rx", ms=8)
         ax.set_title(f"object {obj} (first {PATH_EPISODES} episodes; x: goal)")
@@ -316,6 +317,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS), choices=list(OBJECTS),
                    help="Table II objects (default: i ii iv)")
     p.add_argument("--episodes", type=int, default=20, help="episodes per object (default: 20)")
+    p.add_argument("--first-episode", type=int, default=0,
+                   help="index of the first episode (default 0; e.g. 100 for a validation set apart from the test set)")
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
                    help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
@@ -337,8 +340,8 @@ def train_json_beside(model_path: str) -> Path:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    if args.episodes < 1 or args.workers < 1:
-        parser.error("--episodes and --workers must be positive integers")
+    if args.episodes < 1 or args.workers < 1 or args.first_episode < 0:
+        parser.error("--episodes and --workers must be positive integers, --first-episode at least 0")
     if "hybrid" in args.controllers and not args.model:
         parser.error("the hybrid controller needs --model (or leave it out of --controllers)")
     model_path = None
@@ -365,10 +368,11 @@ def main(argv: list[str] | None = None) -> int:
             calibrations[obj] = calibrate_open_loop(make)
             print(f"open loop, object {obj}: {calibrations[obj]['speed'] * 1e3:.1f} mm/s heading straight, "
                   f"{calibrations[obj]['yaw_rate']:.3f} rad/s turning (nominal friction)", flush=True)
+    episodes = range(args.first_episode, args.first_episode + args.episodes)
     jobs = []
     for controller in args.controllers:
         for obj in args.objects:
-            todo = [e for e in range(args.episodes) if (controller, obj, e) not in done]
+            todo = [e for e in episodes if (controller, obj, e) not in done]
             for i in range(0, len(todo), EPISODES_PER_JOB):
                 jobs.append((controller, obj, todo[i:i + EPISODES_PER_JOB]))
     start = time.perf_counter()
@@ -386,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
                     bar.update(1)
     wall = time.perf_counter() - start
     records = [r for r in records if r["controller"] in args.controllers and r["object"] in args.objects
-               and r["episode"] < args.episodes]
+               and r["episode"] in episodes]
     summary = summarize(records)
     (out / "summary.json").write_text(json.dumps({"summary": summary, "calibration": calibrations,
                                                   "held_out_env": {**HELD_OUT_ENV, **env_overrides},
@@ -398,7 +402,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{sum(len(j[2]) for j in jobs)} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
     if args.video and model_path:
         first = args.objects[0]
-        video = write_video(out / "episode.mp4", model_path, first, episode_seed(first, 0), env_overrides)
+        video = write_video(out / "episode.mp4", model_path, first, episode_seed(first, args.first_episode),
+                            env_overrides)
         print(f"video: {out / 'episode.mp4'} ({video})")
     if args.virtual is not None and model_path:
         v = virtual_comparison(model_path, args.objects[0], args.virtual, env_overrides, out)

@@ -231,6 +231,10 @@ def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_pat
     assert (out / "table.md").exists() and (out / "paths.png").exists()
     assert evaluate_goal.main(args) == 0  # nothing left to run: the same four episodes
     assert len(evaluate_goal.load_records(out / "episodes.jsonl")) == 4
+    assert evaluate_goal.main([*args, "--first-episode", "1"]) == 0  # episodes 1 and 2: only 2 is new
+    records = evaluate_goal.load_records(out / "episodes.jsonl")
+    assert sorted(r["episode"] for r in records if r["controller"] == "scripted") == [0, 1, 2]
+    assert json.loads((out / "summary.json").read_text())["summary"]["scripted"]["ii"]["episodes"] == 2
 
 
 def test_an_episode_stops_when_the_controller_returns_none():
