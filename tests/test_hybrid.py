@@ -292,3 +292,15 @@ def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypa
     assert tuple(summary["goal_xy"]) == pytest.approx(info["goal_xy"])
     assert summary["friction"] == pytest.approx(info["context"]["friction"])
     assert (tmp_path / "virtual.png").exists() and json.loads((tmp_path / "virtual.json").read_text())["episode"] == 1
+
+
+def test_validation_checkpoints_are_spread_over_the_run_and_include_the_newest(tmp_path):
+    from baselines.validation_curve import spread_checkpoints
+
+    for steps in (5, 10, 15, 20, 25, 30, 35):
+        (tmp_path / f"hybrid_{steps}_steps.zip").write_bytes(b"")
+    (tmp_path / "hybrid_35_replay_buffer.pkl").write_bytes(b"")
+    assert [s for s, _ in spread_checkpoints(tmp_path, 3)] == [5, 20, 35]
+    assert [s for s, _ in spread_checkpoints(tmp_path, 20)] == [5, 10, 15, 20, 25, 30, 35]
+    with pytest.raises(FileNotFoundError):
+        spread_checkpoints(tmp_path / "none", 3)
