@@ -110,11 +110,12 @@ def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any]) -> dict[str, An
 
 
 def make_controller(controller: str, model_path: str | None, calibration: dict[str, float] | None,
-                    decision_period: float) -> GoalController | HybridPolicy:
+                    decision_period: float, max_time: float = math.inf) -> GoalController | HybridPolicy:
     if controller == "scripted":
         return ScriptedController()
     if controller == "open-loop":
-        return OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period)
+        return OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period,
+                                  max(1, int(min(max_time / decision_period, 10_000))))
     settings = json.loads(train_json_beside(model_path).read_text())
     return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
 
@@ -125,7 +126,7 @@ def evaluate_object(controller: str, obj: str, episodes: list[int], env_override
     env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides)))
     goal = env.unwrapped.goal_config
     period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
-    policy = make_controller(controller, model_path, calibration, period)
+    policy = make_controller(controller, model_path, calibration, period, goal.max_time)
     act = policy.act if hasattr(policy, "act") else policy
     records = []
     for episode in episodes:

@@ -9,9 +9,10 @@ the real goal env, and :class:`ScriptedController` is also the prior the hybrid 
   once the position error no longer dominates. The CPG residual is zero.
 * :class:`OpenLoopController` — the CPG run without feedback, as a user of the published sets
   would: from the first observation it picks the yaw error and the direction once, turns on the
-  spot for ``|yaw error| / yaw_rate`` seconds, heads along the direction for ``distance / speed``
-  seconds and then stops (returns ``None``); ``speed`` and ``yaw_rate`` are calibrated in
-  simulation with :func:`calibrate_open_loop`.
+  spot for ``|yaw error| / yaw_rate`` seconds (skipped if that is more than half the episode: an
+  object that hardly turns), heads along the direction for ``distance / speed`` seconds and then
+  stops (returns ``None``); ``speed`` and ``yaw_rate`` are calibrated in simulation with
+  :func:`calibrate_open_loop`.
 """
 
 from __future__ import annotations
@@ -82,7 +83,7 @@ class OpenLoopController:
     speed: float  # m/s of the base set heading straight (calibrated)
     yaw_rate: float  # rad/s of the base set turning on the spot (calibrated)
     decision_period: float  # s
-    max_decisions: int = 10_000  # longest plan (an object that barely turns would otherwise plan forever)
+    max_decisions: int = 10_000  # longest plan (the episode's); a turn longer than half of it is skipped
 
     def __post_init__(self):
         for name in ("speed", "yaw_rate", "decision_period"):
@@ -97,7 +98,9 @@ class OpenLoopController:
     def plan(self, obs: np.ndarray) -> list[np.ndarray]:
         """The whole episode's actions, fixed from the first observation."""
         distance, bearing, yaw_error = goal_errors(obs)
-        n_turn = min(self.max_decisions, int(round(abs(yaw_error) / self.yaw_rate / self.decision_period)))
+        n_turn = int(round(abs(yaw_error) / self.yaw_rate / self.decision_period))
+        if n_turn > self.max_decisions // 2:
+            n_turn = 0  # a turn this slow does not fit the episode: head for the goal at once
         n_move = min(self.max_decisions - n_turn, int(round(distance / self.speed / self.decision_period)))
         return [twist_action(bearing, math.copysign(1.0, yaw_error))] * n_turn + [twist_action(bearing, 0.0)] * n_move
 

@@ -54,6 +54,9 @@ def test_open_loop_turns_then_moves_for_the_expected_times_then_stops():
     assert c.act(goal_obs(0.0, 0.02, 0.0))[DIRECTION] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="yaw_rate"):
         OpenLoopController(speed=0.02, yaw_rate=0.0, decision_period=0.25)
+    hardly_turns = OpenLoopController(speed=0.02, yaw_rate=1e-4, decision_period=0.25, max_decisions=80)
+    plan = hardly_turns.plan(goal_obs(0.06, 0.0, 0.3))  # the turn would take 12000 decisions: skipped
+    assert len(plan) == 12 and all(a[ROTATION] == 0.0 for a in plan)
 
 
 # --- the hybrid wrappers --------------------------------------------------------------------------------
