@@ -207,6 +207,22 @@ class GoalTask:
         return terms
 
 
+class GoalOfTask:
+    """``goal_xy`` and ``goal_yaw`` of an env that keeps its :class:`GoalTask` in ``self.task``."""
+
+    task: GoalTask
+
+    @property
+    def goal_xy(self) -> np.ndarray:
+        """The goal's centre x, y [m]."""
+        return self.task.goal_xy
+
+    @property
+    def goal_yaw(self) -> float:
+        """The goal's yaw [rad]."""
+        return self.task.goal_yaw
+
+
 def goal_arguments(kwargs: dict[str, Any], env_id: str, parts: tuple[str, ...], excluded: tuple[str, ...]
                    ) -> tuple[GoalConfig, dict[str, Any]]:
     """``kwargs`` split into the goal env's own settings (a :class:`GoalConfig`) and the rest; a

@@ -10,7 +10,8 @@ import numpy as np
 from ..config import PARTS, EnvConfig, GoalConfig, iter_settings
 from ..closed_loop import ClosedLoopSurface
 from ..geometry import yaw_of
-from ..goal_task import ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalTask, PeriodMotion, goal_arguments
+from ..goal_task import (ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalOfTask, GoalTask, PeriodMotion,
+                         goal_arguments)
 from ..simulation import SurfaceSimulator
 from ..tasks import default_start_xy
 from ..trial import context_info, object_left_surface
@@ -29,7 +30,7 @@ def goal_default_config() -> dict[str, Any]:
     return {**{f.name: f.default for f in fields(GoalConfig)}, **shared}
 
 
-class OriPixelGoalEnv(SimulatedEnv):
+class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     """Move the object to a goal pose on the Ori-Pixel surface by modulating the CPG, one period at a time.
 
     ## Description
@@ -141,16 +142,6 @@ class OriPixelGoalEnv(SimulatedEnv):
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
         self.task.goal_xy = np.array(self._nominal_start)
         self._velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
-
-    @property
-    def goal_xy(self) -> np.ndarray:
-        """The goal's centre x, y [m]."""
-        return self.task.goal_xy
-
-    @property
-    def goal_yaw(self) -> float:
-        """The goal's yaw [rad]."""
-        return self.task.goal_yaw
 
     # --- pose and observation ------------------------------------------------------------------------
     def _pose(self) -> tuple[np.ndarray, float]:

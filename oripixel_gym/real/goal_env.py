@@ -19,7 +19,8 @@ from ..config import TRIAL_PARTS, EnvConfig
 from ..controller import SurfaceLayout
 from ..envs.common import check_normalized, checked_reset_options
 from ..geometry import yaw_of
-from ..goal_task import ACTION_NAMES, GOAL_OPTIONS, CommandSchedule, GoalTask, PeriodMotion, goal_arguments
+from ..goal_task import (ACTION_NAMES, GOAL_OPTIONS, CommandSchedule, GoalOfTask, GoalTask, PeriodMotion,
+                         goal_arguments)
 from ..trial import Context, context_info, object_left_surface
 from .calibration import Calibration
 from .control_loop import TickLog, period_command
@@ -33,7 +34,7 @@ ENV_ID = "OriPixelRealGoal-v0"
 NOT_REAL_GOAL_ARGUMENTS = ("task", "mode", "weights", "duration", "normalize_actions", "start_xy", "start_yaw")
 
 
-class OriPixelRealGoalEnv(HardwareEnv):
+class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     """Move the object to a goal pose on the Ori-Pixel prototype by modulating the CPG, one period at a time.
 
     ## Description
@@ -118,16 +119,6 @@ class OriPixelRealGoalEnv(HardwareEnv):
         self._start = Context(self.obj, self.config.friction, (0.0, 0.0), 0.0)  # measured at reset
         self._start_z = 0.0  # m, the object's height measured at reset
         self._velocity = np.zeros(3)
-
-    @property
-    def goal_xy(self) -> np.ndarray:
-        """The goal's centre x, y [m]."""
-        return self.task.goal_xy
-
-    @property
-    def goal_yaw(self) -> float:
-        """The goal's yaw [rad]."""
-        return self.task.goal_yaw
 
     def _observation(self) -> np.ndarray:
         pose = self._pose
