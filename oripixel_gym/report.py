@@ -384,50 +384,58 @@ def _thresholds(summary: dict, key: str) -> list[float]:
     return [c[key] for c in summary["cases"].values() if c[key] is not None]
 
 
-def mass_width_section(runs: Path, out: Path) -> Section:
-    claim = "Fig. 6(a): objects covering 3 x 3 modules or more move robustly (smallest robust width)"
-    paper = f"{PAPER_COVERAGE_SPANS:g} module spans"
-    folder = sweep_folder(runs, out, "mass-width")
-    if folder is None:
-        return Section("Mass and width (Fig. 6a)", [missing_row(claim, paper, COMMANDS["mass-width"])], "")
-    summary, first = load_sweep(folder, "mass-width")
-    widths = _thresholds(summary, "robust_from_width_spans")
-    figure = sweep_figure(folder, out, "mass-width", summary)
-    if not widths:
-        row = Row(claim, paper, "no width is robust in any case", "", False, sweep_setup(folder, first))
-    else:
-        row = threshold_row(claim, PAPER_COVERAGE_SPANS, max(widths), summary["widths_spans"], "spans",
-                            sweep_setup(folder, first))
-    body = "\n".join([
-        "Smallest width from which every mass moves at least half the median speed of the wider half of the",
-        "widths (`oripixel-sweep mass-width`), per direction and mode; the row takes the largest over the cases.",
-        "The paper's \"3 x 3 modules\" is read as 3 module spans, as the sweep's figure draws it; a box of 2.5 spans",
-        "(300 mm, object i's size) already covers 3 x 3 module centres when centred on one.", "",
-        threshold_table(summary, "robust_from_width_spans", "reference_mm_s", "spans"), "",
-        f"![mass-width sweep]({figure})"])
-    return Section("Mass and width (Fig. 6a)", [row], body)
+@dataclass(frozen=True)
+class SweepClaim:
+    """One sweep's threshold claim: how to read it off the sweep's summary and what to say of it."""
+
+    sweep: str  # oripixel-sweep name
+    title: str
+    claim: str
+    paper: float
+    paper_text: str
+    key: str  # the per-case threshold in summary["cases"]
+    grid: str  # the summary's grid of the swept value
+    unit: str
+    reference: str  # the per-case reference speed in summary["cases"]
+    nothing: str  # the row's figure when no case has a threshold
+    description: tuple[str, ...]
 
 
-def friction_section(runs: Path, out: Path) -> Section:
-    claim = "Fig. 6(b): speed stable above friction 0.3, unstable below (smallest stable friction)"
-    paper = f"{PAPER_FRICTION_THRESHOLD:g}"
-    folder = sweep_folder(runs, out, "friction")
+SWEEP_CLAIMS = (
+    SweepClaim("mass-width", "Mass and width (Fig. 6a)",
+               "Fig. 6(a): objects covering 3 x 3 modules or more move robustly (smallest robust width)",
+               PAPER_COVERAGE_SPANS, f"{PAPER_COVERAGE_SPANS:g} module spans", "robust_from_width_spans",
+               "widths_spans", "spans", "reference_mm_s", "no width is robust in any case", (
+                   "Smallest width from which every mass moves at least half the median speed of the wider half of the",
+                   "widths (`oripixel-sweep mass-width`), per direction and mode; the row takes the largest over the "
+                   "cases.",
+                   "The paper's \"3 x 3 modules\" is read as 3 module spans, as the sweep's figure draws it; a box of "
+                   "2.5 spans",
+                   "(300 mm, object i's size) already covers 3 x 3 module centres when centred on one.")),
+    SweepClaim("friction", "Friction (Fig. 6b)",
+               "Fig. 6(b): speed stable above friction 0.3, unstable below (smallest stable friction)",
+               PAPER_FRICTION_THRESHOLD, f"{PAPER_FRICTION_THRESHOLD:g}", "stable_from_friction", "frictions", "",
+               "band_median_mm_s", "no friction gives a stable speed in any case", (
+                   "Smallest friction from which the speed stays within 5 % of its median over the 0.3-0.9 band",
+                   "(`oripixel-sweep friction`), per direction and mode; the row takes the largest over the cases.")),
+)
+
+
+def sweep_section(runs: Path, out: Path, c: SweepClaim) -> Section:
+    """The section and row of one sweep's threshold claim."""
+    folder = sweep_folder(runs, out, c.sweep)
     if folder is None:
-        return Section("Friction (Fig. 6b)", [missing_row(claim, paper, COMMANDS["friction"])], "")
-    summary, first = load_sweep(folder, "friction")
-    mus = _thresholds(summary, "stable_from_friction")
-    figure = sweep_figure(folder, out, "friction", summary)
-    if not mus:
-        row = Row(claim, paper, "no friction gives a stable speed in any case", "", False, sweep_setup(folder, first))
+        return Section(c.title, [missing_row(c.claim, c.paper_text, COMMANDS[c.sweep])], "")
+    summary, first = load_sweep(folder, c.sweep)
+    thresholds = _thresholds(summary, c.key)
+    figure = sweep_figure(folder, out, c.sweep, summary)
+    if not thresholds:
+        row = Row(c.claim, c.paper_text, c.nothing, "", False, sweep_setup(folder, first))
     else:
-        row = threshold_row(claim, PAPER_FRICTION_THRESHOLD, max(mus), summary["frictions"], "",
-                            sweep_setup(folder, first))
-    body = "\n".join([
-        "Smallest friction from which the speed stays within 5 % of its median over the 0.3-0.9 band",
-        "(`oripixel-sweep friction`), per direction and mode; the row takes the largest over the cases.", "",
-        threshold_table(summary, "stable_from_friction", "band_median_mm_s", "-"), "",
-        f"![friction sweep]({figure})"])
-    return Section("Friction (Fig. 6b)", [row], body)
+        row = threshold_row(c.claim, c.paper, max(thresholds), summary[c.grid], c.unit, sweep_setup(folder, first))
+    body = "\n".join([*c.description, "", threshold_table(summary, c.key, c.reference, c.unit or "-"), "",
+                      f"![{c.sweep} sweep]({figure})"])
+    return Section(c.title, [row], body)
 
 
 # --- section: Table II objects --------------------------------------------------------------------
@@ -657,8 +665,8 @@ def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, pr
     objects = {**dict.fromkeys(OBJECT_TRIALS), **got["objects"], **deformables, **got["deformables"]}
     table = read_table(runs)
     package_fast = {d: got["published"]["fast", d] for d in sweeps.DIRECTIONS}
-    return [headline_section(got["published"]), rotation_section(table), mass_width_section(runs, out),
-            friction_section(runs, out), objects_section(objects), workspace_section(out),
+    return [headline_section(got["published"]), rotation_section(table),
+            *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS), objects_section(objects), workspace_section(out),
             leg_assignment_section(package_fast, got["authors"]), optimiser_section(table)]
 
 
