@@ -53,6 +53,7 @@ HELD_OUT_SEED = 10_000  # training resets are seeded from small numbers; none re
 # The held-out episodes: the training distribution's friction, start and goal ranges, on Table II objects as they are.
 HELD_OUT_ENV: dict[str, Any] = {name: value for name, value in TRAINING_ENV.items()
                                 if name not in ("obj", "object_scale_range", "object_mass_range")}
+CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")  # drawn per held-out episode
 PATH_EPISODES = 4  # episodes per object drawn in paths.png
 EPISODES_PER_JOB = 5  # episodes one worker runs before their results are written
 
@@ -105,8 +106,9 @@ def episode_record(controller: str, obj: str, episode: int, seed: int, result: d
     return record
 
 
-def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any]) -> dict[str, Any]:
-    return {**HELD_OUT_ENV, **env_overrides, "obj": obj, "record_trajectory": True}
+def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any], **extra: Any) -> dict[str, Any]:
+    """The ``OriPixelGoal-v0`` arguments of object ``obj``'s held-out episodes (``extra`` laid over them)."""
+    return {**HELD_OUT_ENV, **env_overrides, "obj": obj, **extra}
 
 
 def make_controller(controller: str, model_path: str | None, calibration: dict[str, float] | None,
@@ -123,7 +125,7 @@ def make_controller(controller: str, model_path: str | None, calibration: dict[s
 def evaluate_object(controller: str, obj: str, episodes: list[int], env_overrides: dict[str, Any],
                     model_path: str | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
     """The given episodes of one controller on one object (one process)."""
-    env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides)))
+    env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, record_trajectory=True)))
     goal = env.unwrapped.goal_config
     period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
     policy = make_controller(controller, model_path, calibration, period, goal.max_time)
@@ -216,7 +218,7 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
     import imageio.v2 as imageio
 
     policy = make_controller("hybrid", model_path, None, 0.0)
-    env = gym.make("OriPixelGoal-v0", **{**HELD_OUT_ENV, **env_overrides, "obj": obj, "render_mode": "rgb_array"})
+    env = gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, render_mode="rgb_array"))
     frames = []
     obs, _ = env.reset(seed=seed)
     frames.append(env.render())
@@ -231,9 +233,6 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
     return {"frames": len(frames), "fps": fps, "is_success": bool(info["is_success"]), "distance_mm": info["distance"] * 1e3}
 
 
-CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")
-
-
 def virtual_comparison(model_path: str, obj: str, episode: int, env_overrides: dict[str, Any],
                        out: Path) -> dict[str, Any]:
     """Held-out ``episode`` of ``obj`` with the hybrid agent in simulation and on the in-process virtual
@@ -242,7 +241,7 @@ def virtual_comparison(model_path: str, obj: str, episode: int, env_overrides: d
     from oripixel_gym.real.replay import sim_and_virtual_episode
 
     seed = episode_seed(obj, episode)
-    kwargs = {**HELD_OUT_ENV, **env_overrides, "obj": obj}
+    kwargs = held_out_env_kwargs(obj, env_overrides)
     probe = gym.make("OriPixelGoal-v0", **kwargs)
     _, info = probe.reset(seed=seed)
     probe.close()
@@ -363,9 +362,8 @@ def main(argv: list[str] | None = None) -> int:
     calibrations: dict[str, dict[str, float]] = {}
     if "open-loop" in args.controllers:
         for obj in args.objects:
-            make = functools.partial(gym.make, "OriPixelGoal-v0", **{**HELD_OUT_ENV, **env_overrides, "obj": obj,
-                                                                     "friction_range": None, "start_offset_range": None,
-                                                                     "start_yaw_range": None})
+            nominal = held_out_env_kwargs(obj, env_overrides, **dict.fromkeys(CONTEXT_RANGES))
+            make = functools.partial(gym.make, "OriPixelGoal-v0", **nominal)
             calibrations[obj] = calibrate_open_loop(make)
             print(f"open loop, object {obj}: {calibrations[obj]['speed'] * 1e3:.1f} mm/s heading straight, "
                   f"{calibrations[obj]['yaw_rate']:.3f} rad/s turning (nominal friction)", flush=True)

@@ -71,6 +71,11 @@ def combine_actions(prior_action: np.ndarray, policy_action: np.ndarray, config:
     return out
 
 
+def scale_observation(obs: np.ndarray) -> np.ndarray:
+    """A goal-env observation divided by :data:`OBSERVATION_SCALE` (float32)."""
+    return (np.asarray(obs, np.float32) / OBSERVATION_SCALE).astype(np.float32)
+
+
 class ScaledObservation(gym.ObservationWrapper):
     """The observation divided by :data:`OBSERVATION_SCALE` (every entry of order 1)."""
 
@@ -80,7 +85,7 @@ class ScaledObservation(gym.ObservationWrapper):
         self.observation_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
-        return (np.asarray(observation, np.float32) / OBSERVATION_SCALE).astype(np.float32)
+        return scale_observation(observation)
 
 
 class ResidualPrior(gym.Wrapper):
@@ -120,8 +125,7 @@ class HybridPolicy:
         self.prior = ScriptedController()
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
-        scaled = (np.asarray(obs, np.float32) / OBSERVATION_SCALE).astype(np.float32)
-        action, _ = self.model.predict(scaled, deterministic=True)
+        action, _ = self.model.predict(scale_observation(obs), deterministic=True)
         if self.config.prior == "none":
             return np.asarray(action, np.float32)
         return combine_actions(self.prior.act(obs), action, self.config)

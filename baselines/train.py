@@ -30,6 +30,8 @@ from typing import Any
 
 import numpy as np
 
+from oripixel_gym import jsonable
+
 from .hybrid import ALGORITHMS, PRIORS, HybridConfig, load_agent, make_agent, make_hybrid_env
 
 # The training distribution: a 250 x 250 mm, 200 g box (not a Table II object), its footprint scaled
@@ -87,11 +89,6 @@ def run_settings(args: argparse.Namespace) -> dict[str, Any]:
     return {"algo": args.algo, "seed": args.seed, "hybrid": hybrid.to_dict(), "env": {**TRAINING_ENV, **dict(args.env)},
             "timesteps": args.timesteps, "n_envs": args.n_envs, "checkpoint_every": args.checkpoint_every,
             "progress": args.progress}
-
-
-def jsonable(value: Any) -> Any:
-    """``value`` with tuples as lists (what a JSON round trip gives), for comparing settings."""
-    return json.loads(json.dumps(value))
 
 
 def resumed_settings(out: Path, given: dict[str, Any], explicit: set[str]) -> dict[str, Any]:
