@@ -12,12 +12,13 @@ ask/tell interface (:class:`Optimizer`, :func:`make_optimizer`, :class:`HEBOAgen
 journal, and the run folder's lock (a second writer gets :class:`RunLockedError`).
 """
 
-from .optimizer_base import Optimizer
-from .optimizers import OPTIMIZER_NAMES, CMAES, RandomSearch, make_optimizer
-from .run_config import RunConfig
-from .run_lock import RunLockedError
-from .runner import OptimizationResult, create_run, optimize, resume
-from .space import SearchSpace
+from oripixel_gym.run_folder.lock import RunLockedError
+
+from .optimization.optimizer_base import Optimizer
+from .optimization.optimizers import CMAES, OPTIMIZER_NAMES, RandomSearch, make_optimizer
+from .optimization.run_config import RunConfig
+from .optimization.runner import OptimizationResult, create_run, optimize, resume
+from .optimization.space import SearchSpace
 
 __all__ = ["CMAES", "HEBOAgent", "OPTIMIZER_NAMES", "OptimizationResult", "Optimizer", "RandomSearch", "RunConfig",
            "RunLockedError", "SearchSpace", "create_run", "make_optimizer", "optimize", "resume"]
@@ -25,7 +26,7 @@ __all__ = ["CMAES", "HEBOAgent", "OPTIMIZER_NAMES", "OptimizationResult", "Optim
 
 def __getattr__(name: str):
     if name == "HEBOAgent":  # imported on demand: it loads torch
-        from .hebo_agent import HEBOAgent
+        from .optimization.hebo_agent import HEBOAgent
 
         return HEBOAgent
     raise AttributeError(f"module 'baselines' has no attribute {name!r}")

@@ -8,14 +8,14 @@ Ori-Pixel; need the ``real`` extra). ``gym.make_vec`` of the simulated envs auto
 
 from gymnasium.envs.registration import register, registry
 
-from . import deformables  # noqa: F401  (its ClothSimulator simulates cloth objects)
-from .config import EnvConfig, SurfaceConfig, TrialConfig, default_config
-from .cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
-from .envs.common import jsonable
-from .evaluation import BatchEvaluator, evaluate_trial
-from .objects import OBJECTS, BoxObject, ClothObject, CylinderObject, HatObject
-from .published import PUBLISHED_PARAMS, PUBLISHED_TASK
-from .tasks import TASK_NAMES
+from .core.config import EnvConfig, SurfaceConfig, TrialConfig, default_config
+from .core.cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
+from .core.jsonable import jsonable
+from .core.objects import OBJECTS, BoxObject, ClothObject, CylinderObject, HatObject
+from .core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
+from .core.tasks import TASK_NAMES
+from .sim import deformables
+from .sim.evaluation import BatchEvaluator, evaluate_trial
 
 __version__ = "0.1.0"
 

@@ -3,10 +3,10 @@
 import gymnasium as gym
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym
 from oripixel_gym import PUBLISHED_PARAMS
-from small_envs import SMALL_SURFACE
 
 SMALL = dict(task="y-", **SMALL_SURFACE, duration=0.4, settle=0.2)
 

@@ -12,15 +12,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from baselines.optimization import compare, paper_cases
+from baselines.optimization.compare import curve
+from baselines.optimization.run_config import RunConfig
+from baselines.optimization.runner import OptimizationResult, create_run
 from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK, BatchEvaluator
-from oripixel_gym.config import TrialConfig
-from oripixel_gym.constants import COST_UNITS, MODE_WEIGHTS
-from oripixel_gym.metrics import cost_terms, infeasible_cost
-
-from baselines import compare, paper_cases
-from baselines.compare import curve
-from baselines.run_config import RunConfig
-from baselines.runner import OptimizationResult, create_run
+from oripixel_gym.core.config import TrialConfig
+from oripixel_gym.core.constants import COST_UNITS, MODE_WEIGHTS
+from oripixel_gym.core.metrics import cost_terms, infeasible_cost
 
 METRICS = {"v": 0.02, "omega": 0.1, "max_roll": 0.08, "max_pitch": 0.06, "max_z": 0.003}
 # HEBO's best smooth-y- set when J was in si (runs/paper-cases, seed 0): the object moves 0.37 mm/s.

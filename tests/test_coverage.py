@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from oripixel_gym.controller import SurfaceLayout
-from oripixel_gym.coverage import disc_box_area, polygon_box_area, rectangle_corners
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.objects import OBJECTS, BoxObject, CylinderObject
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.controller import SurfaceLayout
+from oripixel_gym.core.coverage import disc_box_area, polygon_box_area, rectangle_corners
+from oripixel_gym.core.objects import OBJECTS, BoxObject, CylinderObject
 
 
 def _interval_overlap(a0, a1, b0, b1):

@@ -6,15 +6,20 @@ import numpy as np
 import pytest
 
 from oripixel_gym import PUBLISHED_PARAMS
-from oripixel_gym.controller import REST, CPGController, SurfaceLayout, module_targets
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.constants import RETRACTED_LEG_ANGLE
-from oripixel_gym.cpg import (
-    PARAM_NAMES, CPGParams, cpg_feasible, cpg_height_inclination, parameter_bounds, validate_params,
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.constants import RETRACTED_LEG_ANGLE
+from oripixel_gym.core.controller import REST, CPGController, SurfaceLayout, module_targets
+from oripixel_gym.core.cpg import (
+    PARAM_NAMES,
+    CPGParams,
+    cpg_feasible,
+    cpg_height_inclination,
+    parameter_bounds,
+    validate_params,
 )
-from oripixel_gym.kinematics import canfield_ik
-from oripixel_gym.objects import OBJECTS
-from oripixel_gym.tasks import AXIS_AZIMUTH, default_start_xy, make_task
+from oripixel_gym.core.kinematics import canfield_ik
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.core.tasks import AXIS_AZIMUTH, default_start_xy, make_task
 
 PARAMS = np.array([0.01, 0.5, 0.7, 0.03, 0.05, 1.2, 2.0, 0.2])
 

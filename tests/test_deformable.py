@@ -10,14 +10,21 @@ import pytest
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
-from oripixel_gym.controller import SurfaceLayout
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.objects import POLO_SHIRT, TRILBY_HAT, ClothObject, HatObject
-from oripixel_gym.deformables import ClothSimulator, cloth_contact_ratio, cloth_pose
-from oripixel_gym.evaluation import BatchEvaluator
-from oripixel_gym.geometry import quat_to_rpy
-from oripixel_gym.objects import object_from_dict, object_to_dict, resolve_object
-from oripixel_gym.simulation import SurfaceSimulator
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.controller import SurfaceLayout
+from oripixel_gym.core.geometry import quat_to_rpy
+from oripixel_gym.core.objects import (
+    POLO_SHIRT,
+    TRILBY_HAT,
+    ClothObject,
+    HatObject,
+    object_from_dict,
+    object_to_dict,
+    resolve_object,
+)
+from oripixel_gym.sim.deformables import ClothSimulator, cloth_contact_ratio, cloth_pose
+from oripixel_gym.sim.evaluation import BatchEvaluator
+from oripixel_gym.sim.simulation import SurfaceSimulator
 
 SMALL_CLOTH = ClothObject((0.40, 0.40), 0.28, resolution=(6, 6))  # 80 mm spacing: cheap
 

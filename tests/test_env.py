@@ -11,11 +11,11 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym
 from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK
-from oripixel_gym.metrics import METRIC_NAMES
-from small_envs import SMALL_SURFACE
+from oripixel_gym.core.metrics import METRIC_NAMES
 
 SMALL = dict(**SMALL_SURFACE, duration=0.3, settle=0.2)  # a 200 mm plate on 3 x 3 modules
 Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y in our model
@@ -34,7 +34,7 @@ def test_check_env_and_headless_rendering(tmp_path):
     out = run_with_egl(f"""
         import gymnasium as gym, numpy as np, oripixel_gym
         from gymnasium.utils.env_checker import check_env
-        from oripixel_gym.render import record_episode_video
+        from oripixel_gym.sim.render import record_episode_video
         env = gym.make("OriPixel-v0", task="y-", **{SMALL_SURFACE!r}, duration=0.05, settle=0.05, render_mode="rgb_array",
                        width=160, height=120)
         check_env(env.unwrapped, skip_render_check=False)

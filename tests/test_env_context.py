@@ -8,16 +8,16 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS, BoxObject, CylinderObject
-from oripixel_gym.config import ContextRanges, SurfaceConfig
-from oripixel_gym.model import build_model
-from oripixel_gym.objects import OBJECTS
-from oripixel_gym.randomization import apply_context, sample_context
-from oripixel_gym.trial import Context
-from oripixel_gym.simulation import SurfaceSimulator
-from small_envs import SMALL_SURFACE
+from oripixel_gym.core.config import ContextRanges, SurfaceConfig
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.core.trial import Context
+from oripixel_gym.sim.model import build_model
+from oripixel_gym.sim.randomization import apply_context, sample_context
+from oripixel_gym.sim.simulation import SurfaceSimulator
 
 SMALL = dict(**SMALL_SURFACE, duration=0.2, settle=0.3, physics="fast")
 RANGES = dict(object_scale_range=(0.8, 1.2), object_mass_range=(0.1, 0.4), friction_range=(0.3, 0.8),

@@ -11,12 +11,13 @@ import mujoco
 import mujoco.viewer
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym
 from oripixel_gym import PUBLISHED_PARAMS, BoxObject, CylinderObject
-from oripixel_gym.cpg import parameter_bounds
-from oripixel_gym.envs import common
-from small_envs import SMALL_SURFACE
+from oripixel_gym.core.cpg import parameter_bounds
+from oripixel_gym.core.env_api import to_normalized
+from oripixel_gym.sim import render as rendering
 
 SMALL = dict(**SMALL_SURFACE, duration=0.2, settle=0.3, physics="fast")
 Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y in our model: task y-
@@ -62,7 +63,7 @@ def test_normalized_actions_map_onto_table_1_and_share_one_space_across_tasks():
     physical = gym.make("OriPixel-v0", task="y-", **SMALL)
     normal = gym.make("OriPixel-v0", task="y-", normalize_actions=True, **SMALL)
     low, high = physical.unwrapped.settings.action_bounds
-    a = common.to_normalized(Y_SET, low, high)
+    a = to_normalized(Y_SET, low, high)
     mapped = normal.unwrapped.physical_action(a)
     physical.reset(seed=0)
     normal.reset(seed=0)
@@ -137,7 +138,7 @@ def test_human_render_mode_is_mujocos_viewer_and_fails_clearly_without_a_display
             self.closed = True
 
     fake = FakeViewer()
-    monkeypatch.setattr(common, "display_available", lambda: True)
+    monkeypatch.setattr(rendering, "display_available", lambda: True)
     monkeypatch.setattr(mujoco.viewer, "launch_passive", lambda model, data, **kw: fake)
     env = gym.make("OriPixel-v0", task="y-", render_mode="human", **SMALL)
     env.reset(seed=0)
@@ -186,7 +187,7 @@ def test_make_vec_asynchronous_runs_subprocesses():
     assert isinstance(env, gym.vector.AsyncVectorEnv)
     env.reset(seed=0)
     low, high = parameter_bounds(+1)
-    _, reward, terminated, _, _ = env.step(np.tile(common.to_normalized(Y_SET, low, high), (2, 1)))
+    _, reward, terminated, _, _ = env.step(np.tile(to_normalized(Y_SET, low, high), (2, 1)))
     assert terminated.all() and (reward > 0.005).all()
     env.close()
 

@@ -1,11 +1,11 @@
-"""A small subset of the fidelity gate (python -m oripixel_gym.fidelity runs the whole one:
+"""A small subset of the fidelity gate (python -m oripixel_gym.experiments.fidelity runs the whole one:
 15 published cases and 30 random sets, 5 s trials, README Physics presets)."""
 
 import numpy as np
 
-from oripixel_gym.cpg import cpg_feasible
-from oripixel_gym.fidelity import REFERENCE, cases, compare, random_feasible_sets, run_case
-from oripixel_gym.tasks import TASK_NAMES, make_task
+from oripixel_gym.core.cpg import cpg_feasible
+from oripixel_gym.core.tasks import TASK_NAMES, make_task
+from oripixel_gym.experiments.fidelity import REFERENCE, cases, compare, random_feasible_sets, run_case
 
 
 def test_random_sets_are_feasible_and_cover_every_task():

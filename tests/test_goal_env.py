@@ -13,13 +13,13 @@ import warnings
 import gymnasium as gym
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
-from oripixel_gym.closed_loop import TrialHealth
-from oripixel_gym.constants import RETRACTED_LEG_ANGLE
+from oripixel_gym.core.constants import RETRACTED_LEG_ANGLE
 from oripixel_gym.envs.oripixel_goal_v0 import ACTION_NAMES
-from small_envs import SMALL_SURFACE
+from oripixel_gym.sim.closed_loop import TrialHealth
 
 SMALL = dict(**SMALL_SURFACE, settle=0.3, physics="fast")
 FAST = dict(SMALL, decision_period=0.25)
@@ -234,8 +234,8 @@ def test_rgb_rendering_headless_and_pickling_after_a_frame():
 
 
 def test_sb3_ppo_and_sac_run_through_subproc_vec_env():
-    """A few dozen closed-loop steps each (``python -m oripixel_gym.envs.sb3_smoke`` runs hundreds on 5 x 5)."""
-    from oripixel_gym.envs.sb3_smoke import run
+    """A few dozen closed-loop steps each (``python -m oripixel_gym.experiments.sb3_smoke`` runs hundreds on 5 x 5)."""
+    from oripixel_gym.experiments.sb3_smoke import run
 
     for algo in ("ppo", "sac"):
         result = run(algo, 32, 2, dict(FAST, max_time=1.0))

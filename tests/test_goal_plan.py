@@ -6,15 +6,23 @@ import math
 import numpy as np
 import pytest
 
-from oripixel_gym.closed_loop import ClosedLoopSurface, CPGCommand
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.constants import IK_FRAME_YAW
-from oripixel_gym.controller import SurfaceLayout
-from oripixel_gym.objects import OBJECTS
-from oripixel_gym.published import PUBLISHED_PARAMS
-from oripixel_gym.simulation import SurfaceSimulator
-from oripixel_gym.tasks import (AXIS_AZIMUTH, NO_ROLE, POSITIVE_SIGMA_DRIVES, TwistPlan, axis_drive_angle,
-                                direction_azimuth, make_task, world_direction_azimuth)
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.constants import IK_FRAME_YAW
+from oripixel_gym.core.controller import SurfaceLayout
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.core.published import PUBLISHED_PARAMS
+from oripixel_gym.core.tasks import (
+    AXIS_AZIMUTH,
+    NO_ROLE,
+    POSITIVE_SIGMA_DRIVES,
+    TwistPlan,
+    axis_drive_angle,
+    direction_azimuth,
+    make_task,
+    world_direction_azimuth,
+)
+from oripixel_gym.sim.closed_loop import ClosedLoopSurface, CPGCommand
+from oripixel_gym.sim.simulation import SurfaceSimulator
 
 AXES = [(axis, sign) for axis in "xy" for sign in (+1, -1)]
 
@@ -79,7 +87,7 @@ def test_twist_plan_rotation_pushes_tangentially_in_diagonal_pairs():
 
 def test_direction_sweep_moves_the_object_within_10_deg_of_the_command():
     """3 x 3 surface, object ii, fast physics, 2 s per direction from the centre (the README's table
-    is the full 5 x 5 surface with object i: python -m oripixel_gym.envs.sweep)."""
+    is the full 5 x 5 surface with object i: python -m oripixel_gym.experiments.direction_sweep)."""
     surface = SurfaceConfig(rows=3, cols=3, physics="fast")
     sim = SurfaceSimulator(surface, OBJECTS["ii"])
     loop = ClosedLoopSurface(sim, 100.0)

@@ -5,14 +5,14 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401  (registers the envs)
-from oripixel_gym import BatchEvaluator, BoxObject, CylinderObject, PUBLISHED_PARAMS
-from oripixel_gym.config import EnvConfig, SurfaceConfig
-from oripixel_gym.constants import INFEASIBLE_COST
-from oripixel_gym.health import LIMITS, TrialHealth, settle_problem
-from oripixel_gym.geometry import top_plate_rest_z
-from small_envs import SMALL_SURFACE
+from oripixel_gym import PUBLISHED_PARAMS, BatchEvaluator, BoxObject, CylinderObject
+from oripixel_gym.core.config import EnvConfig, SurfaceConfig
+from oripixel_gym.core.constants import INFEASIBLE_COST
+from oripixel_gym.core.geometry import top_plate_rest_z
+from oripixel_gym.sim.health import LIMITS, TrialHealth, settle_problem
 
 Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y in our model
 

@@ -9,12 +9,10 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from baselines import evaluate_goal, train  # noqa: E402
-from baselines.goal_controllers import (DIRECTION, ROTATION, OpenLoopController, ScriptedController,  # noqa: E402
-                                        goal_errors)
-from oripixel_gym.goal_task import run_goal_episode  # noqa: E402
-from baselines.hybrid import (OBSERVATION_SCALE, HybridConfig, ResidualPrior, ScaledObservation,  # noqa: E402
-                              make_hybrid_env)
+from baselines.learning import evaluate_goal, train  # noqa: E402
+from baselines.learning.controllers import DIRECTION, ROTATION, OpenLoopController, ScriptedController, goal_errors  # noqa: E402
+from baselines.learning.hybrid import OBSERVATION_SCALE, HybridConfig, ResidualPrior, ScaledObservation, make_hybrid_env  # noqa: E402
+from oripixel_gym.core.goal_task import run_goal_episode  # noqa: E402
 
 
 def goal_obs(dx: float, dy: float, yaw_error: float) -> np.ndarray:
@@ -266,7 +264,7 @@ class FixedModel:
 
 
 def test_hybrid_policy_is_the_wrapped_env_around_the_model():
-    from baselines.hybrid import HybridPolicy, combine_actions
+    from baselines.learning.hybrid import HybridPolicy, combine_actions
 
     obs = goal_obs(0.02, -0.04, 0.1)
     model = FixedModel(np.linspace(-1, 1, 10))
@@ -298,7 +296,7 @@ def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypa
 
 
 def test_validation_checkpoints_are_spread_over_the_run_and_include_the_newest(tmp_path):
-    from baselines.validation_curve import spread_checkpoints
+    from baselines.learning.validation_curve import spread_checkpoints
 
     for steps in (5, 10, 15, 20, 25, 30, 35):
         (tmp_path / f"hybrid_{steps}_steps.zip").write_bytes(b"")

@@ -6,14 +6,18 @@ import mujoco
 import numpy as np
 import pytest
 
-from oripixel_gym import constants as C
-from oripixel_gym.kinematics import (
-    canfield_fk_top_pose, canfield_ik, knee_positions, servo_calibration_deg, servo_calibration_inverse,
+from oripixel_gym.core import constants as C
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.geometry import B_JOINT_HEIGHT
+from oripixel_gym.core.kinematics import (
+    canfield_fk_top_pose,
+    canfield_ik,
+    knee_positions,
+    servo_calibration_deg,
+    servo_calibration_inverse,
     workspace_map,
 )
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.geometry import B_JOINT_HEIGHT
-from oripixel_gym.model import build_model
+from oripixel_gym.sim.model import build_model
 
 
 def test_level_pose_has_closed_form_angles():

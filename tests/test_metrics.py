@@ -9,14 +9,19 @@ import math
 import numpy as np
 import pytest
 
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.constants import MODE_WEIGHTS
-from oripixel_gym.cpg import parameter_bounds
-from oripixel_gym.metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
-from oripixel_gym.objects import OBJECTS
-from oripixel_gym.tasks import make_task
-from oripixel_gym.trial import (
-    TrialSettings, context_observation, infeasible_result, object_left_surface, score_trial, trial_spaces,
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.constants import MODE_WEIGHTS
+from oripixel_gym.core.cpg import parameter_bounds
+from oripixel_gym.core.metrics import METRIC_NAMES, Trajectory, cost_terms, trajectory_metrics
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.core.tasks import make_task
+from oripixel_gym.core.trial import (
+    TrialSettings,
+    context_observation,
+    infeasible_result,
+    object_left_surface,
+    score_trial,
+    trial_spaces,
 )
 
 DURATION = 2.0  # s

@@ -6,10 +6,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.geometry import top_plate_rest_z
-from oripixel_gym.model import build_model
-from oripixel_gym.objects import OBJECTS
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.geometry import top_plate_rest_z
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.sim.model import build_model
 
 DOF_PER_MODULE = 3 * 5 + 6  # per leg B + ball (3) + R; free top plate
 

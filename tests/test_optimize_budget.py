@@ -8,17 +8,17 @@ import json
 import numpy as np
 import pytest
 from small_envs import SMALL_SURFACE
-
-import baselines.runner as runner
-from baselines import optimize, resume
-from baselines.cli import summary
-from baselines.feasibility import anchor, feasibility_check, project
-from baselines.journal import JOURNAL_FILE, PENDING_FILE, JournalError, PendingBatch
-from baselines.runner import RunConfig, load_run, resume_plan
-from baselines.space import SearchSpace
-from oripixel_gym.metrics import METRIC_NAMES
-from oripixel_gym.trial import TrialResult
 from test_optimize_journal import InterruptAfter
+
+import baselines.optimization.runner as runner
+from baselines import optimize, resume
+from baselines.optimization.cli import summary
+from baselines.optimization.feasibility import anchor, feasibility_check, project
+from baselines.optimization.journal import JOURNAL_FILE, PENDING_FILE, JournalError, PendingBatch
+from baselines.optimization.runner import RunConfig, load_run, resume_plan
+from baselines.optimization.space import SearchSpace
+from oripixel_gym.core.metrics import METRIC_NAMES
+from oripixel_gym.core.trial import TrialResult
 
 TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")

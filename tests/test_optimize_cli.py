@@ -14,13 +14,13 @@ import pytest
 from small_envs import SMALL_SURFACE, cli_arguments
 
 from baselines import RunLockedError, resume
-from baselines.cli import build_parser, main, resume_conflicts
-from baselines.journal import JOURNAL_FILE, PENDING_FILE, RUN_FILE
-from baselines.run_config import RunConfig, run_option_fields
-from baselines.run_lock import LOCK_FILE
-from baselines.runner import create_run, load_run, optimize
-from oripixel_gym.config import TrialConfig, cli_setting_names, iter_settings
-from oripixel_gym.simulation import SurfaceSimulator
+from baselines.optimization.cli import build_parser, main, resume_conflicts
+from baselines.optimization.journal import JOURNAL_FILE, PENDING_FILE, RUN_FILE
+from baselines.optimization.run_config import RunConfig, run_option_fields
+from baselines.optimization.runner import create_run, load_run, optimize
+from oripixel_gym.core.config import TrialConfig, cli_setting_names, iter_settings
+from oripixel_gym.run_folder.lock import LOCK_FILE
+from oripixel_gym.sim.simulation import SurfaceSimulator
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--workers", "1", "--no-progress"]
@@ -31,7 +31,7 @@ TINY = ["--task", "y+", *cli_arguments(SMALL_SURFACE), "--settle", "0.1", "--wor
 # triggered by the journal, so it does not race the run: the journal then has exactly LINES lines.
 AFTER_LINES = """
 import os, signal, sys
-from baselines import cli, journal
+from baselines.optimization import cli, journal
 signal.signal(signal.SIGINT, signal.default_int_handler)  # a shell's background job starts with SIGINT ignored
 lines, act = int(sys.argv[1]), sys.argv[2]
 append = journal.Journal.append
@@ -166,7 +166,7 @@ def count_lines(path: Path) -> int:
 
 
 def cli(*args: str) -> list[str]:
-    return [sys.executable, "-m", "baselines.cli", *args]
+    return [sys.executable, "-m", "baselines.optimization.cli", *args]
 
 
 def read_journal(path: Path) -> list[dict]:

@@ -1,4 +1,4 @@
-"""``python -m baselines.compare`` on a tiny configuration: table, files, resumption."""
+"""``python -m baselines.optimization.compare`` on a tiny configuration: table, files, resumption."""
 
 from __future__ import annotations
 
@@ -6,11 +6,10 @@ import json
 
 import numpy as np
 import pytest
-
 from small_envs import SMALL_SURFACE, cli_arguments
 
-from baselines.compare import checkpoints, main, published_label
-from baselines.journal import JOURNAL_FILE
+from baselines.optimization.compare import checkpoints, main, published_label
+from baselines.optimization.journal import JOURNAL_FILE
 
 ARGS = ["--task", "x+", "--mode", "fast", *cli_arguments(SMALL_SURFACE), "--duration", "0.3", "--settle", "0.1",
         "--budget", "4", "--batch", "2", "--seeds", "0", "1", "--workers", "2", "--no-progress"]

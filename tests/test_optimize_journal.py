@@ -10,17 +10,28 @@ import numpy as np
 import pytest
 from small_envs import SMALL_SURFACE
 
-import baselines.runner as runner
+import baselines.optimization.runner as runner
 from baselines import optimize, resume
-from baselines.cli import summary
-from baselines.journal import (CSV_FILE, JOURNAL_FILE, PENDING_FILE, PLOT_FILE, RUN_FILE, Journal, JournalError,
-                               PendingBatch, params_vector, read_json, write_json_atomic)
-from baselines.runner import RunConfig, RunLoop, create_run, early_stopped, load_run, resume_plan
-from baselines.space import SearchSpace
-from oripixel_gym.cpg import PARAM_NAMES
-from oripixel_gym.metrics import METRIC_NAMES
-from oripixel_gym.simulation import SurfaceSimulator
-from oripixel_gym.trial import TrialResult
+from baselines.optimization.cli import summary
+from baselines.optimization.journal import (
+    CSV_FILE,
+    JOURNAL_FILE,
+    PENDING_FILE,
+    PLOT_FILE,
+    RUN_FILE,
+    Journal,
+    JournalError,
+    PendingBatch,
+    params_vector,
+    read_json,
+    write_json_atomic,
+)
+from baselines.optimization.runner import RunConfig, RunLoop, create_run, early_stopped, load_run, resume_plan
+from baselines.optimization.space import SearchSpace
+from oripixel_gym.core.cpg import PARAM_NAMES
+from oripixel_gym.core.metrics import METRIC_NAMES
+from oripixel_gym.core.trial import TrialResult
+from oripixel_gym.sim.simulation import SurfaceSimulator
 
 TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 OUTCOME = ("i", "batch", "params", "x", "reward", "J", "feasible", "object_left_surface", *METRIC_NAMES, "seed")

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from baselines.run_lock import LOCK_FILE, RunLock, RunLockedError
+from oripixel_gym.run_folder.lock import LOCK_FILE, RunLock, RunLockedError
 
 REPO = Path(__file__).resolve().parents[1]
-HOLD = ("import sys\nfrom baselines.run_lock import RunLock\n"
+HOLD = ("import sys\nfrom oripixel_gym.run_folder.lock import RunLock\n"
         "RunLock(sys.argv[1]).acquire()\nprint('held', flush=True)\nsys.stdin.read()\n")
 
 
@@ -40,7 +40,7 @@ def test_the_lock_of_a_killed_process_is_stale_and_taken_over(tmp_path, caplog):
         holder.kill()
         holder.communicate(timeout=60)
     assert (tmp_path / LOCK_FILE).read_text() == f"{holder.pid}\n"  # left behind by the killed holder
-    with caplog.at_level(logging.WARNING, logger="baselines.run_lock"), RunLock(tmp_path) as lock:
+    with caplog.at_level(logging.WARNING, logger="oripixel_gym.run_folder.lock"), RunLock(tmp_path) as lock:
         assert lock.stale_holder == holder.pid
         assert (tmp_path / LOCK_FILE).read_text() == f"{os.getpid()}\n"
     assert f"took over the lock of process {holder.pid}" in caplog.text

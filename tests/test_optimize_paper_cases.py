@@ -1,12 +1,12 @@
-"""``python -m baselines.paper_cases``: every case of the paper as named, resumable runs and the table."""
+"""``python -m baselines.optimization.paper_cases``: every case of the paper as named, resumable runs and the table."""
 
 from __future__ import annotations
 
 import json
 
-import baselines.runner as runner
-from baselines import paper_cases
-from baselines.paper_cases import CASES, PUBLISHED_CASES, main
+import baselines.optimization.runner as runner
+from baselines.optimization import paper_cases
+from baselines.optimization.paper_cases import CASES, PUBLISHED_CASES, main
 
 
 def test_the_ten_cases_and_those_with_a_published_set():

@@ -6,7 +6,7 @@ import pytest
 from small_envs import SMALL_SURFACE, cli_arguments
 
 from baselines import optimize
-from baselines.cli import main
+from baselines.optimization.cli import main
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'oripixel-gym[ray]')")
 

@@ -7,13 +7,13 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401  (registers OriPixel-v0)
-from baselines.hebo_agent import HEBOAgent, design_space
-from baselines.optimizers import CMAES, PrivateNumpyStream, RandomSearch, make_optimizer
-from baselines.space import SearchSpace, action_space
-from oripixel_gym.cpg import PARAM_NAMES
-from small_envs import SMALL_SURFACE
+from baselines.optimization.hebo_agent import HEBOAgent, design_space
+from baselines.optimization.optimizers import CMAES, PrivateNumpyStream, RandomSearch, make_optimizer
+from baselines.optimization.space import SearchSpace, action_space
+from oripixel_gym.core.cpg import PARAM_NAMES
 
 TINY = dict(**SMALL_SURFACE, duration=0.3, settle=0.1)
 

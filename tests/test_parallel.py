@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
-
-from oripixel_gym import BatchEvaluator, PUBLISHED_PARAMS
 from small_envs import SMALL_SURFACE
+
+from oripixel_gym import PUBLISHED_PARAMS, BatchEvaluator
 
 SETS = [PUBLISHED_PARAMS["fast", "Y+"], PUBLISHED_PARAMS["smooth", "Y+"], np.array([0.04, 0.5, 0.5, 0.04, 0.0, 2.0, 3.0, 0.2])]
 

@@ -1,13 +1,13 @@
 """The README documents every setting, env and command the package offers."""
 
 import re
-import tomllib
 from pathlib import Path
 
 import gymnasium as gym
+import tomllib
 
 import oripixel_gym  # noqa: F401  (registers the envs)
-from oripixel_gym.config import iter_settings
+from oripixel_gym.core.config import iter_settings
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()

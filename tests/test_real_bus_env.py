@@ -23,16 +23,16 @@ from dynamixel_sdk.port_handler import LATENCY_TIMER
 from dynamixel_sdk.robotis_def import MAX_ID
 from small_envs import SMALL_SURFACE
 
-from oripixel_gym import constants as C
+from oripixel_gym.core import constants as C
+from oripixel_gym.core.published import PUBLISHED_PARAMS
 from oripixel_gym.envs.oripixel_v0 import OriPixelEnv
-from oripixel_gym.published import PUBLISHED_PARAMS
 from oripixel_gym.real import xl320
 from oripixel_gym.real.bus import READ_WAIT, RETRY_PAUSE, ServoBus
 from oripixel_gym.real.calibration import Calibration
 from oripixel_gym.real.env import HARDWARE_INFO_KEY, OriPixelRealEnv
 from oripixel_gym.real.errors import BusError, MissingServoError, PoseStreamError, ServoHardwareError
 from oripixel_gym.real.pose import DEFAULT_STALE_AFTER, PoseGate, UdpPoseSource
-from oripixel_gym.real.virtual_servos import Faults, PtyServer, ServoArray
+from oripixel_gym.virtual.servos import Faults, PtyServer, ServoArray
 
 ROWS, COLS = SMALL_SURFACE["rows"], SMALL_SURFACE["cols"]  # 3 x 3: the servo names below assume it
 CALIB = Calibration.default(ROWS, COLS)

@@ -11,11 +11,17 @@ import time
 import numpy as np
 import pytest
 
-from oripixel_gym import constants as C
-from oripixel_gym.kinematics import servo_calibration_deg
-from oripixel_gym.geometry import module_index
-from oripixel_gym.real.calibration import (DEFAULT_CALIBRATION_PATH, Calibration, PoseTransform, resolve_calibration,
-                                           servo_index, servo_place)
+from oripixel_gym.core import constants as C
+from oripixel_gym.core.geometry import module_index
+from oripixel_gym.core.kinematics import servo_calibration_deg
+from oripixel_gym.real.calibration import (
+    DEFAULT_CALIBRATION_PATH,
+    Calibration,
+    PoseTransform,
+    resolve_calibration,
+    servo_index,
+    servo_place,
+)
 from oripixel_gym.real.errors import PoseStreamError
 from oripixel_gym.real.pose import PoseGate, PoseSample, UdpPoseSource, make_pose_source
 from oripixel_gym.real.xl320 import DEG_PER_UNIT, describe_hardware_error

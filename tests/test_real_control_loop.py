@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from oripixel_gym import constants as C
+from oripixel_gym.core import constants as C
 from oripixel_gym.real import control_loop
 from oripixel_gym.real.calibration import Calibration
 from oripixel_gym.real.control_loop import ControlLoop, TickRecord, rest_command

@@ -17,8 +17,8 @@ from small_envs import SMALL_SURFACE, cli_arguments
 from test_real_bus_env import assert_tick_schedule
 
 import oripixel_gym  # noqa: F401 (the import registers OriPixelReal-v0)
-from oripixel_gym.metrics import Trajectory, cost_terms, trajectory_metrics
-from oripixel_gym.published import PUBLISHED_PARAMS
+from oripixel_gym.core.metrics import Trajectory, cost_terms, trajectory_metrics
+from oripixel_gym.core.published import PUBLISHED_PARAMS
 from oripixel_gym.real import xl320
 from oripixel_gym.real.bus import ServoBus
 from oripixel_gym.real.calibration import Calibration
@@ -42,12 +42,12 @@ def free_udp_port() -> int:
 
 
 class VirtualRobot:
-    """``python -m oripixel_gym.real.virtual_robot`` in a subprocess; killed on exit."""
+    """``python -m oripixel_gym.virtual.robot`` in a subprocess; killed on exit."""
 
     def __init__(self, *args: str):
         self.pose_port = free_udp_port()
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "oripixel_gym.real.virtual_robot", *GRID, "--pose-to", f"127.0.0.1:{self.pose_port}",
+            [sys.executable, "-m", "oripixel_gym.virtual.robot", *GRID, "--pose-to", f"127.0.0.1:{self.pose_port}",
              "--report-every", "1", *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.lines: list[str] = []
         while True:

@@ -17,17 +17,23 @@ import pytest
 from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401 (the import registers the envs)
-from oripixel_gym.config import GoalConfig, SurfaceConfig
-from oripixel_gym.controller import CPGController, SurfaceLayout
-from oripixel_gym.geometry import yaw_of, yaw_quat
-from oripixel_gym.goal_task import (CommandSchedule, CPGCommand, GoalTask, PeriodMotion, residual_params,
-                                    run_goal_episode)
-from oripixel_gym.published import PUBLISHED_PARAMS
+from oripixel_gym.core.config import GoalConfig, SurfaceConfig
+from oripixel_gym.core.controller import CPGController, SurfaceLayout
+from oripixel_gym.core.geometry import yaw_of, yaw_quat
+from oripixel_gym.core.goal_task import (
+    CommandSchedule,
+    CPGCommand,
+    GoalTask,
+    PeriodMotion,
+    residual_params,
+    run_goal_episode,
+)
+from oripixel_gym.core.published import PUBLISHED_PARAMS
+from oripixel_gym.core.tasks import make_task
 from oripixel_gym.real.env import HARDWARE_INFO_KEY
 from oripixel_gym.real.errors import ServoHardwareError
-from oripixel_gym.real.replay import running_virtual_robot, sim_and_virtual_episode
-from oripixel_gym.real.virtual_servos import Faults
-from oripixel_gym.tasks import make_task
+from oripixel_gym.virtual.replay import running_virtual_robot, sim_and_virtual_episode
+from oripixel_gym.virtual.servos import Faults
 
 RATE = 20.0  # Hz, the hardware's control ticks
 KW = dict(**SMALL_SURFACE, decision_period=0.25, settle=0.5)

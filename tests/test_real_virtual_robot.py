@@ -1,4 +1,4 @@
-"""The virtual robot's command line: options derived from oripixel_gym.config, refused values.
+"""The virtual robot's command line: options derived from oripixel_gym.core.config, refused values.
 
 Every refusal here comes before the MuJoCo model is built, so these tests run in-process and fast.
 """
@@ -11,9 +11,9 @@ import re
 import pytest
 from small_envs import SMALL_SURFACE
 
-from oripixel_gym.config import check_setting, default_config
-from oripixel_gym.real.virtual_robot import ENV_OPTIONS, VirtualOriPixel, build_parser, main
-from oripixel_gym.real.virtual_servos import Faults
+from oripixel_gym.core.config import check_setting, default_config
+from oripixel_gym.virtual.robot import ENV_OPTIONS, VirtualOriPixel, build_parser, main
+from oripixel_gym.virtual.servos import Faults
 
 
 def refusal(capsys, *argv: str) -> str:

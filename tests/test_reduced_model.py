@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from oripixel_gym import PUBLISHED_PARAMS, PUBLISHED_TASK, BatchEvaluator
-from oripixel_gym.config import SurfaceConfig
-from oripixel_gym.model import build_model
-from oripixel_gym.objects import OBJECTS
+from oripixel_gym.core.config import SurfaceConfig
+from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.sim.model import build_model
 
 
 def test_reduced_model_has_fewer_dofs_and_welds():

@@ -9,10 +9,11 @@ import re
 import numpy as np
 import pytest
 
-from oripixel_gym import kinematics, report, sweeps
-from oripixel_gym.geometry import yaw_quat
-from oripixel_gym.kinematics import canfield_ik
-from oripixel_gym.tasks import AXIS_AZIMUTH
+from oripixel_gym.core import kinematics
+from oripixel_gym.core.geometry import yaw_quat
+from oripixel_gym.core.kinematics import canfield_ik
+from oripixel_gym.core.tasks import AXIS_AZIMUTH
+from oripixel_gym.experiments import report, sweeps
 
 CLAIMS = (
     "fast mode speed along Y", "fast mode speed along X", "smooth mode speed along Y", "smooth mode speed along X",

@@ -11,14 +11,14 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
+from small_envs import SMALL_SURFACE
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
-from oripixel_gym.constants import LEG_ANGLE_MAX, LEG_ANGLE_MIN, RETRACTED_LEG_ANGLE
-from oripixel_gym.controller import REST, CPGController
-from oripixel_gym.geometry import top_plate_rest_z, yaw_of
-from oripixel_gym.kinematics import canfield_ik
-from small_envs import SMALL_SURFACE
+from oripixel_gym.core.constants import LEG_ANGLE_MAX, LEG_ANGLE_MIN, RETRACTED_LEG_ANGLE
+from oripixel_gym.core.controller import REST, CPGController
+from oripixel_gym.core.geometry import top_plate_rest_z, yaw_of
+from oripixel_gym.core.kinematics import canfield_ik
 
 Y_SET = PUBLISHED_PARAMS["fast", "Y+"]  # drives world -Y (task y-); epsilon 0.217
 STEPS_PER_TICK = 20  # 100 Hz activation on 0.5 ms physics steps

@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from oripixel_gym import sweeps
-from oripixel_gym.cpg import validate_params
-from oripixel_gym.published import PUBLISHED_PARAMS
-from oripixel_gym.tasks import make_task
-from oripixel_gym.trial import TrialSettings
+from oripixel_gym.core.cpg import validate_params
+from oripixel_gym.core.published import PUBLISHED_PARAMS
+from oripixel_gym.core.tasks import make_task
+from oripixel_gym.core.trial import TrialSettings
+from oripixel_gym.experiments import sweeps
 
 
 def test_grids_are_the_papers():

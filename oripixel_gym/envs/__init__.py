@@ -1,8 +1,8 @@
 """Gymnasium environments of Ori-Pixel: ``OriPixel-v0`` (one CPG trial per episode) and
 ``OriPixelGoal-v0`` (closed loop, one decision per CPG period)."""
 
-from ..config import default_config
-from .common import jsonable
+from ..core.config import default_config
+from ..core.jsonable import jsonable
 from .oripixel_goal_v0 import OriPixelGoalEnv, goal_default_config
 from .oripixel_v0 import OriPixelEnv
 

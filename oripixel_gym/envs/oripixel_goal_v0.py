@@ -7,15 +7,24 @@ from typing import Any
 
 import numpy as np
 
-from ..config import PARTS, EnvConfig, GoalConfig, iter_settings
-from ..closed_loop import ClosedLoopSurface
-from ..geometry import yaw_of
-from ..goal_task import (ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalOfTask, GoalTask, PeriodMotion,
-                         goal_arguments)
-from ..simulation import SurfaceSimulator
-from ..tasks import default_start_xy
-from ..trial import context_info, object_left_surface
-from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, checked_reset_options
+from ..core.config import PARTS, EnvConfig, GoalConfig, iter_settings
+from ..core.env_api import check_normalized, checked_reset_options
+from ..core.geometry import yaw_of
+from ..core.goal_task import (
+    ACTION_NAMES,
+    GOAL_OPTIONS,
+    OBSERVATION_NAMES,
+    GoalOfTask,
+    GoalTask,
+    PeriodMotion,
+    goal_arguments,
+)
+from ..core.tasks import default_start_xy
+from ..core.trial import context_info, object_left_surface
+from ..sim.closed_loop import ClosedLoopSurface
+from ..sim.render import Rendering
+from ..sim.simulation import SurfaceSimulator
+from .common import EpisodeContext, SimulatedEnv
 
 __all__ = ["ACTION_NAMES", "OBSERVATION_NAMES", "OriPixelGoalEnv", "goal_default_config"]
 
@@ -39,9 +48,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     every decision period the policy sets a residual on a base parameter set, the world direction
     of travel and a rotation command. Every module's tilt azimuth follows its push direction by
     the four-axis rule of ``OriPixel-v0`` turned to any angle
-    (:func:`oripixel_gym.tasks.world_direction_azimuth`; a sweep in 30 deg steps moves object i
-    within 0.2 deg of the command, ``python -m oripixel_gym.envs.sweep``). Module activation is the paper's contact-ratio rule at
-    ``control_rate``. The simulation is ``OriPixel-v0``'s model; :mod:`oripixel_gym.closed_loop`
+    (:func:`oripixel_gym.core.tasks.world_direction_azimuth`; a sweep in 30 deg steps moves object i
+    within 0.2 deg of the command, ``python -m oripixel_gym.experiments.direction_sweep``). Module activation is the paper's contact-ratio rule at
+    ``control_rate``. The simulation is ``OriPixel-v0``'s model; :mod:`oripixel_gym.sim.closed_loop`
     does the stepping.
 
     ## Action space
@@ -88,7 +97,7 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``info["unhealthy_reason"]``). Truncated: ``max_time`` seconds of CPG.
 
     ## Arguments
-    Defaults in brackets. The goal env's own (:class:`oripixel_gym.config.GoalConfig`):
+    Defaults in brackets. The goal env's own (:class:`oripixel_gym.core.config.GoalConfig`):
     ``decision_period`` [s; None = one CPG cycle at the commanded frequency, 1.43 s for the
     default base set], ``max_time`` [30 s], ``base_params`` ["fast/Y+"; a published "mode/label",
     a ``best.json`` of ``oripixel-optimize`` or 8 numbers], ``residual_scale`` [0.1],

@@ -8,13 +8,22 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
-from ..config import EnvConfig
-from ..cpg import PARAM_NAMES, cpg_feasible, validate_params
-from ..evaluation import evaluate_trial
-from ..simulation import SurfaceSimulator
-from ..trial import (TrialResult, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
-                     trial_spaces)
-from .common import EpisodeContext, Rendering, SimulatedEnv, check_normalized, checked_reset_options, to_physical
+from ..core.config import EnvConfig
+from ..core.cpg import PARAM_NAMES, cpg_feasible, validate_params
+from ..core.env_api import check_normalized, checked_reset_options, to_physical
+from ..core.trial import (
+    TrialResult,
+    TrialSettings,
+    context_info,
+    context_observation,
+    infeasible_result,
+    score_trial,
+    trial_spaces,
+)
+from ..sim.evaluation import evaluate_trial
+from ..sim.render import Rendering
+from ..sim.simulation import SurfaceSimulator
+from .common import EpisodeContext, SimulatedEnv
 
 RESET_OPTIONS = ("start_xy", "start_yaw", "task")
 
@@ -89,8 +98,8 @@ class OriPixelEnv(SimulatedEnv):
     ``friction``, ``task`` (plain JSON types).
 
     ## Arguments
-    Every argument and its default is defined once in :mod:`oripixel_gym.config`
-    (``oripixel_gym.config.default_config()`` lists them):
+    Every argument and its default is defined once in :mod:`oripixel_gym.core.config`
+    (``oripixel_gym.core.config.default_config()`` lists them):
     ``task`` ({x+, x-, y+, y-, cw, ccw}, world directions; default y+), ``mode``, ``weights``,
     ``duration`` [s, 5], ``settle`` [s, 1], ``obj`` (Table II index "i".."iv", a BoxObject /
     CylinderObject or its dict; default "i"), ``start_xy`` [m], ``start_yaw`` [rad, 0],

@@ -4,7 +4,7 @@ Angles
 ------
 * ``theta`` [rad]: the IK / simulator leg angle (B joint elevation above the horizontal).
 * servo map angle ``s`` [deg]: the prototype's calibration of the kinematic model onto the servo,
-  :func:`~oripixel_gym.kinematics.servo_calibration_deg` ([0, 90] deg of theta -> [6, 60] deg).
+  :func:`~oripixel_gym.core.kinematics.servo_calibration_deg` ([0, 90] deg of theta -> [6, 60] deg).
 * raw position ``p`` [0 .. 1023, 300/1023 deg per unit]: what the XL-320 is sent and reports,
   ``p = zero + direction * s / (300/1023)``. ``zero`` is the raw position at map angle 0 deg and
   ``direction`` (+1 / -1) the sense in which the horn turns as the leg rises.
@@ -16,7 +16,7 @@ File format (JSON; :data:`DEFAULT_CALIBRATION_PATH` is the documented default)::
      "servos": [{"module": [ix, iy], "leg": k, "id": 1, "zero": 512.0, "direction": 1}, ...]}
 
 Servos are listed per module (ix, iy) and leg k (0..2, Eq. 1's leg order); the controller's
-servo order is ``3 * module + k`` with the module index of :func:`~oripixel_gym.geometry.module_index`,
+servo order is ``3 * module + k`` with the module index of :func:`~oripixel_gym.core.geometry.module_index`,
 the actuator order of the MuJoCo model.
 ``pose_transform`` maps motion-capture coordinates into the surface frame (module (0, 0) at the
 origin, x along columns): ``p_surface = Rz(yaw) p_mocap + translation`` [m, rad].
@@ -31,10 +31,10 @@ from typing import Any
 
 import numpy as np
 
-from .. import constants as C
-from ..config import check_setting
-from ..geometry import LEGS_PER_MODULE, module_index, module_position, quat_multiply, rotate_z, yaw_quat
-from ..kinematics import servo_calibration_deg, servo_calibration_inverse
+from ..core import constants as C
+from ..core.config import check_setting
+from ..core.geometry import LEGS_PER_MODULE, module_index, module_position, quat_multiply, rotate_z, yaw_quat
+from ..core.kinematics import servo_calibration_deg, servo_calibration_inverse
 from . import xl320
 
 FORMAT = "oripixel-calibration/1"
@@ -66,7 +66,7 @@ def _json_integer(value: Any, what: str) -> int:
 
 def servo_index(ix: int, iy: int, leg: int, rows: int) -> int:
     """Controller index ``3 k + leg`` of leg ``leg`` of module (ix, iy), ``k`` as in
-    :func:`~oripixel_gym.geometry.module_index`."""
+    :func:`~oripixel_gym.core.geometry.module_index`."""
     return LEGS_PER_MODULE * module_index(ix, iy, rows) + int(leg)
 
 
@@ -175,7 +175,7 @@ class Calibration:
         """Goal positions for leg angles ``theta`` [rad] (..., n): clamped to the servo range.
 
         Returns ``(raw, clamped)``: integer raw positions in [0, 1023] of the angles clamped to
-        :data:`~oripixel_gym.constants.SERVO_CTRL_RANGE`, and where a target had to be clamped.
+        :data:`~oripixel_gym.core.constants.SERVO_CTRL_RANGE`, and where a target had to be clamped.
         """
         theta = np.asarray(theta, float)
         lo, hi = C.SERVO_CTRL_RANGE

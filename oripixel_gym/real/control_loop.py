@@ -1,7 +1,7 @@
 """The hardware control loop: fixed-rate ticks on the monotonic clock with deadline scheduling.
 
 Tick ``i`` is due at ``t0 + i / rate``. At each tick the loop takes the latest object pose,
-asks a *command* for every leg angle (the CPG of :mod:`oripixel_gym.controller`, or the rest
+asks a *command* for every leg angle (the CPG of :mod:`oripixel_gym.core.controller`, or the rest
 pose), clamps the angles to the servo range, sends them in one sync write and reads the present
 positions back. A tick that has not finished by the next deadline is an *overrun*; deadlines
 missed entirely are skipped (the CPG time stays the wall-clock time of the tick) and counted.
@@ -17,10 +17,10 @@ from typing import Callable
 
 import numpy as np
 
-from .. import constants as C
-from ..controller import REST, CPGController, module_targets
-from ..geometry import LEGS_PER_MODULE, yaw_of
-from ..goal_task import PeriodTargets
+from ..core import constants as C
+from ..core.controller import REST, CPGController, module_targets
+from ..core.geometry import LEGS_PER_MODULE, yaw_of
+from ..core.goal_task import PeriodTargets
 from .bus import ServoBus
 from .calibration import Calibration
 from .errors import PoseStreamError

@@ -18,15 +18,22 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from .. import constants as C
-from ..config import TRIAL_PARTS, EnvConfig, SurfaceConfig
-from ..controller import CPGController, SurfaceLayout
-from ..cpg import cpg_feasible, validate_params
-from ..geometry import yaw_of
-from ..metrics import Trajectory
-from ..objects import SurfaceObject
-from ..trial import (Context, TrialSettings, context_info, context_observation, infeasible_result, score_trial,
-                     trial_spaces)
+from ..core import constants as C
+from ..core.config import TRIAL_PARTS, EnvConfig, SurfaceConfig
+from ..core.controller import CPGController, SurfaceLayout
+from ..core.cpg import cpg_feasible, validate_params
+from ..core.geometry import yaw_of
+from ..core.metrics import Trajectory
+from ..core.objects import SurfaceObject
+from ..core.trial import (
+    Context,
+    TrialSettings,
+    context_info,
+    context_observation,
+    infeasible_result,
+    score_trial,
+    trial_spaces,
+)
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command

@@ -28,8 +28,8 @@ from urllib.parse import urlparse
 
 import numpy as np
 
-from .. import constants as C
-from ..geometry import B_JOINT_HEIGHT, surface_extent
+from ..core import constants as C
+from ..core.geometry import B_JOINT_HEIGHT, surface_extent
 from .calibration import PoseTransform
 from .errors import PoseStreamError
 

@@ -1,0 +1,136 @@
+"""Hand-written controllers for ``OriPixelGoal-v0`` (and its hardware twin): the baselines of the hybrid agent.
+
+Both act on the env's observation alone (:data:`OBS`), so they run unchanged on the simulated and
+the real goal env, and :class:`ScriptedController` is also the prior the hybrid agent corrects
+(:class:`baselines.learning.hybrid.ResidualPrior`).
+
+* :class:`ScriptedController` — closed loop: every decision period it heads for the goal
+  (``direction`` = bearing of the goal) and turns in proportion to the yaw error, turning only
+  once the position error no longer dominates. The CPG residual is zero.
+* :class:`OpenLoopController` — the CPG run without feedback, as a user of the published sets
+  would: from the first observation it picks the yaw error and the direction once, turns on the
+  spot for ``|yaw error| / yaw_rate`` seconds (skipped if that is more than half the episode: an
+  object that hardly turns), heads along the direction for ``distance / speed`` seconds and then
+  stops (returns ``None``); ``speed`` and ``yaw_rate`` are calibrated in simulation with
+  :func:`calibrate_open_loop`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Protocol
+
+import gymnasium as gym
+import numpy as np
+
+from oripixel_gym.core.goal_task import ACTION_NAMES, OBSERVATION_NAMES
+
+OBS = {name: i for i, name in enumerate(OBSERVATION_NAMES)}
+ACTION_SIZE = len(ACTION_NAMES)  # 8 CPG residuals, direction, rotation
+DIRECTION, ROTATION = ACTION_NAMES.index("direction"), ACTION_NAMES.index("rotation")
+
+
+class GoalController(Protocol):
+    """``reset()`` at the start of an episode, then ``act(obs)`` every decision period; ``None`` means stop."""
+
+    def reset(self) -> None: ...
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None: ...
+
+
+def goal_errors(obs: np.ndarray) -> tuple[float, float, float]:
+    """Distance to the goal [m], bearing of the goal [rad, world frame] and yaw error [rad] from an observation."""
+    dx, dy = float(obs[OBS["goal_dx"]]), float(obs[OBS["goal_dy"]])
+    yaw_error = math.atan2(float(obs[OBS["yaw_error_sin"]]), float(obs[OBS["yaw_error_cos"]]))
+    return math.hypot(dx, dy), math.atan2(dy, dx), yaw_error
+
+
+def twist_action(bearing: float, rotation: float) -> np.ndarray:
+    """The action that heads along ``bearing`` [rad] with rotation command ``rotation`` in [-1, 1], no residual."""
+    action = np.zeros(ACTION_SIZE, np.float32)
+    action[DIRECTION] = bearing / math.pi
+    action[ROTATION] = float(np.clip(rotation, -1.0, 1.0))
+    return action
+
+
+@dataclass
+class ScriptedController:
+    """Re-picks direction and rotation from the pose error every decision period.
+
+    ``rotation = clip(yaw_error / yaw_full_turn, -1, 1) * w`` with ``w = 1`` once the object is within
+    ``turn_distance`` [m] of the goal, falling linearly to ``min_turn_share`` at ``3 turn_distance``:
+    far from the goal most of the push goes into translation.
+    """
+
+    yaw_full_turn: float = 0.10  # rad of yaw error that commands a full turn
+    turn_distance: float = 0.015  # m
+    min_turn_share: float = 0.3
+
+    def reset(self) -> None:
+        pass
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        distance, bearing, yaw_error = goal_errors(obs)
+        share = float(np.clip(1.0 - (distance - self.turn_distance) / (2.0 * self.turn_distance), self.min_turn_share, 1.0))
+        return twist_action(bearing, share * yaw_error / self.yaw_full_turn)
+
+
+@dataclass
+class OpenLoopController:
+    """Turn, then translate, each for the time the calibrated rates say; then stop."""
+
+    speed: float  # m/s of the base set heading straight (calibrated)
+    yaw_rate: float  # rad/s of the base set turning on the spot (calibrated)
+    decision_period: float  # s
+    max_decisions: int = 10_000  # longest plan (the episode's); a turn longer than half of it is skipped
+
+    def __post_init__(self):
+        for name in ("speed", "yaw_rate", "decision_period"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise ValueError(f"{name} must be a positive number, got {value!r}")
+        self._plan: list[np.ndarray] | None = None
+
+    def reset(self) -> None:
+        self._plan = None
+
+    def plan(self, obs: np.ndarray) -> list[np.ndarray]:
+        """The whole episode's actions, fixed from the first observation."""
+        distance, bearing, yaw_error = goal_errors(obs)
+        n_turn = int(round(abs(yaw_error) / self.yaw_rate / self.decision_period))
+        if n_turn > self.max_decisions // 2:
+            n_turn = 0  # a turn this slow does not fit the episode: head for the goal at once
+        n_move = min(self.max_decisions - n_turn, int(round(distance / self.speed / self.decision_period)))
+        return [twist_action(bearing, math.copysign(1.0, yaw_error))] * n_turn + [twist_action(bearing, 0.0)] * n_move
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        if self._plan is None:
+            self._plan = self.plan(obs)
+        return self._plan.pop(0) if self._plan else None
+
+
+def calibrate_open_loop(make_env: Callable[[], gym.Env], seconds: float = 4.0, seed: int = 0) -> dict[str, float]:
+    """Speed [m/s] heading +X and yaw rate [rad/s] turning counter-clockwise on the spot of the env's base set,
+    measured over ``seconds`` of CPG after the first decision period (the start-up transient)."""
+    env = make_env()
+    try:
+        rates = {}
+        for name, action in (("speed", twist_action(0.0, 0.0)), ("yaw_rate", twist_action(0.0, 1.0))):
+            env.reset(seed=seed, options={"goal_xy": (0.0, 0.0)})
+            _, _, _, _, info = env.step(action)
+            t0, xy0, yaw0 = info["time"], np.array(info["object_xy"]), info["object_yaw"]
+            yaws = [yaw0]
+            while info["time"] - t0 < seconds - 1e-9:
+                _, _, terminated, truncated, info = env.step(action)
+                yaws.append(info["object_yaw"])
+                if terminated or truncated:
+                    break
+            elapsed = info["time"] - t0
+            if name == "speed":
+                rates[name] = float(np.hypot(*(np.array(info["object_xy"]) - xy0)) / elapsed)
+            else:
+                rates[name] = float(abs(np.unwrap(yaws)[-1] - yaws[0]) / elapsed)
+        return rates
+    finally:
+        env.close()

@@ -1,0 +1,172 @@
+"""The hybrid agent: a Stable-Baselines3 policy over the CPG of ``OriPixelGoal-v0`` (needs the ``rl`` extra).
+
+The env already is the CPG half of the hybrid (PMTG style: the paper's CPG keeps running and every
+decision period the action sets residuals on a base parameter set, from HEBO's ``best.json`` or a
+published set, plus the direction of travel and a rotation command). This module adds the
+learning half:
+
+* :class:`ResidualPrior` (residual RL): the policy's action corrects a hand-written controller
+  (:class:`baselines.learning.controllers.ScriptedController`): ``direction = prior + direction_gain * a``
+  (wrapped onto [-1, 1]), ``rotation = clip(prior + rotation_gain * a)``, the CPG residuals are the
+  policy's own. With ``prior="none"`` the policy drives the env's action directly.
+* :class:`ScaledObservation`: the observation divided by fixed scales (no running statistics, so a
+  policy runs unchanged on the hardware twin, ``OriPixelRealGoal-v0``).
+* :func:`make_hybrid_env` builds one wrapped env; :func:`make_agent` the SAC or PPO learner.
+
+The same wrappers are applied at evaluation (``oripixel-evaluate-goal``) and on the hardware, so
+a saved SB3 model plus its ``train.json`` (the prior, gains and env arguments) is the whole agent.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.core.goal_task import OBSERVATION_NAMES
+
+from .controllers import DIRECTION, ROTATION, ScriptedController
+
+ALGORITHMS = ("sac", "ppo")
+PRIORS = ("scripted", "none")
+# Divisor of each observation entry of the goal envs (units as the observation's: m, m/s, rad/s, kg).
+OBSERVATION_SCALES = {"goal_dx": 0.1, "goal_dy": 0.1, "yaw_error_sin": 1.0, "yaw_error_cos": 1.0, "velocity_x": 0.03,
+                      "velocity_y": 0.03, "yaw_rate": 0.2, "object_x": 0.1, "object_y": 0.1, "phase_sin": 1.0,
+                      "phase_cos": 1.0, "size_x": 0.3, "size_y": 0.3, "size_z": 0.01, "mass": 0.3, "friction": 0.5}
+OBSERVATION_SCALE = np.array([OBSERVATION_SCALES[name] for name in OBSERVATION_NAMES], np.float32)
+
+
+@dataclass(frozen=True)
+class HybridConfig:
+    """How the learned policy is combined with the CPG (stored in ``train.json``)."""
+
+    prior: str = "scripted"  # "scripted" (residual RL on ScriptedController) or "none" (the policy acts alone)
+    direction_gain: float = 0.25  # policy's +-1 turns the prior's heading by +-0.25 pi rad
+    rotation_gain: float = 0.5  # policy's +-1 shifts the prior's rotation command by +-0.5
+
+    def __post_init__(self):
+        if self.prior not in PRIORS:
+            raise ValueError(f"prior must be one of {PRIORS}, got {self.prior!r}")
+        for name in ("direction_gain", "rotation_gain"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and 0.0 <= value <= 2.0):
+                raise ValueError(f"{name} = {value!r} is outside its valid range [0, 2]")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def combine_actions(prior_action: np.ndarray, policy_action: np.ndarray, config: HybridConfig) -> np.ndarray:
+    """The env's action: the policy's CPG residuals, the prior's heading turned by ``direction_gain``
+    times the policy's (wrapped onto [-1, 1]) and its rotation shifted by ``rotation_gain`` times the policy's."""
+    a = np.clip(np.asarray(policy_action, np.float32), -1.0, 1.0)
+    out = np.asarray(prior_action, np.float32).copy()
+    out[:DIRECTION] = a[:DIRECTION]
+    out[DIRECTION] = (out[DIRECTION] + config.direction_gain * a[DIRECTION] + 1.0) % 2.0 - 1.0
+    out[ROTATION] = np.clip(out[ROTATION] + config.rotation_gain * a[ROTATION], -1.0, 1.0)
+    return out
+
+
+def scale_observation(obs: np.ndarray) -> np.ndarray:
+    """A goal-env observation divided by :data:`OBSERVATION_SCALE` (float32)."""
+    return (np.asarray(obs, np.float32) / OBSERVATION_SCALE).astype(np.float32)
+
+
+class ScaledObservation(gym.ObservationWrapper):
+    """The observation divided by :data:`OBSERVATION_SCALE` (every entry of order 1)."""
+
+    def __init__(self, env: gym.Env):
+        super().__init__(env)
+        low, high = env.observation_space.low / OBSERVATION_SCALE, env.observation_space.high / OBSERVATION_SCALE
+        self.observation_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+
+    def observation(self, observation: np.ndarray) -> np.ndarray:
+        return scale_observation(observation)
+
+
+class ResidualPrior(gym.Wrapper):
+    """The policy's action as a correction of :class:`ScriptedController`'s action on the raw observation."""
+
+    def __init__(self, env: gym.Env, config: HybridConfig, prior: ScriptedController | None = None):
+        super().__init__(env)
+        self.config = config
+        self.prior = prior or ScriptedController()
+        self._obs: np.ndarray | None = None
+
+    def reset(self, **kwargs):
+        self._obs, info = self.env.reset(**kwargs)
+        self.prior.reset()
+        return self._obs, info
+
+    def combine(self, action: np.ndarray) -> np.ndarray:
+        """The env's action for the policy's ``action`` given the last observation."""
+        if self._obs is None:
+            raise RuntimeError("call reset() before step()")
+        return combine_actions(self.prior.act(self._obs), action, self.config)
+
+    def step(self, action):
+        env_action = self.combine(action)
+        self._obs, reward, terminated, truncated, info = self.env.step(env_action)
+        info["env_action"] = [float(v) for v in env_action]
+        return self._obs, reward, terminated, truncated, info
+
+
+class HybridPolicy:
+    """A trained agent as ``policy(obs) -> action`` on the raw observation and action of
+    ``OriPixelGoal-v0`` / ``OriPixelRealGoal-v0`` (what :func:`wrap_hybrid` does around the env,
+    done around the model instead); deterministic."""
+
+    def __init__(self, model, config: HybridConfig):
+        self.model, self.config = model, config
+        self.prior = ScriptedController()
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        action, _ = self.model.predict(scale_observation(obs), deterministic=True)
+        if self.config.prior == "none":
+            return np.asarray(action, np.float32)
+        return combine_actions(self.prior.act(obs), action, self.config)
+
+
+def wrap_hybrid(env: gym.Env, config: HybridConfig) -> gym.Env:
+    """``env`` (an ``OriPixelGoal-v0`` or its hardware twin) as the learner sees it."""
+    if config.prior == "scripted":
+        env = ResidualPrior(env, config)
+    return ScaledObservation(env)
+
+
+def make_hybrid_env(env_kwargs: dict[str, Any], config: dict[str, Any] | HybridConfig, env_id: str = "OriPixelGoal-v0") -> gym.Env:
+    """One hybrid env (module-level, so ``SubprocVecEnv`` workers can build it)."""
+    config = config if isinstance(config, HybridConfig) else HybridConfig(**config)
+    return wrap_hybrid(gym.make(env_id, **env_kwargs), config)
+
+
+def make_agent(algo: str, venv, seed: int, tensorboard_log: str | None = None, **overrides):
+    """A fresh SAC or PPO learner on ``venv`` (CPU, MLP policy); ``overrides`` replace the defaults below."""
+    from stable_baselines3 import PPO, SAC
+
+    if algo == "sac":
+        kwargs = dict(learning_rate=3e-4, buffer_size=200_000, learning_starts=1_000, batch_size=256, gamma=0.98,
+                      train_freq=1, gradient_steps=1, policy_kwargs=dict(net_arch=[128, 128]))
+        cls = SAC
+    elif algo == "ppo":
+        # log_std_init -1: exploration std 0.37; the initial mean is about 0, so the untrained agent is the prior
+        kwargs = dict(learning_rate=3e-4, n_steps=512, batch_size=128, n_epochs=5, gamma=0.98, gae_lambda=0.95,
+                      policy_kwargs=dict(net_arch=[128, 128], log_std_init=-1.0))
+        cls = PPO
+    else:
+        raise ValueError(f"algo must be one of {ALGORITHMS}, got {algo!r}")
+    kwargs.update(overrides)
+    return cls("MlpPolicy", venv, seed=seed, device="cpu", verbose=0, tensorboard_log=tensorboard_log, **kwargs)
+
+
+def load_agent(path: str, algo: str, venv=None):
+    """A saved SAC / PPO model (``.zip``) on ``venv`` (None: for prediction only)."""
+    from stable_baselines3 import PPO, SAC
+
+    if algo not in ALGORITHMS:
+        raise ValueError(f"algo must be one of {ALGORITHMS}, got {algo!r}")
+    return (SAC if algo == "sac" else PPO).load(path, env=venv, device="cpu")

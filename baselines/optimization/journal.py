@@ -1,0 +1,326 @@
+"""The files of an optimisation run, written as it goes.
+
+A run folder holds:
+
+``run.json``
+    the run's configuration (optimiser, budget, batch, seed, early stopping, env arguments,
+    search space), written once at the start; ``--resume`` reads it.
+``journal.jsonl``
+    one JSON line per evaluation, appended and fsync'd as each evaluation finishes (within a
+    batch, in completion order): ``i`` (evaluation index), ``batch``, ``params`` (the 8 CPG
+    parameters by name, env units), ``x`` (the optimiser's own coordinates), ``reward``, ``J``,
+    ``feasible``, ``healthy`` and ``unhealthy_reason`` (the simulation's health check; older
+    journals lack them and read as healthy), ``object_left_surface``, every metric of the env's
+    ``info`` (``v`` [m/s], ``speed`` [m/s], ``omega`` [rad/s], ``max_roll``, ``max_pitch`` [rad],
+    ``max_z``, ``z_std`` [m], ``displacement_x``, ``displacement_y`` [m], ``yaw_change`` [rad],
+    ``mean_active_modules``), ``reward_terms``, ``seed``, ``wall_time`` [s] (the evaluation's own)
+    and ``timestamp`` (Unix s).
+``pending_batch.json``
+    the batch being evaluated (its coordinates and the optimiser state right after it was
+    asked), replaced atomically before each batch, removed when the run completes; with the
+    journal it lets a killed run finish that batch without asking again.
+``best.json``, ``evaluations.csv``, ``convergence.png``
+    the best evaluation, the journal as a table sorted by ``i``, and the best reward so far
+    against evaluations; rewritten at the end of every batch and at the end of the run.
+``run.lock``
+    present while a process writes the run (:mod:`oripixel_gym.run_folder.lock`).
+
+A line or file that is not what this module writes is a :class:`JournalError` naming the file
+(and the line): no malformed or non-finite result ever reaches an optimiser.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import numbers
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from oripixel_gym.core.cpg import PARAM_NAMES
+from oripixel_gym.core.metrics import METRIC_NAMES
+from oripixel_gym.core.trial import TrialResult
+
+RUN_FILE = "run.json"
+JOURNAL_FILE = "journal.jsonl"
+PENDING_FILE = "pending_batch.json"
+BEST_FILE = "best.json"
+CSV_FILE = "evaluations.csv"
+PLOT_FILE = "convergence.png"
+
+INFO_FIELDS = ("J", "feasible", "healthy", "unhealthy_reason", "object_left_surface", *METRIC_NAMES,
+               "mean_active_modules")
+# What a record holds for an info field the env did not report (the health check is newer than
+# some journals): healthy, no reason; any other field 0.
+INFO_DEFAULTS: dict[str, Any] = {"healthy": True, "unhealthy_reason": None}
+
+
+class JournalError(RuntimeError):
+    """A run folder's files are inconsistent (a corrupt line, a duplicate index, ...)."""
+
+
+def write_json_atomic(path: Path, data: Any) -> None:
+    """Write ``data`` as JSON to ``path`` so that a reader sees the old or the new file, never half."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", encoding="utf-8") as fh:
+        json.dump(data, fh, indent=2)
+        fh.write("\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def read_json(path: Path) -> Any:
+    """The JSON document in ``path``; :class:`JournalError` naming the file if it is not valid JSON."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise JournalError(f"{path}: not valid JSON ({exc})") from exc
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays as JSON-ready Python values."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def evaluation_record(i: int, batch: int, params: np.ndarray, coords: np.ndarray, result: TrialResult,
+                      seed: int, wall_time: float) -> dict[str, Any]:
+    """The journal line of evaluation ``i``."""
+    info = result.info
+    record: dict[str, Any] = {
+        "i": int(i), "batch": int(batch),
+        "params": {name: float(v) for name, v in zip(PARAM_NAMES, np.asarray(params, float))},
+        "x": [float(v) for v in np.asarray(coords, float)],
+        "reward": float(result.reward),
+    }
+    record.update({name: _plain(info.get(name, INFO_DEFAULTS.get(name, 0.0))) for name in INFO_FIELDS})
+    record["reward_terms"] = _plain(info.get("reward_terms", {}))
+    record.update(seed=int(seed), wall_time=float(wall_time), timestamp=time.time())
+    return record
+
+
+def params_vector(record: dict[str, Any]) -> np.ndarray:
+    """The 8 CPG parameters of a journal record, ordered as ``PARAM_NAMES``."""
+    return np.array([record["params"][name] for name in PARAM_NAMES], dtype=float)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def _is_finite(value: Any) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def checked_evaluation(record: dict[str, Any]) -> dict[str, Any]:
+    """``record`` checked as a line :func:`evaluation_record` writes, the health fields filled in
+    where an older journal lacks them; ``ValueError`` naming the first bad field.
+
+    What an optimiser is told or a resume relies on must be there and finite: ``batch`` and
+    ``seed`` (integers >= 0; ``i`` is checked on every line read), ``x``, every parameter,
+    ``reward`` and ``J``; ``feasible`` and ``healthy`` are booleans. Metrics may be NaN (an
+    unhealthy trial keeps them as measured).
+    """
+    for name in ("batch", "seed"):
+        if not _is_int(record.get(name)) or record[name] < 0:
+            raise ValueError(f"{name} must be an integer >= 0, got {record.get(name)!r}")
+    x = record.get("x")
+    if not isinstance(x, list) or not x or not all(_is_finite(v) for v in x):
+        raise ValueError(f"x must be a non-empty list of finite numbers, got {x!r}")
+    params = record.get("params")
+    if not isinstance(params, dict) or not all(_is_finite(params.get(name)) for name in PARAM_NAMES):
+        raise ValueError(f"params must map each of {list(PARAM_NAMES)} to a finite number, got {params!r}")
+    for name in ("reward", "J"):
+        if not _is_finite(record.get(name)):
+            raise ValueError(f"{name} must be a finite number, got {record.get(name)!r}")
+    if not isinstance(record.get("feasible"), bool):
+        raise ValueError(f"feasible must be true or false, got {record.get('feasible')!r}")
+    record = {**record, **{name: record.get(name, default) for name, default in INFO_DEFAULTS.items()}}
+    if not isinstance(record["healthy"], bool):
+        raise ValueError(f"healthy must be true or false, got {record['healthy']!r}")
+    if record["unhealthy_reason"] is not None and not isinstance(record["unhealthy_reason"], str):
+        raise ValueError(f"unhealthy_reason must be a string or null, got {record['unhealthy_reason']!r}")
+    return record
+
+
+RecordCheck = Callable[[dict[str, Any]], dict[str, Any]]
+
+
+def _journal_line(line: bytes) -> dict[str, Any]:
+    """One line's record: a JSON object with an integer index ``i`` >= 0 (``json.JSONDecodeError``
+    if not JSON, ``ValueError`` if not such an object)."""
+    record = json.loads(line)
+    if not isinstance(record, dict):
+        raise ValueError(f"not a JSON object but {line[:40].decode('utf-8', 'replace')!r}")
+    if not _is_int(record.get("i")) or record["i"] < 0:
+        raise ValueError(f"no evaluation index: i must be an integer >= 0, got {record.get('i')!r}")
+    return record
+
+
+def read_journal(path: Path, repair: bool = False, check: RecordCheck | None = None) -> list[dict[str, Any]]:
+    """The records of a journal file in index order (none if it does not exist).
+
+    A last line that a kill left unfinished (no newline, or not valid JSON) is ignored, and with
+    ``repair`` cut off the file; any other bad line (not JSON, not an object with an integer
+    ``i``, or refused by ``check``, e.g. :func:`checked_evaluation`, which may also fill it in),
+    or an index seen twice, is a :class:`JournalError` naming the file and the line.
+    """
+    path = Path(path)
+    if not path.exists():
+        return []
+    data = path.read_bytes()
+    lines = data.split(b"\n")
+    complete, tail = lines[:-1], lines[-1]  # tail: bytes after the last newline
+    records, good_bytes = [], 0
+    for n, line in enumerate(complete):
+        try:
+            record = _journal_line(line)
+        except json.JSONDecodeError as exc:
+            if n == len(complete) - 1 and not tail:
+                break  # a final line cut short and newline-terminated by chance: drop it
+            raise JournalError(f"{path}: line {n + 1} is not valid JSON ({exc})") from exc
+        except ValueError as exc:
+            raise JournalError(f"{path}: line {n + 1}: {exc}") from exc
+        if check is not None:
+            try:
+                record = check(record)
+            except ValueError as exc:
+                raise JournalError(f"{path}: line {n + 1} (evaluation {record['i']}): {exc}") from exc
+        records.append(record)
+        good_bytes += len(line) + 1
+    if repair and good_bytes != len(data):
+        with open(path, "r+b") as fh:  # drop the unfinished last line before appending
+            fh.truncate(good_bytes)
+            fh.flush()
+            os.fsync(fh.fileno())
+    by_index: dict[int, dict[str, Any]] = {}
+    for record in records:
+        if record["i"] in by_index:
+            raise JournalError(f"{path}: evaluation {record['i']} appears twice")
+        by_index[record["i"]] = record
+    return [by_index[i] for i in sorted(by_index)]
+
+
+class Journal:
+    """Append-only JSON-lines journal of evaluations, one ``fsync`` per line.
+
+    Opening an existing journal reads it and cuts off a last line that a kill left unfinished
+    (see :func:`read_journal`). ``check`` (e.g. :func:`checked_evaluation`) vets every record
+    read and every record appended.
+    """
+
+    def __init__(self, path: Path, check: RecordCheck | None = None):
+        self.path = Path(path)
+        self._check = check
+        self._by_index = {r["i"]: r for r in read_journal(self.path, repair=True, check=check)}
+        self._fh = open(self.path, "a", encoding="utf-8")
+
+    def append(self, record: dict[str, Any]) -> None:
+        """Write one evaluation and make it durable before returning."""
+        if record["i"] in self._by_index:
+            raise JournalError(f"evaluation {record['i']} is already in the journal")
+        if self._check is not None:
+            try:
+                record = self._check(record)
+            except ValueError as exc:
+                raise JournalError(f"evaluation {record['i']} cannot be journaled: {exc}") from exc
+        self._fh.write(json.dumps(record) + "\n")
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+        self._by_index[record["i"]] = record
+
+    @property
+    def records(self) -> list[dict[str, Any]]:
+        """Every evaluation so far, in index order."""
+        return [self._by_index[i] for i in sorted(self._by_index)]
+
+    def __contains__(self, i: int) -> bool:
+        return i in self._by_index
+
+    def __len__(self) -> int:
+        return len(self._by_index)
+
+    def close(self) -> None:
+        self._fh.close()
+
+
+def best_record(records: Iterable[dict[str, Any]]) -> dict[str, Any] | None:
+    """The record with the highest reward (the earliest on ties), or None."""
+    best = None
+    for record in records:
+        if best is None or record["reward"] > best["reward"]:
+            best = record
+    return best
+
+
+def best_so_far(records: list[dict[str, Any]]) -> np.ndarray:
+    """Best reward after each evaluation, records in index order."""
+    return np.maximum.accumulate(np.array([r["reward"] for r in records], dtype=float))
+
+
+CSV_COLUMNS = ("i", "batch", *PARAM_NAMES, "reward", *INFO_FIELDS, "seed", "wall_time", "timestamp")
+
+
+def write_csv(records: list[dict[str, Any]], path: Path) -> None:
+    """The journal as a CSV table, one row per evaluation in index order, parameters as columns."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="", encoding="utf-8") as fh:
+        writer = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        for record in records:
+            writer.writerow({**record, **record["params"]})
+    os.replace(tmp, path)
+
+
+@dataclass(frozen=True)
+class PendingBatch:
+    """The batch being evaluated: where it starts, the optimiser's coordinates, its state after asking."""
+
+    batch: int
+    start: int
+    coords: np.ndarray
+    state: dict[str, Any]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"batch": self.batch, "start": self.start, "x": self.coords.tolist(), "state": self.state}
+
+    @classmethod
+    def from_json(cls, data: Any) -> "PendingBatch":
+        """The batch ``to_json`` wrote; ``ValueError`` naming the first field that is not what it writes."""
+        if not isinstance(data, dict):
+            raise ValueError(f"not a JSON object but {type(data).__name__}")
+        for name in ("batch", "start"):
+            if not _is_int(data.get(name)) or data[name] < 0:
+                raise ValueError(f"{name} must be an integer >= 0, got {data.get(name)!r}")
+        try:
+            coords = np.array(data.get("x"), dtype=float)
+        except (TypeError, ValueError):
+            coords = np.empty(0)
+        if coords.ndim != 2 or not coords.size or not np.all(np.isfinite(coords)):
+            raise ValueError(f"x must be a non-empty table of finite numbers, got {data.get('x')!r}")
+        if not isinstance(data.get("state"), dict):
+            raise ValueError(f"state must be a JSON object, got {data.get('state')!r}")
+        return cls(int(data["batch"]), int(data["start"]), coords, dict(data["state"]))
+
+    @classmethod
+    def read(cls, path: Path) -> "PendingBatch":
+        """The pending batch in ``path``; :class:`JournalError` naming the file if it is not one."""
+        try:
+            return cls.from_json(read_json(path))
+        except ValueError as exc:
+            raise JournalError(f"{path}: not a pending batch: {exc}") from exc

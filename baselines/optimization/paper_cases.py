@@ -1,0 +1,395 @@
+"""Every case the paper optimised, as named runs: one command runs them all and writes the table.
+
+Cases (task, mode): ``fast-x+``, ``fast-x-``, ``fast-y+``, ``fast-y-``, ``smooth-x+``, ``smooth-x-``,
+``smooth-y+``, ``smooth-y-``, ``rotation-cw``, ``rotation-ccw``. Each (case, optimiser, seed) is an
+ordinary run folder ``OUT/<case>/<optimizer>-seed<seed>`` (run the same command again to continue
+an interrupted table; ``oripixel-optimize --resume --out`` continues one run). The search uses the
+fast physics preset and, by default, a budget of simulated trials (``--infeasible free``, see
+:mod:`baselines.optimization.runner`; cap 40 x budget suggestions, 60 x for rotation, whose workspace is
+smaller); the best set of every complete run is then re-scored with the paper physics
+(``--rescore-physics paper``). Each case's J is in its mode's cost units (smooth: mm-deg, see
+``cost_units``). References: the published set scored in the same env (both physics) where one
+exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's figures from the paper (smooth:
+20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
+
+Writes ``OUT/table.md`` and ``OUT/table.json`` (medians over seeds, references, paper-physics
+re-scores, wall times, the best sets with psi in degrees too) and ``OUT/<case>/convergence.png``
+(median and range over seeds of the best reward against simulated trials).
+
+Example (all cores; ``--backend ray --address auto`` for a cluster)::
+
+    python -m baselines.optimization.paper_cases --out runs/paper-cases --seeds 0 1 2 --optimizers hebo random \\
+        --budget 200 --cases fast-x+ fast-y- --rescore-physics paper
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from oripixel_gym.core.config import TrialConfig
+from oripixel_gym.core.cpg import PARAM_NAMES
+from oripixel_gym.core.published import PUBLISHED_PARAMS
+from oripixel_gym.run_folder.lock import RunLockedError
+from oripixel_gym.sim.evaluation import BatchEvaluator
+
+from .cli import add_execution_options, cli_message
+from .compare import curve, published_label
+from .journal import RUN_FILE, JournalError, params_vector, read_json, write_json_atomic
+from .optimizers import OPTIMIZER_NAMES
+from .plots import plot_median_curves
+from .run_config import INFEASIBLE_MODES, RunConfig, validate_execution
+from .runner import OptimizationResult, create_run, load_run, resume
+
+CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search needs 8 on y-, 12 on x+)
+# Rotation: 4.4 % of Table I's box is feasible for cw / ccw (5000 uniform points), so random search
+# needs about 23 suggestions per simulated trial; 60 x leaves it 2.6 times that (12000 at budget 200).
+ROTATION_CAP_FACTOR = 60
+
+
+@dataclass(frozen=True)
+class Case:
+    """One optimisation of the paper: a task in a mode, and what the paper reports for it."""
+
+    name: str
+    task: str
+    mode: str
+    prototype: tuple[str, float] | None = None  # (metric, value) the paper's prototype measured
+    cap_factor: int = CAP_FACTOR  # default cap on suggestions when only simulated trials count, times the budget
+
+    @property
+    def metric(self) -> str:
+        """The figure the table reports: ``v`` [mm/s] for translations, ``omega`` [rad/s] for rotation."""
+        return "omega" if self.mode == "rotation" else "v"
+
+
+CASES: dict[str, Case] = {c.name: c for c in (
+    Case("fast-x+", "x+", "fast"), Case("fast-x-", "x-", "fast"),
+    Case("fast-y+", "y+", "fast"), Case("fast-y-", "y-", "fast"),
+    Case("smooth-x+", "x+", "smooth", ("v", 0.017)), Case("smooth-x-", "x-", "smooth", ("v", 0.017)),
+    Case("smooth-y+", "y+", "smooth", ("v", 0.020)), Case("smooth-y-", "y-", "smooth", ("v", 0.020)),
+    Case("rotation-cw", "cw", "rotation", ("omega", 0.079), ROTATION_CAP_FACTOR),
+    Case("rotation-ccw", "ccw", "rotation", ("omega", 0.063), ROTATION_CAP_FACTOR),
+)}
+# The cases the authors published a parameter set for (in our env's directions, PUBLISHED_TASK).
+PUBLISHED_CASES = tuple(name for name, c in CASES.items() if published_label(c.task, c.mode) is not None)
+
+TABLE_MD, TABLE_JSON, REFERENCE_FILE, RESCORE_FILE, TIMINGS_FILE = (
+    "table.md", "table.json", "reference.json", "rescore.json", "timings.json")
+DEG = 180.0 / math.pi
+
+
+def case_env(case: Case, physics: str) -> dict[str, Any]:
+    """The env ``case`` runs in with ``physics``, its cost units resolved (the caches are keyed by it)."""
+    units = TrialConfig(task=case.task, mode=case.mode).resolved_cost_units()
+    return {"task": case.task, "mode": case.mode, "physics": physics, "cost_units": units}
+
+
+def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace) -> RunConfig:
+    cap = args.max_suggestions
+    if cap is None and args.infeasible != "count":
+        cap = case.cap_factor * args.budget
+    return RunConfig(env=case_env(case, args.physics), optimizer=optimizer,
+                     budget=args.budget, batch=args.batch, seed=seed, infeasible=args.infeasible,
+                     max_suggestions=cap).validated()
+
+
+def run_folder(out: Path, case: Case, optimizer: str, seed: int) -> Path:
+    return out / case.name / f"{optimizer}-seed{seed}"
+
+
+def prepare(folder: Path, config: RunConfig) -> None:
+    """Create the run folder, or check that the one there is this run (``ValueError`` if not)."""
+    if (folder / RUN_FILE).exists():
+        if load_run(folder) != config:
+            raise ValueError(f"out {str(folder)!r} holds a run with other settings; use another --out")
+    else:
+        create_run(folder, config)
+
+
+def figures(info: dict[str, Any], reward: float) -> dict[str, float]:
+    return {"reward": float(reward), "v": float(info["v"]), "omega": float(info["omega"]),
+            "feasible": bool(info["feasible"]), "healthy": bool(info.get("healthy", True))}
+
+
+def score_sets(env: dict[str, Any], params: list[np.ndarray], workers: int) -> list[dict[str, float]]:
+    """Figures of parameter sets in ``env`` (one trial each, in parallel)."""
+    with BatchEvaluator(workers=min(workers, max(1, len(params))), **env) as evaluator:
+        return [figures(r.info, r.reward) for r in evaluator.evaluate(params)]
+
+
+def reference(out: Path, case: Case, physics: Sequence[str], workers: int) -> dict[str, Any]:
+    """The published set's figures in this env for each physics (cached), or the prototype's."""
+    label = published_label(case.task, case.mode)
+    entry: dict[str, Any] = {"label": label, "prototype": None if case.prototype is None else
+                             {"metric": case.prototype[0], "value": case.prototype[1]}, "published": {}}
+    if label is None:
+        return entry
+    path = out / case.name / REFERENCE_FILE
+    cached = read_json(path) if path.exists() else {}
+    params = PUBLISHED_PARAMS[(case.mode, label)]
+    for name in physics:
+        env = case_env(case, name)
+        if cached.get(name, {}).get("params") != params.tolist() or cached[name].get("env") != env:
+            cached[name] = {"env": env, "params": params.tolist(), **score_sets(env, [params], 1)[0]}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(path, cached)
+    entry["published"] = cached
+    return entry
+
+
+def rescore(out: Path, case: Case, runs: dict[str, OptimizationResult], physics: str,
+            workers: int) -> dict[str, dict[str, Any]]:
+    """The best set of each complete run scored with ``physics`` (cached in ``<case>/rescore.json``)."""
+    path = out / case.name / RESCORE_FILE
+    cached = read_json(path) if path.exists() else {}
+    env = case_env(case, physics)
+    todo = {}
+    for key, r in runs.items():
+        if r.complete and r.records:
+            have = cached.get(key, {})
+            if have.get("params") != r.best_params.tolist() or have.get("env") != env:
+                todo[key] = r.best_params
+    if todo:
+        for (key, params), scored in zip(todo.items(), score_sets(env, list(todo.values()), workers)):
+            cached[key] = {"physics": physics, "env": env, "params": params.tolist(), **scored}
+        write_json_atomic(path, cached)
+    return cached
+
+
+def _median(values: list[float]) -> float | None:
+    return float(np.median(values)) if values else None
+
+
+def summarize_case(case: Case, runs: dict[str, dict[int, OptimizationResult]], budget: int,
+                   ref: dict[str, Any], rescored: dict[str, dict[str, Any]] | None,
+                   timings: dict[str, float], physics: str) -> dict[str, Any]:
+    """One case's row of the table: per optimiser the best of each complete run (search physics),
+    its re-score, the medians over seeds, and the wall time of each run."""
+    row: dict[str, Any] = {"case": case.name, "task": case.task, "mode": case.mode, "metric": case.metric,
+                           "reference": ref, "optimizers": {}}
+    for name, by_seed in runs.items():
+        done = {seed: r for seed, r in by_seed.items() if r.complete and r.records}
+        seeds = []
+        for seed, r in sorted(done.items()):
+            best = r.best
+            key = f"{name}-seed{seed}"
+            seeds.append({"seed": seed, "reward": float(best["reward"]), "v": float(best["v"]),
+                          "omega": float(best["omega"]), "simulated": r.n_simulated, "suggestions": len(r.records),
+                          "projected": r.n_projected, "capped": r.capped, "wall_s": timings.get(key),
+                          "params": dict(zip(PARAM_NAMES, params_vector(best).tolist())),
+                          "rescore": None if rescored is None else rescored.get(key)})
+        published = ref["published"].get(physics)
+        beats = None
+        if published and seeds:
+            beats = [s["reward"] >= published["reward"] for s in seeds]
+        row["optimizers"][name] = {
+            "seeds": seeds, "incomplete": sorted(set(by_seed) - set(done)),
+            "median_reward": _median([s["reward"] for s in seeds]),
+            "median_metric": _median([s[case.metric] for s in seeds]),
+            "median_rescore_metric": _median([s["rescore"][case.metric] for s in seeds if s["rescore"]]),
+            "median_rescore_reward": _median([s["rescore"]["reward"] for s in seeds if s["rescore"]]),
+            "median_wall_s": _median([s["wall_s"] for s in seeds if s["wall_s"] is not None]),
+            "beats_published": beats,
+        }
+    return row
+
+
+def _metric_text(case_metric: str, value: float | None) -> str:
+    if value is None:
+        return "-"
+    return f"{value * 1000:.2f} mm/s" if case_metric == "v" else f"{value:.4f} rad/s"
+
+
+def format_markdown(table: dict[str, Any]) -> str:
+    """The table as markdown: medians per case and optimiser next to the references, then the best sets."""
+    opts = table["optimizers"]
+    search, paper = table["physics"], table["rescore_physics"]
+    head = ["case", "reference", f"published ({search})", f"published ({paper})"]
+    for name in opts:
+        head += [f"{name} median ({search})", f"{name} median ({paper} re-score)", f"{name} seeds"]
+    head += ["hebo >= published, per seed" if "hebo" in opts else "", "wall s / run (median)"]
+    lines = [f"Budget {table['budget']} simulated trials, batch {table['batch']}, infeasible={table['infeasible']}, "
+             f"search physics {search}. Figures: v along the task [mm/s] (fast, smooth), omega [rad/s] "
+             f"(rotation), of each run's best-reward set; median over the complete seeds.", "",
+             "| " + " | ".join(h for h in head if h) + " |", "|" + "---|" * len([h for h in head if h])]
+    for row in table["cases"]:
+        ref, m = row["reference"], row["metric"]
+        proto = ref["prototype"]
+        ref_text = " / ".join(([f"published {ref['label']}"] if ref["label"] else [])
+                              + ([f"prototype {_metric_text(proto['metric'], proto['value'])}"] if proto else [])) or "-"
+        pub = ref["published"]
+        cells = [row["case"], ref_text, _metric_text(m, pub.get(search, {}).get(m)) if pub else "-",
+                 _metric_text(m, pub.get(paper, {}).get(m)) if pub and paper else "-"]
+        walls = []
+        for name in opts:
+            o = row["optimizers"].get(name)
+            if o is None:
+                cells += ["-", "-", "0"]
+                continue
+            cells += [_metric_text(m, o["median_metric"]), _metric_text(m, o["median_rescore_metric"]),
+                      f"{len(o['seeds'])}" + (f" (+{len(o['incomplete'])} incomplete)" if o["incomplete"] else "")]
+            if o["median_wall_s"] is not None:
+                walls.append(f"{name} {o['median_wall_s']:.0f}")
+        if "hebo" in opts:
+            beats = row["optimizers"].get("hebo", {}).get("beats_published")
+            cells.append("-" if beats is None else " ".join("yes" if b else "NO" for b in beats))
+        cells.append(", ".join(walls) or "-")
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", "Best sets (the best complete run of the first optimiser per case, search physics):", "",
+              "| case | optimizer, seed | h_amp [mm] | psi_amp [rad] (deg) | f [Hz] | h_0 [mm] | psi_0 [rad] (deg) "
+              "| sigma [rad] | phi [rad] | epsilon | figure | reward |", "|" + "---|" * 12]
+    for row in table["cases"]:
+        best = None
+        for name in opts:
+            for s in row["optimizers"].get(name, {}).get("seeds", []):
+                if best is None or s["reward"] > best[1]["reward"]:
+                    best = (name, s)
+            if best is not None:
+                break
+        if best is None:
+            continue
+        name, s = best
+        p = s["params"]
+        lines.append(f"| {row['case']} | {name}, {s['seed']} | {p['h_amp'] * 1000:.2f} | {p['psi_amp']:.4f} "
+                     f"({p['psi_amp'] * DEG:.2f}) | {p['f']:.4f} | {p['h_0'] * 1000:.2f} | {p['psi_0']:.4f} "
+                     f"({p['psi_0'] * DEG:.2f}) | {p['sigma']:.4f} | {p['phi']:.4f} | {p['epsilon']:.4f} "
+                     f"| {_metric_text(row['metric'], s[row['metric']])} | {s['reward']:.5f} |")
+    return "\n".join(lines) + "\n"
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m baselines.optimization.paper_cases",
+                                description="Optimise every case of the paper (fast and smooth along +-X, +-Y; "
+                                            "rotation cw, ccw) and tabulate the best sets.")
+    p.add_argument("--out", required=True, type=Path, help="folder of the table (one run folder per run)")
+    p.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES), help="cases (default: all)")
+    p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=["hebo", "random"],
+                   help="optimisers (default: hebo random)")
+    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
+    p.add_argument("--budget", type=int, default=200, help="simulated trials per run (default: 200)")
+    p.add_argument("--batch", type=int, default=8, help="suggestions per optimiser step (default: 8)")
+    p.add_argument("--infeasible", choices=INFEASIBLE_MODES, default="free",
+                   help="what an infeasible suggestion costs (default: free, the budget counts simulated trials; "
+                        "see oripixel-optimize --help)")
+    p.add_argument("--max-suggestions", type=int,
+                   help=f"cap on suggestions per run, every case (default: {CAP_FACTOR} x budget, "
+                        f"{ROTATION_CAP_FACTOR} x for rotation: random search needs about 1 / (feasible fraction), "
+                        f"12 for fast x+, 23 for rotation)")
+    p.add_argument("--physics", choices=("fast", "paper"), default="fast", help="physics of the search (default: fast)")
+    p.add_argument("--rescore-physics", choices=("paper", "fast", "none"), default="paper",
+                   help="physics the best sets are re-scored with (default: paper; none: no re-score)")
+    p.add_argument("--table-only", action="store_true", help="write the table from the run folders, run nothing")
+    add_execution_options(p)
+    return p
+
+
+def load_result(folder: Path) -> OptimizationResult | None:
+    """What a run folder holds so far, without running it (None if the run was never started)."""
+    from .journal import JOURNAL_FILE, checked_evaluation, read_journal
+
+    if not (folder / RUN_FILE).exists():
+        return None
+    config = load_run(folder)
+    records = read_journal(folder / JOURNAL_FILE, check=checked_evaluation)
+    best = folder / "best.json"
+    info = read_json(best) if best.exists() else {}
+    complete = bool(info.get("complete", False)) and info.get("evaluations") == len(records)
+    return OptimizationResult(folder, config, records, complete, bool(info.get("stopped_early", False)),
+                              bool(info.get("capped", False)))
+
+
+def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
+    rescore_physics = None if args.rescore_physics == "none" else args.rescore_physics
+    physics = [args.physics] + ([rescore_physics] if rescore_physics and rescore_physics != args.physics else [])
+    table: dict[str, Any] = {"budget": args.budget, "batch": args.batch, "infeasible": args.infeasible,
+                             "physics": args.physics, "rescore_physics": rescore_physics,
+                             "optimizers": list(args.optimizers), "seeds": list(args.seeds), "cases": []}
+    for name in args.cases:
+        case = CASES[name]
+        runs = {opt: {} for opt in args.optimizers}
+        for opt in args.optimizers:
+            for seed in args.seeds:
+                folder = run_folder(args.out, case, opt, seed)
+                result = load_result(folder)
+                if result is not None and result.config != run_config(case, opt, seed, args):
+                    print(f"paper_cases: {folder} holds a run with other settings (e.g. an older cost_units); "
+                          f"left out of the table", file=sys.stderr)
+                elif result is not None:
+                    runs[opt][seed] = result
+        if not any(runs.values()):
+            continue
+        ref = reference(args.out, case, physics, workers)
+        flat = {f"{opt}-seed{seed}": r for opt, by_seed in runs.items() for seed, r in by_seed.items()}
+        rescored = rescore(args.out, case, flat, rescore_physics, workers) if rescore_physics else None
+        timings_path = args.out / case.name / TIMINGS_FILE
+        timings = read_json(timings_path) if timings_path.exists() else {}
+        row = summarize_case(case, runs, args.budget, ref, rescored, timings, args.physics)
+        table["cases"].append(row)
+        curves = {opt: np.array([curve(r, args.budget) for r in by_seed.values()])
+                  for opt, by_seed in runs.items() if by_seed}
+        pub = ref["published"].get(args.physics)
+        plot_median_curves(curves, args.out / case.name / "convergence.png",
+                           f"{case.name} ({args.physics} physics), {len(args.seeds)} seeds",
+                           None if not pub else (f"published {ref['label']}", pub["reward"]))
+    write_json_atomic(args.out / TABLE_JSON, table)
+    (args.out / TABLE_MD).write_text(format_markdown(table))
+    return table
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        workers = validate_execution(args.workers, args.backend, args.address)
+        configs = {(name, opt, seed): run_config(CASES[name], opt, seed, args)
+                   for seed in args.seeds for name in args.cases for opt in args.optimizers}
+        if not args.table_only:
+            for (name, opt, seed), config in configs.items():
+                prepare(run_folder(args.out, CASES[name], opt, seed), config)
+    except (ValueError, OSError) as exc:
+        parser.error(cli_message(str(exc)))
+    except JournalError as exc:
+        print(f"paper_cases: error: {exc}", file=sys.stderr)
+        return 1
+    try:
+        if not args.table_only:
+            for (name, opt, seed), config in configs.items():  # one seed of every case first
+                folder = run_folder(args.out, CASES[name], opt, seed)
+                done = load_result(folder)
+                if done is not None and done.complete:
+                    continue
+                start = time.perf_counter()
+                result = resume(folder, workers=workers, backend=args.backend, address=args.address,
+                                progress=not args.no_progress)
+                timings_path = args.out / name / TIMINGS_FILE
+                timings = read_json(timings_path) if timings_path.exists() else {}
+                key = f"{opt}-seed{seed}"
+                timings[key] = timings.get(key, 0.0) + (time.perf_counter() - start)
+                write_json_atomic(timings_path, timings)
+                print(f"{name} {key}: best reward {result.best_reward:.5f}, {result.n_simulated} simulated of "
+                      f"{len(result.records)} suggestions, {timings[key]:.0f} s", flush=True)
+        table = write_table(args, workers)
+    except RunLockedError as exc:
+        print(f"paper_cases: error: {exc}", file=sys.stderr)
+        return 2
+    except JournalError as exc:
+        print(f"paper_cases: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("\ninterrupted; run the same command again to continue", file=sys.stderr)
+        return 130
+    print((args.out / TABLE_MD).read_text())
+    print(f"{len(table['cases'])} cases; table.md, table.json and <case>/convergence.png in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

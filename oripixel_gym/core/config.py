@@ -1,0 +1,561 @@
+"""Every setting of the environments, defined once.
+
+Each setting is one dataclass field below: its default (the paper's value), unit, valid range and
+help text. Everything else is derived from these definitions: the keyword arguments of
+``OriPixel-v0``, :class:`~oripixel_gym.sim.evaluation.BatchEvaluator` and ``OriPixelReal-v0``,
+:func:`default_config`, the argparse options of the command-line tools (:func:`add_arguments`),
+and validation (one place, :func:`check_field`: a bad value raises ``ValueError`` naming the
+argument and its valid range; a value of the wrong type raises one naming the expected type).
+
+* :class:`SurfaceConfig`: the physical and numerical settings of the (simulated) surface.
+* :class:`TrialConfig`: task, cost weights, timing, object and start pose of a trial.
+* :class:`EnvConfig`: both, plus the settings of the gym env alone (start noise, rendering).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import numbers
+from dataclasses import MISSING, dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any, Iterator, Sequence
+
+import numpy as np
+
+from . import constants as C
+from .cpg import PARAM_NAMES, parameter_bounds, validate_params
+from .geometry import surface_extent
+from .objects import OBJECTS, SurfaceObject, resolve_object
+from .published import PUBLISHED_PARAMS
+from .tasks import TASK_NAMES, Task, default_start_xy, make_task
+
+MODE_NAMES = tuple(C.MODE_WEIGHTS)
+
+
+@dataclass(frozen=True)
+class PhysicsPreset:
+    """A numerical formulation of the same model: MuJoCo integrator and the steps it is faithful at."""
+
+    integrator: str  # "euler" or "discrete" (mujoco.mjtIntegrator mjINT_EULER / mjINT_DISCRETE)
+    timestep: float  # s, default physics step
+    max_timestep: float  # s, largest step within the fidelity measured by `python -m oripixel_gym.experiments.fidelity`
+
+
+# "paper": Sec. II-B of the paper, the reference. "fast": chosen by the fidelity gate (README, Physics presets).
+PHYSICS_PRESETS = {
+    "paper": PhysicsPreset("euler", C.TIMESTEP, C.TIMESTEP),
+    "fast": PhysicsPreset("discrete", 5e-3, 1e-2),
+}
+
+
+def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float, low: float | None = None,
+            high: float | None = None, choices: Sequence[Any] | None = None, cli: bool = True):
+    """A dataclass field that carries its unit, type, range and help text.
+
+    ``kind``: ``int``, ``float``, ``bool``, ``str`` or a name checked by its class (``"task"``,
+    ``"mode"``, ``"cost_units"``, ``"weights"``, ``"obj"``, ``"start_xy"``, ``"optional_str"``);
+    ``cli``: offered as a command-line option.
+    """
+    meta = {"doc": doc, "unit": unit, "kind": kind, "low": low, "high": high, "choices": choices, "cli": cli}
+    return field(default=default, metadata=meta)
+
+
+def _range_text(meta: dict[str, Any]) -> str:
+    """``[low, high] unit``; bounds print as written in their definition."""
+    lo, hi = meta["low"], meta["high"]
+    unit = f" {meta['unit']}" if meta["unit"] else ""
+    return f"[{lo!r}, {hi!r}]{unit}"
+
+
+def check_field(name: str, value: Any, meta: dict[str, Any]) -> Any:
+    """``value`` of setting ``name`` checked against its type and range, normalised to a plain type."""
+    kind = meta["kind"]
+    if kind is bool:
+        if not isinstance(value, (bool, np.bool_)):
+            raise ValueError(f"{name} must be a boolean (True or False), got {value!r}")
+        return bool(value)
+    if kind is int:
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+            raise ValueError(f"{name} must be an integer in {_range_text(meta)}, got {value!r}")
+        value = int(value)
+    elif kind is float:
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+            raise ValueError(f"{name} must be a number in {_range_text(meta)}, got {value!r}")
+        value = float(value)
+    elif kind is str:
+        if not isinstance(value, str) or (meta["choices"] is not None and value not in meta["choices"]):
+            raise ValueError(f"{name} must be one of {tuple(meta['choices'])}, got {value!r}")
+        return value
+    else:
+        return value  # checked by the owning class
+    lo, hi = meta["low"], meta["high"]
+    if not (math.isfinite(value) and lo <= value <= hi):
+        raise ValueError(f"{name} = {value!r} is outside its valid range {_range_text(meta)}")
+    return value
+
+
+def fields_by_name(cls) -> dict[str, Any]:
+    return {f.name: f for f in fields(cls)}
+
+
+def _check_fields(instance) -> None:
+    for f in fields(instance):
+        checked = check_field(f.name, getattr(instance, f.name), f.metadata)
+        object.__setattr__(instance, f.name, checked)
+
+
+@dataclass(frozen=True)
+class SurfaceConfig:
+    """Physical and numerical settings of the simulated surface (defaults: the paper's values)."""
+
+    rows: int = setting(C.GRID_ROWS, "modules along y", kind=int, low=1, high=50)
+    cols: int = setting(C.GRID_COLS, "modules along x", kind=int, low=1, high=50)
+    pitch: float = setting(C.GRID_PITCH, "module centre spacing", unit="m", low=C.TOP_PLATE_SIZE[0], high=1.0)
+    # Ranges: beyond them no trial stays healthy (measured with the published sets, README Simulation
+    # health: servo_kp 100 diverges within 0.05 s and 1000 in the settle, joint_stiffness 100 in the
+    # settle, joint_damping 0 throws the object at 1.7 m/s). Inside them each trial is checked.
+    servo_kp: float = setting(C.SERVO_KP, "servo position gain (the paper states 5)", unit="N m/rad",
+                              low=0.01, high=50.0)
+    joint_stiffness: float = setting(C.JOINT_STIFFNESS, "spring of every linkage hinge", unit="N m/rad",
+                                     low=0.0, high=10.0)
+    joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
+                                   low=0.01, high=10.0)
+    friction: float = setting(C.FRICTION, "sliding friction plate/object", low=0.0, high=10.0)
+    physics: str = setting("paper", "physics preset: paper (Euler, 0.5 ms) or fast (discrete, 5 ms)", kind=str,
+                           choices=tuple(PHYSICS_PRESETS))
+    timestep: float | None = setting(None, "physics step (default: the preset's; at most the preset's largest "
+                                           "faithful step)", unit="s", kind="timestep", low=1e-5)
+    # Reduced linkage: the top plate is part of leg 0's short link instead of a free body welded to
+    # all three legs (15 DoF and 2 welds per module instead of 21 and 3); see tests/test_reduced_model.py.
+    plate_on_leg: bool = setting(False, "reduced linkage: top plate part of leg 0 (about 1.4x faster)", kind=bool)
+
+    def __post_init__(self):
+        _check_fields(self)
+        preset = self.preset
+        if self.timestep is None:
+            object.__setattr__(self, "timestep", preset.timestep)
+        else:
+            meta = {**fields_by_name(SurfaceConfig)["timestep"].metadata, "kind": float, "high": preset.max_timestep}
+            value = check_field("timestep", self.timestep, meta)
+            object.__setattr__(self, "timestep", value)
+
+    @property
+    def preset(self) -> PhysicsPreset:
+        return PHYSICS_PRESETS[self.physics]
+
+    @property
+    def n_modules(self) -> int:
+        return self.rows * self.cols
+
+    @property
+    def extent(self) -> np.ndarray:
+        """Span (2,) [m] of the module centres along x and y."""
+        return surface_extent(self.rows, self.cols, self.pitch)
+
+
+@dataclass(frozen=True)
+class TrialConfig:
+    """Task, cost weights, timing, object and start pose of a trial (everything that is not physics)."""
+
+    task: str = setting("y+", "world direction or rotation sense", kind="task", choices=TASK_NAMES)
+    mode: str | None = setting(None, "cost weights of Eq. 4 (default: fast, rotation for cw/ccw)", kind="mode",
+                               choices=MODE_NAMES)
+    weights: tuple[float, float, float, float] | None = setting(
+        None, "explicit cost weights (alpha, beta, gamma, varsigma) instead of a mode (default: the mode's)",
+        kind="weights")
+    cost_units: str | None = setting(
+        None, "units of Eq. 4's terms v, max z, omega, tilt: si (m/s, m, rad/s, rad), mm (mm/s, mm, rad/s, rad) "
+        "or mm-deg (mm/s, mm, deg/s, deg) (default: the mode's, mm-deg for smooth, si for fast, rotation and "
+        "explicit weights)", kind="cost_units",
+        choices=C.COST_UNITS)
+    duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
+    settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
+    obj: str | SurfaceObject = setting("i", "object of Table II (in Python also a BoxObject / CylinderObject)", kind="obj",
+                                       choices=tuple(OBJECTS))
+    start_xy: tuple[float, float] | None = setting(
+        None, "object start x y (default: the middle of the side opposite the travel direction)",
+        unit="m", kind="start_xy")
+    start_yaw: float = setting(0.0, "object start yaw", unit="rad", low=-math.pi, high=math.pi)
+    control_rate: float = setting(C.CONTROL_RATE, "module activation updates", unit="Hz", low=0.1, high=1e5)
+    record_trajectory: bool = setting(False, "info holds the object pose every physics step", kind=bool, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        object.__setattr__(self, "task", make_task(self.task).name)
+        if self.mode is not None and self.mode not in MODE_NAMES:
+            raise ValueError(f"mode must be one of {MODE_NAMES} or weights given explicitly, got {self.mode!r}")
+        if self.cost_units is not None and self.cost_units not in C.COST_UNITS:
+            raise ValueError(f"cost_units must be one of {C.COST_UNITS} or None (the mode's), got {self.cost_units!r}")
+        if self.weights is not None:
+            try:
+                w = tuple(float(x) for x in np.asarray(self.weights, float).reshape(-1))
+            except (TypeError, ValueError):
+                w = ()
+            if len(w) != 4 or not all(math.isfinite(x) for x in w) or np.ndim(self.weights) != 1:
+                raise ValueError(f"weights must be four finite numbers (alpha, beta, gamma, varsigma), "
+                                 f"got {self.weights!r}")
+            object.__setattr__(self, "weights", w)
+        object.__setattr__(self, "obj", resolve_object(self.obj))
+        if self.start_xy is not None:
+            start = _float_pair("start_xy", self.start_xy)
+            object.__setattr__(self, "start_xy", start)
+
+    @property
+    def the_task(self) -> Task:
+        return make_task(self.task)
+
+    def resolved_weights(self) -> tuple[tuple[float, float, float, float], str]:
+        """Cost weights (alpha, beta, gamma, varsigma) and the mode's name ("custom" for explicit weights)."""
+        if self.weights is not None:
+            return self.weights, "custom"
+        mode = self.mode or ("rotation" if self.the_task.is_rotation else "fast")
+        return C.MODE_WEIGHTS[mode], mode
+
+    def resolved_cost_units(self) -> str:
+        """Units of J's terms: ``cost_units``, or the mode's (``MODE_COST_UNITS``; si for explicit weights)."""
+        if self.cost_units is not None:
+            return self.cost_units
+        return C.MODE_COST_UNITS.get(self.resolved_weights()[1], "si")
+
+
+def _float_pair(name: str, value: Any) -> tuple[float, float]:
+    try:
+        arr = np.asarray(value, float)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be two finite numbers (x, y) in m, got {value!r}")
+    return float(arr[0]), float(arr[1])
+
+
+def validate_start_xy(start_xy: Any, surface: SurfaceConfig) -> tuple[float, float]:
+    """``start_xy`` as a float pair; ``ValueError`` unless it lies over the module centres' span."""
+    limit = surface.extent
+    try:
+        start = _float_pair("start_xy", start_xy)
+    except ValueError:
+        start = None
+    if start is None or min(start) < 0.0 or start[0] > limit[0] or start[1] > limit[1]:
+        raise ValueError(f"start_xy must be a point over the surface, x in [0, {limit[0]:.3f}] m and "
+                         f"y in [0, {limit[1]:.3f}] m, got {start_xy!r}")
+    return start
+
+
+RENDER_MODES = ("rgb_array", "human")
+
+
+@dataclass(frozen=True)
+class EnvOptions:
+    """Settings of the gym env alone (not of a trial): start randomisation and rendering."""
+
+    start_noise: float = setting(0.0, "std of a random start offset per axis, drawn from the reset seed",
+                                 unit="m", low=0.0, high=0.1, cli=False)
+    render_mode: str | None = setting(None, "'rgb_array', 'human' (MuJoCo's passive viewer) or None",
+                                      kind="optional_str", choices=RENDER_MODES, cli=False)
+    width: int = setting(640, "rendered image width", unit="px", kind=int, low=16, high=8192, cli=False)
+    height: int = setting(480, "rendered image height", unit="px", kind=int, low=16, high=8192, cli=False)
+    normalize_actions: bool = setting(False, "action Box(-1, 1, (8,), float32) mapped affinely onto Table I "
+                                             "(sigma onto the task's interval)", kind=bool, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        if self.render_mode is not None and self.render_mode not in RENDER_MODES:
+            raise ValueError(f"render_mode must be one of {list(RENDER_MODES)} or None, got {self.render_mode!r}")
+
+
+def check_range(name: str, value: Any, meta: dict[str, Any]) -> tuple[float, float] | None:
+    """A ``(low, high)`` range setting: None, or two finite numbers ``low <= high`` inside the setting's bounds."""
+    if value is None:
+        return None
+    try:
+        arr = np.asarray(value, float)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    lo, hi = meta["low"], meta["high"]
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)) or arr[0] > arr[1] or arr[0] < lo or arr[1] > hi:
+        raise ValueError(f"{name} must be None or (low, high) with low <= high inside {_range_text(meta)}, "
+                         f"got {value!r}")
+    return float(arr[0]), float(arr[1])
+
+
+def _check_ranges(instance) -> None:
+    for f in fields(instance):
+        if f.metadata["kind"] == "range":
+            object.__setattr__(instance, f.name, check_range(f.name, getattr(instance, f.name), f.metadata))
+
+
+@dataclass(frozen=True)
+class ContextRanges:
+    """Per-episode context randomisation (:mod:`oripixel_gym.sim.randomization`): uniform draws from the
+    reset seed, each range None (the default: fixed at the nominal value) or ``(low, high)``."""
+
+    object_scale_range: tuple[float, float] | None = setting(
+        None, "factor on the object's footprint, drawn for x and y independently", kind="range", low=0.25,
+        high=4.0, cli=False)
+    object_mass_range: tuple[float, float] | None = setting(None, "object mass", unit="kg", kind="range",
+                                                             low=1e-3, high=100.0, cli=False)
+    friction_range: tuple[float, float] | None = setting(None, "sliding friction plate/object", kind="range",
+                                                         low=0.0, high=10.0, cli=False)
+    start_offset_range: tuple[float, float] | None = setting(
+        None, "offset added to the nominal start, per axis (clipped onto the surface)", unit="m", kind="range",
+        low=-1.0, high=1.0, cli=False)
+    start_yaw_range: tuple[float, float] | None = setting(None, "object start yaw (replaces start_yaw)",
+                                                          unit="rad", kind="range", low=-math.pi, high=math.pi,
+                                                          cli=False)
+
+    def __post_init__(self):
+        _check_ranges(self)
+
+    @property
+    def active(self) -> bool:
+        """True if any range is set."""
+        return any(getattr(self, f.name) is not None for f in fields(self))
+
+
+PARTS = {"trial": TrialConfig, "surface": SurfaceConfig, "options": EnvOptions, "context": ContextRanges}
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """The whole configuration of an env: ``trial``, ``surface``, the env's own ``options`` and the
+    ``context`` randomisation ranges.
+
+    Built from the flat keyword arguments of the envs with :meth:`from_kwargs`; checked
+    across parts (the start over the surface, the control rate within the physics rate).
+    """
+
+    trial: TrialConfig = field(default_factory=TrialConfig)
+    surface: SurfaceConfig = field(default_factory=SurfaceConfig)
+    options: EnvOptions = field(default_factory=EnvOptions)
+    context: ContextRanges = field(default_factory=ContextRanges)
+
+    def __post_init__(self):
+        if getattr(self.trial.obj, "deformable", False) and self.surface.physics != "fast":
+            raise ValueError(f"obj {self.trial.obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
+                             f"(flex elasticity runs only under the discrete integrator), got physics="
+                             f"{self.surface.physics!r}")
+        if self.trial.start_xy is not None:
+            validate_start_xy(self.trial.start_xy, self.surface)
+        max_rate = 1.0 / self.surface.timestep
+        if self.trial.control_rate > max_rate:
+            raise ValueError(f"control_rate = {self.trial.control_rate!r} is outside its valid range "
+                             f"[0.1, {max_rate:.6g}] Hz (at most one update per physics step)")
+
+    @classmethod
+    def from_kwargs(cls, parts: Sequence[str] = tuple(PARTS), **kwargs: Any) -> "EnvConfig":
+        """The config of these flat keyword arguments; only settings of ``parts`` are accepted."""
+        allowed = {name: part for part in parts for name in field_names(part)}
+        unknown = sorted(set(kwargs) - set(allowed))
+        if unknown:
+            raise TypeError(f"unknown argument(s) {unknown}; the arguments are {sorted(allowed)}")
+        grouped: dict[str, dict[str, Any]] = {part: {} for part in PARTS}
+        for name, value in kwargs.items():
+            grouped[allowed[name]][name] = value
+        return cls(**{part: PARTS[part](**values) for part, values in grouped.items()})
+
+    def start_xy(self) -> tuple[float, float]:
+        """The nominal start [m]: ``trial.start_xy`` or the task's default on this surface."""
+        if self.trial.start_xy is not None:
+            return self.trial.start_xy
+        s = self.surface
+        start = default_start_xy(self.trial.the_task, s.rows, s.cols, s.pitch)
+        return float(start[0]), float(start[1])
+
+    def flat(self, parts: Sequence[str] = tuple(PARTS)) -> dict[str, Any]:
+        """Every setting of ``parts`` by name."""
+        return {name: getattr(getattr(self, part), name) for part in parts for name in field_names(part)}
+
+    def replace(self, **kwargs: Any) -> "EnvConfig":
+        """A copy with these flat settings changed (checked again)."""
+        by_part: dict[str, dict[str, Any]] = {}
+        for name, value in kwargs.items():
+            by_part.setdefault(part_of(name), {})[name] = value
+        return replace(self, **{part: replace(getattr(self, part), **values) for part, values in by_part.items()})
+
+
+def field_names(part: str) -> tuple[str, ...]:
+    return tuple(f.name for f in fields(PARTS[part]))
+
+
+def part_of(name: str) -> str:
+    for part in PARTS:
+        if name in field_names(part):
+            return part
+    raise TypeError(f"unknown argument {name!r}")
+
+
+def iter_settings(parts: Sequence[str] = tuple(PARTS)) -> Iterator[tuple[str, Any, dict[str, Any]]]:
+    """(name, default, metadata) of every setting of ``parts``."""
+    for part in parts:
+        for f in fields(PARTS[part]):
+            default = f.default if f.default is not MISSING else f.default_factory()
+            yield f.name, default, f.metadata
+
+
+def check_setting(name: str, value: Any) -> Any:
+    """``value`` checked as the setting ``name`` is checked (type and range; see :func:`check_field`)."""
+    for setting_name, _, meta in iter_settings():
+        if setting_name == name:
+            return check_field(name, value, meta)
+    raise TypeError(f"unknown argument {name!r}")
+
+
+# Settings of a trial: what BatchEvaluator takes (and a journaled optimisation run, less the recording).
+TRIAL_PARTS = ("trial", "surface")
+
+
+def default_config() -> dict[str, Any]:
+    """Keyword arguments of ``OriPixel-v0`` and their defaults (the paper's values)."""
+    return {name: default for name, default, _ in iter_settings()}
+
+
+# --- command-line options ----------------------------------------------------------------------
+def option_name(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def _help(default: Any, meta: dict[str, Any]) -> str:
+    """The help text of a setting; settings whose default is None say their default in their doc."""
+    if default is None:
+        return meta["doc"].replace("%", "%%")
+    unit = f" {meta['unit']}" if meta["unit"] else ""
+    return f"{meta['doc']} (default: {default}{unit})".replace("%", "%%")
+
+
+def add_arguments(parser: argparse.ArgumentParser | argparse._ArgumentGroup, names: Sequence[str] | None = None,
+                  overrides: dict[str, Any] | None = None) -> None:
+    """Add one ``--option`` per setting in ``names`` (default: every command-line setting of a trial).
+
+    Options default to None, so a caller can tell what was given (:func:`given_arguments`); the
+    help text shows the setting's real default (or ``overrides[name]``).
+    """
+    overrides = overrides or {}
+    wanted = None if names is None else set(names)
+    for name, default, meta in iter_settings():
+        if (wanted is None and not meta["cli"]) or (wanted is not None and name not in wanted):
+            continue
+        default = overrides.get(name, default)
+        kind, flag = meta["kind"], option_name(name)
+        help_text = _help(default, meta)
+        if kind is bool:
+            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None, help=help_text)
+        elif kind in (int, float, "timestep"):
+            parser.add_argument(flag, type=int if kind is int else float, help=help_text, metavar=name.upper())
+        elif kind == "weights":
+            parser.add_argument(flag, type=float, nargs=4, metavar=("ALPHA", "BETA", "GAMMA", "VARSIGMA"),
+                                help=help_text)
+        elif kind == "start_xy":
+            parser.add_argument(flag, type=float, nargs=2, metavar=("X", "Y"), help=help_text)
+        else:
+            parser.add_argument(flag, choices=tuple(meta["choices"]), help=help_text)
+
+
+def cli_setting_names() -> tuple[str, ...]:
+    """The settings a command line can give (those of a trial)."""
+    return tuple(name for name, _, meta in iter_settings(TRIAL_PARTS) if meta["cli"])
+
+
+def given_arguments(args: argparse.Namespace, names: Sequence[str] | None = None) -> dict[str, Any]:
+    """The settings among ``names`` (default: :func:`cli_setting_names`) given on the command line."""
+    names = cli_setting_names() if names is None else names
+    return {name: getattr(args, name) for name in names if getattr(args, name, None) is not None}
+
+
+# --- OriPixelGoal-v0 (the closed-loop env) ------------------------------------------------------
+DEFAULT_BASE_PARAMS = "fast/Y+"  # the published set that stays inside the IK workspace at every tilt azimuth
+
+
+def resolve_base_params(value: Any) -> tuple[float, ...]:
+    """The 8 CPG parameters of ``base_params``: a published label ``"mode/label"`` (e.g. ``"fast/Y+"``),
+    the path of a JSON file with a ``params`` entry (an ``oripixel-optimize`` ``best.json``:
+    parameters by name), or 8 numbers. ``ValueError`` naming the problem otherwise."""
+    value = DEFAULT_BASE_PARAMS if value is None else value
+    labels = sorted(f"{mode}/{label}" for mode, label in PUBLISHED_PARAMS)
+    if isinstance(value, str) and value in labels:
+        params = PUBLISHED_PARAMS[tuple(value.split("/"))]
+    elif isinstance(value, (str, Path)):
+        path = Path(value)
+        if not path.is_file():
+            raise ValueError(f"base_params must be one of {labels}, the path of a best.json or 8 numbers, "
+                             f"got {value!r}")
+        record = json.loads(path.read_text())
+        entry = record.get("params") if isinstance(record, dict) else None
+        if isinstance(entry, dict):
+            missing = [n for n in PARAM_NAMES if n not in entry]
+            if missing:
+                raise ValueError(f"base_params file {path} lacks parameter(s) {missing}")
+            entry = [entry[n] for n in PARAM_NAMES]
+        if entry is None:
+            raise ValueError(f"base_params file {path} has no 'params' entry")
+        params = entry
+    else:
+        params = value
+    try:
+        arr = np.asarray(params, float).reshape(-1)
+    except (TypeError, ValueError):
+        arr = np.array([])
+    if arr.shape != (len(PARAM_NAMES),):
+        raise ValueError(f"base_params must give {len(PARAM_NAMES)} parameters {PARAM_NAMES}, got {value!r}")
+    return tuple(float(v) for v in validate_params(arr, *parameter_bounds(None)))
+
+
+@dataclass(frozen=True)
+class GoalConfig:
+    """Settings of ``OriPixelGoal-v0`` alone: decision period, CPG modulation, goal, reward and episode end."""
+
+    decision_period: float | None = setting(
+        None, "time per step (default: one CPG cycle at the commanded frequency); rounded to whole control ticks",
+        unit="s", kind="period", low=1e-3, high=60.0, cli=False)
+    max_time: float = setting(30.0, "time limit of an episode (then truncated)", unit="s", low=0.01, high=3600.0,
+                              cli=False)
+    base_params: Any = setting(None, "CPG parameters the residual modulates: a published 'mode/label', a "
+                                     "best.json path or 8 numbers (default: fast/Y+)", kind="base_params", cli=False)
+    residual_scale: float = setting(0.1, "residual of +-1 moves a parameter by this fraction of its Table I width",
+                                    low=0.0, high=1.0, cli=False)
+    fixed_task: str | None = setting(None, "drive this task's plan of OriPixel-v0 (the direction and rotation "
+                                           "actions are ignored)", kind="optional_task", choices=TASK_NAMES,
+                                     cli=False)
+    transition: float = setting(0.1, "servo targets blend from the old to the new command over this time",
+                                unit="s", low=0.0, high=10.0, cli=False)
+    goal_distance_range: tuple[float, float] = setting((0.03, 0.10), "distance of a drawn goal from the start",
+                                                       unit="m", kind="range", low=0.0, high=5.0, cli=False)
+    goal_yaw_range: tuple[float, float] = setting((-0.2, 0.2), "yaw of a drawn goal relative to the start yaw",
+                                                  unit="rad", kind="range", low=-math.pi, high=math.pi, cli=False)
+    success_distance: float = setting(0.010, "success: object centre this close to the goal", unit="m",
+                                      low=1e-4, high=1.0, cli=False)
+    success_yaw: float = setting(math.radians(3.0), "success: yaw this close to the goal's", unit="rad",
+                                 low=1e-4, high=math.pi, cli=False)
+    position_weight: float = setting(100.0, "reward per metre of progress towards the goal", unit="1/m",
+                                     low=0.0, high=1e4, cli=False)
+    yaw_weight: float = setting(10.0, "reward per radian of yaw progress towards the goal", unit="1/rad",
+                                low=0.0, high=1e4, cli=False)
+    tilt_weight: float = setting(0.0, "penalty on max|roll| + max|pitch| in a step (Eq. 4's gamma)", unit="1/rad",
+                                 low=0.0, high=1e4, cli=False)
+    z_weight: float = setting(0.0, "penalty on max|z - z0| in a step (Eq. 4's varsigma)", unit="1/m",
+                              low=0.0, high=1e4, cli=False)
+    success_reward: float = setting(10.0, "reward on success", low=0.0, high=1e6, cli=False)
+    failure_penalty: float = setting(10.0, "penalty when the object leaves the surface or the physics is unhealthy",
+                                     low=0.0, high=1e6, cli=False)
+
+    def __post_init__(self):
+        _check_fields(self)
+        _check_ranges(self)
+        for name in ("goal_distance_range", "goal_yaw_range"):
+            if getattr(self, name) is None:
+                raise ValueError(f"{name} must be (low, high), got None")
+        if self.decision_period is not None:
+            meta = {**fields_by_name(GoalConfig)["decision_period"].metadata, "kind": float}
+            object.__setattr__(self, "decision_period", check_field("decision_period", self.decision_period, meta))
+        if self.fixed_task is not None:
+            object.__setattr__(self, "fixed_task", make_task(self.fixed_task).name)
+        resolve_base_params(self.base_params)  # ValueError early
+
+    @property
+    def params(self) -> np.ndarray:
+        """The base parameter set (8,)."""
+        return np.array(resolve_base_params(self.base_params))
+
+
+GOAL_SETTINGS = tuple(f.name for f in fields(GoalConfig))

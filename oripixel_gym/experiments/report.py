@@ -1,0 +1,720 @@
+"""``oripixel-report``: this simulation next to the paper's claims, as one markdown page with figures.
+
+    oripixel-report [--out runs/report] [--runs runs] [--run-missing] [--no-progress]
+
+Writes ``OUT/report.md`` (a table of claims: paper figure, simulation figure, difference, whether
+they agree, and where the simulation figure comes from; then one section per claim) and its PNG
+figures into ``OUT``.
+
+What it runs by default (cheap, about a minute on one core): the published fast sets and the
+smooth set of every direction on object i with the paper physics (Sec. II-B), the X+ direction's
+sets on objects i-iv in the modes Table II tested them in (physics ``fast``, as the deformables ran),
+and the four fast sets with the authors' leg order (section "Leg assignment"). Every trial's
+figures are cached in ``OUT/trials.json`` by its full description, so a second run simulates nothing.
+
+What it reads from ``--runs`` (each optional; a missing one gives the row "not available: run
+<command>"): ``sweep-mass-width/`` and ``sweep-friction/`` (``oripixel-sweep``; ``sweep-*-quick/``
+if only those exist), ``paper-cases/table.json`` (``python -m baselines.optimization.paper_cases``: the
+optimiser table and the rotation cases), ``deformables/results_*.json`` (objects v and vi).
+``--run-missing`` also runs the cheap missing pieces into ``OUT``: the quick sweeps
+(``oripixel-sweep <sweep> --quick``, a few minutes on two cores) and objects v and vi under the X+
+set. It never runs an optimiser.
+
+Agreement: a figure agrees with the paper's when it lies within :data:`RELATIVE_TOLERANCE` of it
+(the paper states no tolerance; this is the report's choice); a threshold read off a
+sweep agrees when the paper's value lies between the sweep's grid points either side of it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import shutil
+import sys
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Iterator
+
+import numpy as np
+from tqdm import tqdm
+
+from ..core import kinematics
+from ..core.config import TRIAL_PARTS, EnvConfig, SurfaceConfig
+from ..core.geometry import quat_to_rpy
+from ..core.kinematics import canfield_ik, workspace_map
+from ..core.tasks import default_start_xy, make_task
+from ..core.trial import TrialSettings
+from ..sim.evaluation import evaluate_trial
+from ..sim.simulation import SurfaceSimulator
+from . import sweeps
+
+# --- the paper's figures (prototype, object i; Sec. IV) -------------------------------------------
+PROTOTYPE_SPEED_MM_S = {("fast", "y"): 30.0, ("fast", "x"): 25.0, ("smooth", "y"): 20.0, ("smooth", "x"): 17.0}
+PROTOTYPE_Z_STD_MM = {"fast": 7.05, "smooth": 3.03}
+PROTOTYPE_ROTATION_STD_RAD = {"fast": 0.0133, "smooth": 0.0091}
+PROTOTYPE_ROTATION_RAD_S = {"cw": 0.079, "ccw": 0.063}
+PAPER_COVERAGE_SPANS = sweeps.COVERAGE_THRESHOLD_SPANS  # "3 x 3 modules or more move robustly"
+PAPER_FRICTION_THRESHOLD = 0.3  # "above 0.3 the velocity stabilises"
+WORKSPACE_BANDS_M = ((0.010, 0.025), (0.025, 0.040), (0.040, 0.055))  # Fig. 2(b)'s height bands
+# Table II's objects and the modes it tested each in.
+TABLE_II_MODES = {"i": ("fast", "smooth"), "ii": ("fast", "smooth"), "iii": ("smooth",), "iv": ("fast",),
+                  "v": ("fast",), "vi": ("fast",)}
+DEFORMABLES = ("v", "vi")
+RIGID = ("i", "ii", "iii", "iv")
+# (object, mode) trials of the Table II section: every object fast, and smooth where Table II tested it.
+OBJECT_TRIALS = tuple((n, "fast") for n in TABLE_II_MODES) + (("i", "smooth"), ("ii", "smooth"), ("iii", "smooth"))
+
+RELATIVE_TOLERANCE = 0.25  # |simulation - paper| / paper at which a figure still agrees
+TRIAL_DURATION = 5.0  # s of CPG, as in the paper's optimiser
+MOVED_MM = 10.0  # displacement along the rigid plate's direction [mm] in 5 s that counts as moved
+CACHE_FILE = "trials.json"
+REPORT_FILE = "report.md"
+
+# The authors' model drives IK leg k on the seat at world azimuth 150, 30, 270 deg (k = 0, 1, 2);
+# this package drives it on the seat at 30, 150, 270 deg. Per seat of this package's model (seat
+# order 30, 150, 270 deg), the kinematic azimuth of the IK leg each order puts there [rad]:
+LEG_ORDERS = {
+    "package": (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0),
+    "authors": (2.0 * math.pi / 3.0, 0.0, 4.0 * math.pi / 3.0),
+}
+
+COMMANDS = {
+    "mass-width": "oripixel-sweep mass-width",
+    "friction": "oripixel-sweep friction",
+    "paper-cases": "python -m baselines.optimization.paper_cases --out runs/paper-cases",
+    "rotation": "python -m baselines.optimization.paper_cases --out runs/paper-cases --cases rotation-cw rotation-ccw",
+    "deformables": "oripixel-report --run-missing",
+}
+
+
+# --- one row of the claims table ------------------------------------------------------------------
+@dataclass(frozen=True)
+class Row:
+    """A claim of the paper and what this simulation says about it (``agrees``: None if not compared)."""
+
+    claim: str
+    paper: str
+    simulation: str
+    difference: str
+    agrees: bool | None
+    source: str
+
+    def markdown(self) -> str:
+        verdict = {True: "yes", False: "**no**", None: "n/a"}[self.agrees]
+        cells = (self.claim, self.paper, self.simulation, self.difference, verdict, self.source)
+        return "| " + " | ".join(c.replace("|", "/") for c in cells) + " |"
+
+
+def _num(value: float) -> str:
+    return f"{value:.3g}"
+
+
+def relative_row(claim: str, paper: float, simulation: float, unit: str, source: str) -> Row:
+    """The row of a figure compared within :data:`RELATIVE_TOLERANCE` of the paper's."""
+    difference = simulation - paper
+    relative = difference / paper
+    return Row(claim, f"{_num(paper)} {unit}".strip(), f"{_num(simulation)} {unit}".strip(),
+               f"{difference:+.3g} {unit} ({relative:+.0%})".replace("  ", " "), abs(relative) <= RELATIVE_TOLERANCE,
+               source)
+
+
+def threshold_row(claim: str, paper: float, simulation: float, grid: list[float], unit: str, source: str) -> Row:
+    """The row of a threshold read off a sweep over ``grid``: it agrees when the paper's value lies
+    between the grid points either side of the simulated threshold (the sweep cannot tell them apart)."""
+    k = int(np.argmin(np.abs(np.asarray(grid) - simulation)))
+    low, high = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    difference = simulation - paper
+    return Row(claim, f"{_num(paper)} {unit}".strip(), f"{_num(simulation)} {unit}".strip(),
+               f"{difference:+.3g} {unit} (grid points either side: {_num(low)}, {_num(high)})".replace("  ", " "),
+               low - 1e-9 <= paper <= high + 1e-9, source)
+
+
+def missing_row(claim: str, paper: str, command: str) -> Row:
+    return Row(claim, paper, f"not available: run `{command}`", "", None, "")
+
+
+@dataclass
+class Section:
+    """One claim's section of the page: its rows of the claims table and its text (markdown)."""
+
+    title: str
+    rows: list[Row]
+    body: str
+
+
+# --- trials, cached -------------------------------------------------------------------------------
+@contextmanager
+def ik_leg_order(order: str) -> Iterator[None]:
+    """Within the block the IK drives the seats in ``order`` (a key of :data:`LEG_ORDERS`).
+
+    The inverse kinematics reads :data:`oripixel_gym.core.kinematics.IK_LEG_AZIMUTHS` when it is called;
+    the model's seats (built from :mod:`oripixel_gym.core.constants`) stay where they are, so ``"authors"``
+    gives the authors' model: their IK leg k on their seat k. Not thread-safe.
+    """
+    saved = kinematics.IK_LEG_AZIMUTHS
+    kinematics.IK_LEG_AZIMUTHS = LEG_ORDERS[order]
+    try:
+        yield
+    finally:
+        kinematics.IK_LEG_AZIMUTHS = saved
+
+
+def trial_spec(task: str, mode: str, params: np.ndarray, obj: str = "i", physics: str = "paper",
+               leg_order: str = "package", start_xy: tuple[float, float] | None = None) -> dict:
+    """Everything that decides a trial, JSON-friendly: it is the trial's cache key."""
+    return {"task": task, "mode": mode, "params": [float(p) for p in params], "obj": obj, "physics": physics,
+            "duration": TRIAL_DURATION, "leg_order": leg_order,
+            "start_xy": None if start_xy is None else [float(v) for v in start_xy]}
+
+
+def trial_key(spec: dict) -> str:
+    return json.dumps(spec, sort_keys=True)
+
+
+def rotation_std(quat: np.ndarray) -> dict[str, float]:
+    """Std [rad] over a trial of the object's yaw (unwrapped) and the mean std of its roll and pitch."""
+    rpy = quat_to_rpy(quat)
+    return {"yaw_std": float(np.unwrap(rpy[:, 2]).std()), "tilt_std": float(rpy[:, :2].std(axis=0).mean())}
+
+
+def run_trial(spec: dict) -> dict:
+    """One trial of ``spec`` (:func:`trial_spec`): the package's metrics of it and its rotation std."""
+    kwargs = {k: spec[k] for k in ("task", "mode", "obj", "physics", "duration")}
+    if spec["start_xy"] is not None:
+        kwargs["start_xy"] = tuple(spec["start_xy"])
+    config = EnvConfig.from_kwargs(TRIAL_PARTS, record_trajectory=True, **kwargs)
+    simulator = SurfaceSimulator(config.surface, config.trial.obj)
+    start = time.perf_counter()
+    with ik_leg_order(spec["leg_order"]):
+        info = evaluate_trial(simulator, TrialSettings.from_config(config), np.array(spec["params"])).info
+    figures = {k: info[k] for k in ("v", "speed", "displacement_x", "displacement_y", "z_std", "max_z",
+                                    "yaw_change", "feasible", "healthy", "unhealthy_reason")}
+    figures.update(rotation_std(info["trajectory"]["quat"]), wall_s=time.perf_counter() - start)
+    return figures
+
+
+TrialRunner = Callable[[dict], dict]
+
+
+def cached_trials(specs: list[dict], runner: TrialRunner, cache_path: Path, progress: bool) -> list[dict]:
+    """The figures of every spec: from ``cache_path`` (JSON) where there, else run and stored at once."""
+    cache = json.loads(cache_path.read_text()) if cache_path.exists() else {}
+    todo = [s for s in specs if trial_key(s) not in cache]
+    for spec in tqdm(todo, desc="oripixel-report trials", unit="trial", disable=not (progress and todo)):
+        cache[trial_key(spec)] = runner(spec)
+        cache_path.write_text(json.dumps(cache, indent=1))
+    return [cache[trial_key(s)] for s in specs]
+
+
+# --- the trials each section needs ----------------------------------------------------------------
+def published_specs() -> dict[tuple[str, str], dict]:
+    """Object i, paper physics: per (mode, direction) the set ``oripixel-sweep`` runs there (published
+    fast sets; smooth: the published Y+ set, sigma + pi for y+ and x-)."""
+    return {(mode, d): trial_spec(d, mode, sweeps.sweep_params(d, mode)) for mode in sweeps.MODES
+            for d in sweeps.DIRECTIONS}
+
+
+def object_specs(names: tuple[str, ...]) -> dict[tuple[str, str], dict]:
+    """The Table II trials of ``names`` (:data:`OBJECT_TRIALS`): the X+ direction's set of the mode,
+    physics ``fast`` (the cloth needs it; objects v and vi ran so)."""
+    return {(n, mode): trial_spec("x+", mode, sweeps.sweep_params("x+", mode), obj=n, physics="fast")
+            for n, mode in OBJECT_TRIALS if n in names}
+
+
+def mirrored_start(task: str) -> tuple[float, float]:
+    """The default start of ``task`` [m] mirrored in x about the middle of the default surface."""
+    surface = SurfaceConfig()
+    x, y = default_start_xy(make_task(task), surface.rows, surface.cols, surface.pitch)
+    return float(surface.extent[0] - x), float(y)
+
+
+def authors_order_specs() -> dict[str, dict]:
+    """The four fast sets on object i, paper physics, with the authors' leg order, each from the
+    mirror image of the start it has here (an X set then starts with room to travel the other way)."""
+    specs = {}
+    for direction in sweeps.DIRECTIONS:
+        start = mirrored_start(direction) if direction[0] == "x" else None
+        specs[direction] = trial_spec(direction, "fast", sweeps.sweep_params(direction, "fast"),
+                                      leg_order="authors", start_xy=start)
+    return specs
+
+
+# --- section: fast vs smooth on object i --------------------------------------------------------
+def _healthy(trials: list[dict]) -> list[dict]:
+    return [t for t in trials if t["healthy"] and t["feasible"]]
+
+
+def axis_speed_mm_s(trials: dict[tuple[str, str], dict], mode: str, axis: str) -> float:
+    """Mean signed speed along the task direction [mm/s] of the two directions of ``axis``."""
+    return float(np.mean([t["v"] for t in _healthy([trials[mode, axis + s] for s in "+-"])])) * 1e3
+
+
+def mode_mean(trials: dict[tuple[str, str], dict], mode: str, figure: str) -> float:
+    """Mean of ``figure`` over the four directions of ``mode``."""
+    return float(np.mean([t[figure] for t in _healthy([trials[mode, d] for d in sweeps.DIRECTIONS])]))
+
+
+HEADLINE_SOURCE = "this report: published sets, object i, physics paper, 5 s (`oripixel-report`)"
+
+
+def headline_section(trials: dict[tuple[str, str], dict]) -> Section:
+    rows = [relative_row(f"{mode} mode speed along {axis.upper()} (mean of {axis}+ and {axis}-)",
+                         PROTOTYPE_SPEED_MM_S[mode, axis], axis_speed_mm_s(trials, mode, axis), "mm/s",
+                         HEADLINE_SOURCE)
+            for mode in sweeps.MODES for axis in "yx"]
+    z = {mode: mode_mean(trials, mode, "z_std") * 1e3 for mode in sweeps.MODES}
+    yaw = {mode: mode_mean(trials, mode, "yaw_std") for mode in sweeps.MODES}
+    rows += [relative_row(f"{mode} mode z std (mean of 4 directions)", PROTOTYPE_Z_STD_MM[mode], z[mode], "mm",
+                          HEADLINE_SOURCE) for mode in sweeps.MODES]
+    rows += [relative_row(f"{mode} mode rotation (yaw) std (mean of 4 directions)",
+                          PROTOTYPE_ROTATION_STD_RAD[mode], yaw[mode], "rad", HEADLINE_SOURCE)
+             for mode in sweeps.MODES]
+    speed = {mode: np.mean([axis_speed_mm_s(trials, mode, a) for a in "xy"]) for mode in sweeps.MODES}
+    paper_speed = {mode: np.mean([PROTOTYPE_SPEED_MM_S[mode, a] for a in "xy"]) for mode in sweeps.MODES}
+    rows += [
+        relative_row("smooth / fast speed ratio", paper_speed["smooth"] / paper_speed["fast"],
+                     speed["smooth"] / speed["fast"], "", HEADLINE_SOURCE),
+        relative_row("smooth / fast z std ratio", PROTOTYPE_Z_STD_MM["smooth"] / PROTOTYPE_Z_STD_MM["fast"],
+                     z["smooth"] / z["fast"], "", HEADLINE_SOURCE),
+        relative_row("smooth / fast rotation std ratio",
+                     PROTOTYPE_ROTATION_STD_RAD["smooth"] / PROTOTYPE_ROTATION_STD_RAD["fast"],
+                     yaw["smooth"] / yaw["fast"], "", HEADLINE_SOURCE),
+    ]
+    lines = ["Object i (300 x 300 mm plate), paper physics (Euler, 0.5 ms), 5 s of CPG from the middle of the side",
+             "opposite the travel. Fast: the published set of each direction; smooth: the published smooth Y+ set",
+             "(sigma + pi for y+ and x-; only Y+ was published). Speed: signed `v` along the task direction; z std:",
+             "`z_std` of `oripixel_gym.core.metrics`; rotation std: std of the unwrapped yaw over the trial (the metrics",
+             "have none; the paper does not say which angle, so the mean std of roll and pitch is listed too).", "",
+             "| mode | direction | v [mm/s] | dx [mm] | dy [mm] | z std [mm] | yaw std [rad] | roll/pitch std [rad] "
+             "| healthy |", "|---|---|---|---|---|---|---|---|---|"]
+    for (mode, direction), t in trials.items():
+        lines.append(f"| {mode} | {direction} | {t['v'] * 1e3:.2f} | {t['displacement_x'] * 1e3:.1f} | "
+                     f"{t['displacement_y'] * 1e3:.1f} | {t['z_std'] * 1e3:.2f} | {t['yaw_std']:.4f} | "
+                     f"{t['tilt_std']:.4f} | {'yes' if t['healthy'] else t['unhealthy_reason']} |")
+    return Section("Fast and smooth mode on object i", rows, "\n".join(lines))
+
+
+# --- section: rotation ----------------------------------------------------------------------------
+def read_table(runs: Path) -> dict | None:
+    path = runs / "paper-cases" / "table.json"
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def best_run(case: dict) -> tuple[str, dict] | None:
+    """(optimiser, seed entry) of the case's best complete run by search reward, or None."""
+    runs = [(name, seed) for name, opt in case["optimizers"].items() for seed in opt["seeds"]]
+    return max(runs, key=lambda run: run[1]["reward"], default=None)
+
+
+def case_figure(case: dict, entry: dict) -> float:
+    """The case's figure of a scored set, in report units (v in mm/s, omega in rad/s)."""
+    return entry[case["metric"]] * (1e3 if case["metric"] == "v" else 1.0)
+
+
+def rotation_section(table: dict | None) -> Section:
+    cases = {c["task"]: c for c in (table or {}).get("cases", [])}
+    rows = []
+    for sense, paper in PROTOTYPE_ROTATION_RAD_S.items():
+        claim = f"pure rotation {sense} angular speed"
+        best = best_run(cases[sense]) if sense in cases else None
+        if best is None:
+            rows.append(missing_row(claim, f"{paper} rad/s", COMMANDS["rotation"]))
+            continue
+        optimizer, seed = best
+        scored = seed.get("rescore") or seed
+        rows.append(relative_row(claim, paper, case_figure(cases[sense], scored), "rad/s",
+                                 f"runs/paper-cases/table.json: best {optimizer} run (seed {seed['seed']})"))
+    body = ("No rotation set was published; the figure is the best optimised rotation set of "
+            "`baselines.optimization.paper_cases` (its paper-physics re-score where there is one). The report does not run "
+            "an optimiser.")
+    return Section("Pure rotation", rows, body)
+
+
+# --- sections: the Fig. 6 sweeps ------------------------------------------------------------------
+def sweep_folder(runs: Path, out: Path, name: str) -> Path | None:
+    """The folder holding sweep ``name``: the full sweep, else a quick one (in ``runs``, then ``out``)."""
+    for folder in (runs / f"sweep-{name}", runs / f"sweep-{name}-quick", out / f"sweep-{name}-quick"):
+        if (folder / "summary.json").exists() or (folder / "results.jsonl").exists():
+            return folder
+    return None
+
+
+def run_quick_sweep(out: Path, name: str, progress: bool) -> None:
+    """``oripixel-sweep <name> --quick --out OUT/sweep-<name>-quick`` (resumable)."""
+    sweeps.main([name, "--quick", "--out", str(out / f"sweep-{name}-quick")] + ([] if progress else ["--no-progress"]))
+
+
+def load_sweep(folder: Path, name: str) -> tuple[dict, dict]:
+    """The sweep's summary (``summary.json``, else summarised from ``results.jsonl``) and its first trial row."""
+    done = sweeps.read_done(folder / "results.jsonl")
+    if (folder / "summary.json").exists():
+        summary = json.loads((folder / "summary.json").read_text())
+    else:
+        summary = sweeps.SWEEPS[name][1](list(done.values()))
+    return summary, next(iter(done.values()), {})
+
+
+def sweep_figure(folder: Path, out: Path, name: str, summary: dict) -> str:
+    """The sweep's figure copied into ``out`` (drawn from the summary if the folder has none); its file name."""
+    target = out / f"{folder.name}.png"
+    source = folder / f"{name}.png"
+    if source.exists():
+        shutil.copyfile(source, target)
+    else:
+        sweeps.SWEEPS[name][2](summary, target)
+    return target.name
+
+
+def sweep_setup(folder: Path, first: dict) -> str:
+    """Where the sweep came from and how it ran, for its row's source cell."""
+    how = ", ".join(f"{k} {first[k]}" for k in ("physics", "duration", "grid") if k in first)
+    return f"{folder}/summary.json" + (f" ({how})" if how else "")
+
+
+def threshold_table(summary: dict, key: str, reference: str, unit: str) -> str:
+    lines = [f"| case | {key} [{unit}] | {reference} [mm/s] |", "|---|---|---|"]
+    for name, case in summary["cases"].items():
+        lines.append(f"| {name} | {case[key]} | {case[reference]:.2f} |")
+    return "\n".join(lines)
+
+
+def _thresholds(summary: dict, key: str) -> list[float]:
+    return [c[key] for c in summary["cases"].values() if c[key] is not None]
+
+
+@dataclass(frozen=True)
+class SweepClaim:
+    """One sweep's threshold claim: how to read it off the sweep's summary and what to say of it."""
+
+    sweep: str  # oripixel-sweep name
+    title: str
+    claim: str
+    paper: float
+    paper_text: str
+    key: str  # the per-case threshold in summary["cases"]
+    grid: str  # the summary's grid of the swept value
+    unit: str
+    reference: str  # the per-case reference speed in summary["cases"]
+    nothing: str  # the row's figure when no case has a threshold
+    description: tuple[str, ...]
+
+
+SWEEP_CLAIMS = (
+    SweepClaim("mass-width", "Mass and width (Fig. 6a)",
+               "Fig. 6(a): objects covering 3 x 3 modules or more move robustly (smallest robust width)",
+               PAPER_COVERAGE_SPANS, f"{PAPER_COVERAGE_SPANS:g} module spans", "robust_from_width_spans",
+               "widths_spans", "spans", "reference_mm_s", "no width is robust in any case", (
+                   "Smallest width from which every mass moves at least half the median speed of the wider half of the",
+                   "widths (`oripixel-sweep mass-width`), per direction and mode; the row takes the largest over the "
+                   "cases.",
+                   "The paper's \"3 x 3 modules\" is read as 3 module spans, as the sweep's figure draws it; a box of "
+                   "2.5 spans",
+                   "(300 mm, object i's size) already covers 3 x 3 module centres when centred on one.")),
+    SweepClaim("friction", "Friction (Fig. 6b)",
+               "Fig. 6(b): speed stable above friction 0.3, unstable below (smallest stable friction)",
+               PAPER_FRICTION_THRESHOLD, f"{PAPER_FRICTION_THRESHOLD:g}", "stable_from_friction", "frictions", "",
+               "band_median_mm_s", "no friction gives a stable speed in any case", (
+                   "Smallest friction from which the speed stays within 5 % of its median over the 0.3-0.9 band",
+                   "(`oripixel-sweep friction`), per direction and mode; the row takes the largest over the cases.")),
+)
+
+
+def sweep_section(runs: Path, out: Path, c: SweepClaim) -> Section:
+    """The section and row of one sweep's threshold claim."""
+    folder = sweep_folder(runs, out, c.sweep)
+    if folder is None:
+        return Section(c.title, [missing_row(c.claim, c.paper_text, COMMANDS[c.sweep])], "")
+    summary, first = load_sweep(folder, c.sweep)
+    thresholds = _thresholds(summary, c.key)
+    figure = sweep_figure(folder, out, c.sweep, summary)
+    if not thresholds:
+        row = Row(c.claim, c.paper_text, c.nothing, "", False, sweep_setup(folder, first))
+    else:
+        row = threshold_row(c.claim, c.paper, max(thresholds), summary[c.grid], c.unit, sweep_setup(folder, first))
+    body = "\n".join([*c.description, "", threshold_table(summary, c.key, c.reference, c.unit or "-"), "",
+                      f"![{c.sweep} sweep]({figure})"])
+    return Section(c.title, [row], body)
+
+
+# --- section: Table II objects --------------------------------------------------------------------
+def read_deformables(runs: Path) -> dict[tuple[str, str], dict]:
+    """The X+ rows of objects v and vi in ``runs/deformables/results_*.json`` (newest file wins), as
+    trial figures with their file, keyed by (object, mode)."""
+    found = {}
+    for path in sorted((runs / "deformables").glob("results_*.json"), key=lambda p: p.stat().st_mtime):
+        for row in json.loads(path.read_text()):
+            if row.get("obj") in DEFORMABLES and row.get("label") == "X+":
+                found[row["obj"], "fast"] = {"v": row["v_mm_s"] * 1e-3, "displacement_x": row["dx_mm"] * 1e-3,
+                                             "displacement_y": row["dy_mm"] * 1e-3, "healthy": row["healthy"],
+                                             "feasible": True, "source": str(path)}
+    return found
+
+
+def objects_section(objects: dict[tuple[str, str], dict | None]) -> Section:
+    """``objects``: trial figures under the X+ direction's set per (object, mode) of :data:`OBJECT_TRIALS`
+    (None: not available); each compared with object i under the same set."""
+    lines = ["X+ direction (fast: the published X+ set; smooth: the published smooth Y+ set on task x+), physics",
+             "fast, 5 s from the default x+ start. Along: displacement along the rigid plate's (object i, same set)",
+             f"direction; moved: at least {MOVED_MM:g} mm along it. Table II's tested modes: "
+             + ", ".join(f"{n} {'/'.join(m)}" for n, m in TABLE_II_MODES.items()) + ". In the paper object iii "
+             "rides loose on object i (Fig. 1b(iii)); here it lies on the plates itself, where a lying cylinder "
+             "can roll across the travel.", "",
+             "| object | mode | source | dx [mm] | dy [mm] | along [mm] | speed along [mm/s] | vs plate "
+             "| angle to plate [deg] | moved |", "|---|---|---|---|---|---|---|---|---|---|"]
+    moved = {}
+    for name, mode in OBJECT_TRIALS:
+        t, plate = objects[name, mode], objects["i", mode]
+        if t is None:
+            lines.append(f"| {name} | {mode} | not available: run `{COMMANDS['deformables']}` | | | | | | | |")
+            continue
+        ref = np.array([plate["displacement_x"], plate["displacement_y"]])
+        unit = ref / np.linalg.norm(ref)
+        d = np.array([t["displacement_x"], t["displacement_y"]])
+        along = float(d @ unit) * 1e3
+        angle = math.degrees(math.atan2(unit[0] * d[1] - unit[1] * d[0], d @ unit))
+        moved[name, mode] = bool(t["healthy"] and along >= MOVED_MM)
+        lines.append(f"| {name} | {mode} | {t.get('source', 'this report')} | {d[0] * 1e3:.1f} | {d[1] * 1e3:.1f} | "
+                     f"{along:.1f} | {along / TRIAL_DURATION:.2f} | {along / (np.linalg.norm(ref) * 1e3):.2f} | "
+                     f"{angle:+.0f} | {'yes' if moved[name, mode] else 'no'} |")
+    claim = "Table II: objects i-vi are moved (in a mode Table II tested them in)"
+    tested = {name: [moved[name, m] for m in modes if (name, m) in moved] for name, modes in TABLE_II_MODES.items()}
+    missing = [name for name, results in tested.items() if not results]
+    n_moved = sum(any(results) for results in tested.values())
+    source = "this report (i-iv); runs/deformables (v, vi)"
+    if missing:
+        return Section("Table II objects", [Row(claim, "6 of 6", f"{n_moved} of {6 - len(missing)} run moved; "
+                       f"{', '.join(missing)} not available: run `{COMMANDS['deformables']}`", "", None, source)],
+                       "\n".join(lines))
+    row = Row(claim, "6 of 6", f"{n_moved} of 6 moved", f"{n_moved - 6:+d} objects", n_moved == 6, source)
+    return Section("Table II objects", [row], "\n".join(lines))
+
+
+# --- section: workspace ---------------------------------------------------------------------------
+def height_inclination_envelope(heights: np.ndarray, inclinations: np.ndarray,
+                                n_azimuth: int = 120) -> tuple[np.ndarray, np.ndarray]:
+    """Per height [m]: the largest inclination [rad] reachable at every azimuth and at some azimuth
+    (0 where none; NaN where not even psi = 0 is reachable)."""
+    delta = np.linspace(0.0, 2.0 * np.pi, n_azimuth, endpoint=False)
+    _, ok = canfield_ik(heights[:, None, None], inclinations[None, :, None], delta[None, None, :])
+    every, some = ok.all(axis=2), ok.any(axis=2)
+    psi = inclinations[None, :]
+    unreachable = ~some[:, 0]
+    return (np.where(unreachable, np.nan, np.where(every, psi, 0.0).max(axis=1)),
+            np.where(unreachable, np.nan, np.where(some, psi, 0.0).max(axis=1)))
+
+
+def plot_workspace(heights: np.ndarray, every: np.ndarray, some: np.ndarray, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
+    ax.fill_between(heights * 1e3, 0, np.degrees(some), color="C0", alpha=0.25, label="some azimuth")
+    ax.fill_between(heights * 1e3, 0, np.degrees(every), color="C0", alpha=0.6, label="every azimuth")
+    for k, (lo, hi) in enumerate(WORKSPACE_BANDS_M):
+        ax.axvspan(lo * 1e3, hi * 1e3, fill=False, ls="--", lw=0.8, label="Fig. 2(b) height bands" if k == 0 else None)
+    ax.set_xlabel("height H [mm]")
+    ax.set_ylabel("largest reachable inclination psi [deg]")
+    ax.set_title("Workspace of one module (Eq. 1)")
+    ax.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def workspace_section(out: Path) -> Section:
+    heights = np.linspace(0.001, 0.070, 139)
+    every, some = height_inclination_envelope(heights, np.radians(np.linspace(0.0, 90.0, 181)))
+    plot_workspace(heights, every, some, out / "workspace_height_inclination.png")
+    bands = workspace_map(WORKSPACE_BANDS_M)
+    bands.save_plot(out / "workspace_polar.png")
+    max_psi = np.degrees(bands.max_inclination())  # (band, azimuth)
+    area = bands.reachable.mean(axis=(1, 2))
+    text = ", ".join(f"{lo * 1e3:.0f}-{hi * 1e3:.0f} mm: {row.min():.0f}-{row.max():.0f} deg"
+                     for (lo, hi), row in zip(WORKSPACE_BANDS_M, max_psi))
+    expands_then_contracts = bool(area[1] > area[0] and area[1] > area[2])
+    asymmetric = bool(np.all(max_psi.max(axis=1) > max_psi.min(axis=1)))
+    source = "this report: `kinematics.workspace_map` (Eq. 1)"
+    rows = [Row("Fig. 2(b): the workspace first expands, then contracts over H in [10,25], [25,40], [40,55] mm",
+                "expands, then contracts", "reachable (psi, delta) fraction " + ", ".join(f"{a:.2f}" for a in area),
+                "", expands_then_contracts, source),
+            Row("Fig. 2(b): the workspace is asymmetric in delta", "asymmetric",
+                f"largest psi over azimuths per band: {text}", "", asymmetric, source)]
+    reach = np.isfinite(some)
+    peak = int(np.nanargmax(every))
+    body = "\n".join([
+        f"Reachable heights: {heights[reach][0] * 1e3:.1f}-{heights[reach][-1] * 1e3:.1f} mm; the inclination reachable "
+        f"at every azimuth peaks at {np.degrees(every[peak]):.1f} deg at H = {heights[peak] * 1e3:.1f} mm, at some azimuth "
+        f"at {np.degrees(np.nanmax(some)):.1f} deg. Per band (psi reachable at every height of the band): {text}. The "
+        "paper's figure shows the same three bands and describes the same expansion then contraction; it gives no "
+        "numbers to compare.", "",
+        "![workspace, height against inclination](workspace_height_inclination.png)",
+        "![workspace per band, polar](workspace_polar.png)"])
+    return Section("Workspace (Fig. 2b)", rows, body)
+
+
+# --- section: optimiser table ---------------------------------------------------------------------
+def optimiser_section(table: dict | None) -> Section:
+    if table is None:
+        return Section("Optimiser table", [], f"Not available: run `{COMMANDS['paper-cases']}`.")
+    lines = [f"From runs/paper-cases/table.json (budget {table['budget']} simulated trials, search physics "
+             f"{table['physics']}, re-score physics {table['rescore_physics']}): per case the best run over optimisers "
+             "and seeds against the published set. Full table: runs/paper-cases/table.md.", "",
+             "| case | published set (re-score physics) | best run | its figure (search) | its figure (re-score) "
+             "| best >= published |", "|---|---|---|---|---|---|"]
+    for case in table["cases"]:
+        unit = "mm/s" if case["metric"] == "v" else "rad/s"
+        published = case["reference"]["published"]
+        ref = published.get(table["rescore_physics"]) or published.get(table["physics"])
+        best = best_run(case)
+        if best is None:
+            lines.append(f"| {case['case']} | | no complete run | | | |")
+            continue
+        optimizer, seed = best
+        rescored = seed.get("rescore")
+        ref_text = f"{case_figure(case, ref):.2f} {unit}" if ref else "none published"
+        best_text = f"{case_figure(case, rescored):.2f} {unit}" if rescored else "not re-scored"
+        beats = "n/a" if not (ref and rescored) else ("yes" if rescored["reward"] >= ref["reward"] else "no")
+        lines.append(f"| {case['case']} | {ref_text} | {optimizer} seed {seed['seed']} | "
+                     f"{case_figure(case, seed):.2f} {unit} | {best_text} | {beats} |")
+    return Section("Optimiser table", [], "\n".join(lines))
+
+
+# --- section: leg assignment ----------------------------------------------------------------------
+def authors_order_azimuth_error() -> float:
+    """Largest leg-angle difference [rad] between the authors' order at kinematic azimuth delta and
+    this package's at 120 deg - delta, over a grid of poses inside the workspace (0: the same commands)."""
+    h, psi, delta = np.meshgrid(np.linspace(0.02, 0.05, 7), np.radians(np.linspace(0.0, 40.0, 9)),
+                                np.linspace(0.0, 2.0 * np.pi, 24, endpoint=False), indexing="ij")
+    with ik_leg_order("authors"):
+        theirs, _ = canfield_ik(h, psi, delta)
+    ours, _ = canfield_ik(h, psi, 2.0 * np.pi / 3.0 - delta)
+    both = np.isfinite(theirs) & np.isfinite(ours)
+    if not np.array_equal(np.isfinite(theirs), np.isfinite(ours)):
+        return math.inf
+    return float(np.abs(theirs - ours)[both].max())
+
+
+def world_direction(dx: float, dy: float) -> str:
+    """The world axis direction (``+x``, ``-x``, ``+y``, ``-y``) a displacement mostly points along."""
+    axis = "x" if abs(dx) >= abs(dy) else "y"
+    return ("+" if (dx if axis == "x" else dy) >= 0 else "-") + axis
+
+
+def _drives(t: dict) -> str:
+    return world_direction(t["displacement_x"], t["displacement_y"])
+
+
+def leg_assignment_section(package: dict[str, dict], authors: dict[str, dict]) -> Section:
+    """``package`` / ``authors``: fast-set trials by direction with this package's and the authors' leg order."""
+    label = sweeps.TASK_OF_LABEL
+    error = authors_order_azimuth_error()
+    lines = [
+        "This package drives Eq. 1's IK leg k (kinematic azimuth 120 k deg) on the leg seat at world azimuth "
+        "30 + 120 k deg (`constants.IK_LEG_AZIMUTHS` + `IK_FRAME_YAW`: `model.py` places the seats so, "
+        "`kinematics.canfield_ik` computes the legs so), i.e. legs 0, 1, 2 on the seats at 30, 150, 270 deg. The "
+        "authors' model drives leg k on their seat k, at 150, 30, 270 deg: legs 0 and 1 swapped. Since Eq. 1 "
+        "depends on cos(delta - leg azimuth), their order at kinematic azimuth delta commands every seat exactly "
+        f"as this package's order at 120 deg - delta (largest leg-angle difference over a grid of poses: {error:.1g} "
+        "rad). Their tilt towards delta is thus ours towards 120 deg - delta, i.e. world 150 deg - delta instead "
+        "of 30 deg + delta: the mirror image in x. The Y azimuth (delta = 60 deg, which bisects legs 0 and 1) is "
+        "its own image: the Y sets command the same angles in both orders and drive the same way. The X azimuth "
+        "(150 deg) becomes -30 deg: the tilt reverses along x, and with the mirror-symmetric grid, checkerboard "
+        "(ix + iy parity on 5 columns), activation and object, a set that drives (dx, dy) here drives (-dx, dy) "
+        "in their model: the X+ / X- labels swap world directions, the Y labels keep theirs.",
+        "",
+        "Measured (object i, paper physics, 5 s; the authors' order emulated by `ik_leg_order(\"authors\")`, each "
+        "X set started from the mirror image of its start here):", "",
+        "| set | task here | drives here | dx, dy here [mm] | drives with the authors' order | dx, dy authors' "
+        "[mm] | mirror error [mm] |", "|---|---|---|---|---|---|---|"]
+    mirror_ok = []
+    for direction in sweeps.DIRECTIONS:
+        p, a = package[direction], authors[direction]
+        mirror = math.hypot(a["displacement_x"] + p["displacement_x"], a["displacement_y"] - p["displacement_y"]) * 1e3
+        mirror_ok.append(_drives(a) == world_direction(-p["displacement_x"], p["displacement_y"]))
+        lines.append(f"| {label[direction]} | {direction} | {_drives(p)} | {p['displacement_x'] * 1e3:.1f}, "
+                     f"{p['displacement_y'] * 1e3:.1f} | {_drives(a)} | {a['displacement_x'] * 1e3:.1f}, "
+                     f"{a['displacement_y'] * 1e3:.1f} | {mirror:.2g} |")
+    lines += ["", "Decision: this package keeps its own leg order, so that a task's name is the world direction "
+              "it drives here (the X+ set drives +x, task `x+`); the published parameter sets are unchanged, and "
+              "`PUBLISHED_TASK` names the task each drives here. Read a world direction of the authors' simulation "
+              "as its mirror image in x."]
+    authors_drive = {label[d]: _drives(authors[d]) for d in sweeps.DIRECTIONS}
+    row = Row("Reference simulation: the X+ set drives -x and the Y+ set -y (authors' leg order)", "X+: -x, Y+: -y",
+              f"X+: {authors_drive['X+']}, Y+: {authors_drive['Y+']} (authors' order emulated)",
+              f"mirror image of this package's directions in {sum(mirror_ok)} of 4 sets",
+              authors_drive["X+"] == "-x" and authors_drive["Y+"] == "-y",
+              "this report: fast sets, object i, physics paper, `ik_leg_order(\"authors\")`")
+    return Section("Leg assignment", [row], "\n".join(lines))
+
+
+# --- the page -------------------------------------------------------------------------------------
+def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, progress: bool) -> list[Section]:
+    """Run (or read from the cache) every trial the page needs, then build its sections."""
+    deformables = read_deformables(runs)
+    missing = tuple(n for n in DEFORMABLES if (n, "fast") not in deformables) if run_missing else ()
+    groups = {"published": published_specs(), "objects": object_specs(RIGID), "authors": authors_order_specs(),
+              "deformables": object_specs(missing)}
+    specs = [s for group in groups.values() for s in group.values()]
+    results = dict(zip(map(trial_key, specs), cached_trials(specs, runner, out / CACHE_FILE, progress)))
+    got = {name: {k: results[trial_key(s)] for k, s in group.items()} for name, group in groups.items()}
+    if run_missing:
+        for name in ("mass-width", "friction"):
+            if sweep_folder(runs, out, name) is None:
+                run_quick_sweep(out, name, progress)
+    objects = {**dict.fromkeys(OBJECT_TRIALS), **got["objects"], **deformables, **got["deformables"]}
+    table = read_table(runs)
+    package_fast = {d: got["published"]["fast", d] for d in sweeps.DIRECTIONS}
+    return [headline_section(got["published"]), rotation_section(table),
+            *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS), objects_section(objects), workspace_section(out),
+            leg_assignment_section(package_fast, got["authors"]), optimiser_section(table)]
+
+
+def render_page(sections: list[Section], wall_s: float) -> str:
+    rows = [r for s in sections for r in s.rows]
+    disagree = [r.claim for r in rows if r.agrees is False]
+    lines = ["# Ori-Pixel: this simulation next to the paper's claims", "",
+             "Written by `oripixel-report` (`oripixel_gym/report.py`). A figure agrees when it is within "
+             f"{RELATIVE_TOLERANCE:.0%} of the paper's; a threshold read off a sweep when the paper's value lies between "
+             "the sweep's grid points either side of it. "
+             "The paper's figures are the prototype's (Sec. IV) unless the claim names a figure of its simulation.", "",
+             "| claim | paper | simulation | difference | agrees | source |", "|---|---|---|---|---|---|",
+             *(r.markdown() for r in rows), "",
+             f"{sum(r.agrees is True for r in rows)} agree, {len(disagree)} disagree, "
+             f"{sum(r.agrees is None for r in rows)} not compared.", ""]
+    if disagree:
+        lines += ["Where the simulation disagrees with the paper: " + "; ".join(disagree) + ".", ""]
+    for s in sections:
+        lines += [f"## {s.title}", "", s.body, ""]
+    lines += [f"_Built in {wall_s:.1f} s wall._", ""]
+    return "\n".join(lines)
+
+
+def build_report(out: Path, runs: Path, run_missing: bool = False, runner: TrialRunner = run_trial,
+                 progress: bool = True) -> Path:
+    """Write ``out/report.md`` and its figures; returns the page's path."""
+    start = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    sections = run_pieces(out, runs, run_missing, runner, progress)
+    page = out / REPORT_FILE
+    page.write_text(render_page(sections, time.perf_counter() - start))
+    return page
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="oripixel-report", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path, default=Path("runs/report"), help="output folder (default runs/report)")
+    parser.add_argument("--runs", type=Path, default=Path("runs"), help="folder of the results it reads (default runs)")
+    parser.add_argument("--run-missing", action="store_true",
+                        help="also run the cheap missing pieces: quick sweeps, objects v and vi (never an optimiser)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    args = parser.parse_args(argv)
+    start = time.perf_counter()
+    page = build_report(args.out, args.runs, args.run_missing, progress=not args.no_progress)
+    print(f"oripixel-report: {page} ({time.perf_counter() - start:.1f} s wall)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,335 @@
+"""Robustness sweeps of the paper's Fig. 6: ``oripixel-sweep mass-width`` and ``oripixel-sweep friction``.
+
+* ``mass-width`` (Fig. 6a): square boxes 50 mm tall, mass 50-950 g in 150 g steps, width 1.25-8.75
+  module spans (x 120 mm) in 1.25 steps, on a grid large enough for the widest (11 x 11 modules),
+  each started with its trailing edge at the back edge of the plates (at least one module in) and
+  centred across the travel axis.
+* ``friction`` (Fig. 6b): object i on the 5 x 5 surface from the task's default start, sliding
+  friction 0.02-1.0 in 0.02 steps.
+
+Both run all four directions in fast and smooth mode. Fast: the published fast set of each
+direction (:data:`~oripixel_gym.core.published.PUBLISHED_TASK`). Smooth: only Y+ was published; it drives
+world -Y (task ``y-``). For ``x+`` the same set is used (its sigma lies in x+'s interval [0, pi] and the
+task's plan turns the tilt azimuth onto X); for ``y+`` and ``x-`` the same set with sigma + pi (the
+half cycle that reverses the motion, in those tasks' interval [pi, 2 pi]). Each trial is scored with
+its mode's weights; the figures show the signed speed ``v`` along the task direction.
+
+Every finished trial is appended to ``results.jsonl`` at once (a killed sweep resumes: cases already
+there are skipped), then ``results.csv``, ``summary.json`` and the figure are written from all of it.
+Trials run on a process pool over all cores (one simulator per worker and object, reused), each
+through :func:`~oripixel_gym.sim.evaluation.evaluate_trial`, the function every
+:class:`~oripixel_gym.sim.evaluation.BatchEvaluator` worker runs (a BatchEvaluator holds one fixed
+object / friction / task, and every case here differs in one of them).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import multiprocessing
+import os
+import sys
+import time
+from collections import OrderedDict
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..core.config import TRIAL_PARTS, EnvConfig
+from ..core.objects import BoxObject
+from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
+from ..core.trial import TrialSettings
+from ..sim.evaluation import evaluate_trial
+from ..sim.simulation import SurfaceSimulator
+
+DIRECTIONS = ("x+", "x-", "y+", "y-")
+MODES = ("fast", "smooth")
+SPAN = 0.120  # m, one module span (the pitch)
+BOX_HEIGHT = 0.050
+MASSES = tuple(round(0.050 + 0.150 * k, 3) for k in range(7))  # kg, 50 .. 950 g
+WIDTHS = tuple(1.25 * k for k in range(1, 8))  # module spans, 1.25 .. 8.75
+FRICTIONS = tuple(round(0.02 * k, 2) for k in range(1, 51))  # 0.02 .. 1.0
+MASS_WIDTH_GRID = 11  # modules per side: the widest box (1.05 m) with 2 spans of travel room
+QUICK_MASSES = (0.050, 0.500, 0.950)
+QUICK_WIDTHS = (1.25, 2.5, 3.75)
+QUICK_GRID = 7
+QUICK_FRICTIONS = (0.02, 0.1, 0.2, 0.3, 0.6, 1.0)
+QUICK_DURATION = 2.0
+FRICTION_BAND = (0.3, 0.9)  # the paper's "stable speed" range, shaded in the figure
+COVERAGE_THRESHOLD_SPANS = 3.0  # the paper: objects covering 3 x 3 modules or more move robustly
+TASK_OF_LABEL = {task: label for label, task in PUBLISHED_TASK.items()}
+
+
+def sweep_params(direction: str, mode: str) -> np.ndarray:
+    """The CPG set a sweep runs for ``direction`` in ``mode`` (module docstring)."""
+    if mode == "fast":
+        return PUBLISHED_PARAMS["fast", TASK_OF_LABEL[direction]].copy()
+    params = PUBLISHED_PARAMS["smooth", "Y+"].copy()  # drives y-
+    if direction in ("y+", "x-"):
+        params[5] += math.pi
+    return params
+
+
+def mass_width_start(direction: str, width: float, grid: int) -> tuple[float, float]:
+    """Start [m]: trailing edge at the back edge of the plates (at least one module in), centred across."""
+    extent = (grid - 1) * SPAN
+    along = max(SPAN, -0.05 + width / 2.0)
+    across = extent / 2.0
+    if direction.endswith("-"):
+        along = extent - along
+    return (along, across) if direction[0] == "x" else (across, along)
+
+
+def mass_width_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
+    masses, widths = (QUICK_MASSES, QUICK_WIDTHS) if quick else (MASSES, WIDTHS)
+    grid = QUICK_GRID if quick else MASS_WIDTH_GRID
+    duration = duration if duration is not None else (QUICK_DURATION if quick else 5.0)
+    cases = []
+    for width in widths:
+        for mass in masses:
+            for mode in MODES:
+                for direction in DIRECTIONS:
+                    cases.append({"sweep": "mass-width", "mass": mass, "width_spans": width, "direction": direction,
+                                  "mode": mode, "grid": grid, "duration": duration, "physics": physics,
+                                  "start_xy": mass_width_start(direction, width * SPAN, grid)})
+    return cases
+
+
+def friction_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
+    duration = duration if duration is not None else (QUICK_DURATION if quick else 5.0)
+    return [{"sweep": "friction", "friction": mu, "direction": direction, "mode": mode, "duration": duration,
+             "physics": physics, "obj": "i"}
+            for mu in (QUICK_FRICTIONS if quick else FRICTIONS) for mode in MODES for direction in DIRECTIONS]
+
+
+def case_key(case: dict) -> str:
+    return json.dumps({k: case[k] for k in sorted(case)}, sort_keys=True)
+
+
+def env_kwargs(case: dict) -> dict[str, Any]:
+    kwargs = dict(task=case["direction"], mode=case["mode"], duration=case["duration"], physics=case["physics"])
+    if case["sweep"] == "mass-width":
+        w = case["width_spans"] * SPAN
+        kwargs.update(obj=BoxObject((w, w, BOX_HEIGHT), case["mass"], "sweep box"), rows=case["grid"],
+                      cols=case["grid"], start_xy=tuple(case["start_xy"]))
+    else:
+        kwargs.update(obj=case["obj"], friction=case["friction"])
+    return kwargs
+
+
+# --- worker ------------------------------------------------------------------------------------------
+_SIMULATORS: OrderedDict = OrderedDict()
+
+
+def run_case(case: dict) -> dict:
+    """One trial of a sweep case; the row written to results.jsonl."""
+    config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs(case))
+    key = (config.surface, config.trial.obj)
+    if key not in _SIMULATORS:
+        _SIMULATORS[key] = SurfaceSimulator(config.surface, config.trial.obj)
+        while len(_SIMULATORS) > 4:
+            _SIMULATORS.popitem(last=False)
+    t0 = time.perf_counter()
+    result = evaluate_trial(_SIMULATORS[key], TrialSettings.from_config(config), sweep_params(case["direction"], case["mode"]))
+    info = result.info
+    row = dict(case)
+    row.update(v=info["v"], speed=info["speed"], omega=info["omega"], max_z=info["max_z"], J=info["J"],
+               displacement_x=info["displacement_x"], displacement_y=info["displacement_y"],
+               feasible=info["feasible"], healthy=info["healthy"], unhealthy_reason=info["unhealthy_reason"],
+               object_left_surface=info["object_left_surface"], wall_s=time.perf_counter() - t0)
+    return row
+
+
+# --- driver ------------------------------------------------------------------------------------------
+def read_done(path: Path) -> dict[str, dict]:
+    """Rows already in ``results.jsonl`` by case key (a torn last line is ignored)."""
+    done = {}
+    if path.exists():
+        for line in path.read_text().splitlines():
+            try:
+                row = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            case = {k: row[k] for k in row["case_keys"]}
+            done[case_key(case)] = row
+    return done
+
+
+def run_sweep(cases: list[dict], out: Path, workers: int | None = None, progress: bool = True) -> list[dict]:
+    """Run every case not yet in ``out/results.jsonl``; returns all rows, in case order."""
+    from tqdm import tqdm
+    out.mkdir(parents=True, exist_ok=True)
+    jsonl = out / "results.jsonl"
+    done = read_done(jsonl)
+    todo = [c for c in cases if case_key(c) not in done]
+    workers = workers or os.cpu_count() or 1
+    if todo:
+        with open(jsonl, "a") as f, tqdm(total=len(cases), initial=len(cases) - len(todo), disable=not progress,
+                                         desc=cases[0]["sweep"], unit="trial") as bar:
+            context = multiprocessing.get_context("forkserver")
+            with ProcessPoolExecutor(min(workers, len(todo)), mp_context=context) as pool:
+                futures = [pool.submit(run_case, c) for c in todo]
+                for future in as_completed(futures):
+                    row = future.result()
+                    row["case_keys"] = sorted(k for k in row if k in cases[0])
+                    f.write(json.dumps(row) + "\n")
+                    f.flush()
+                    done[case_key({k: row[k] for k in row["case_keys"]})] = row
+                    bar.update(1)
+    return [done[case_key(c)] for c in cases]
+
+
+CSV_COLUMNS = ("sweep", "direction", "mode", "mass", "width_spans", "friction", "v", "speed", "omega", "max_z",
+               "J", "displacement_x", "displacement_y", "feasible", "healthy", "unhealthy_reason",
+               "object_left_surface", "duration", "physics", "wall_s")
+
+
+def write_csv(rows: list[dict], path: Path) -> None:
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: row.get(k, "") for k in CSV_COLUMNS})
+
+
+def _speed(row: dict) -> float:
+    return row["v"] if row["healthy"] and row["feasible"] else float("nan")
+
+
+def mass_width_summary(rows: list[dict]) -> dict:
+    """Per direction / mode: speed [mm/s] over mass x width, and the smallest width from which every
+    mass moves at least half the median speed of the widest half of the widths (the robust threshold)."""
+    widths = sorted({r["width_spans"] for r in rows})
+    masses = sorted({r["mass"] for r in rows})
+    out = {}
+    for mode in MODES:
+        for direction in DIRECTIONS:
+            grid = np.full((len(masses), len(widths)), np.nan)
+            for r in rows:
+                if r["mode"] == mode and r["direction"] == direction:
+                    grid[masses.index(r["mass"]), widths.index(r["width_spans"])] = _speed(r) * 1e3
+            ref = np.nanmedian(grid[:, len(widths) // 2:]) if np.isfinite(grid).any() else float("nan")
+            # cells not run (a sweep cut short) or unhealthy are NaN and do not count (summary["unhealthy"])
+            ok = [bool(np.all(col[np.isfinite(col)] >= 0.5 * ref)) for col in grid.T]
+            threshold = next((widths[j] for j in range(len(widths)) if all(ok[j:])), None)
+            out[f"{mode} {direction}"] = {"speed_mm_s": grid.tolist(), "reference_mm_s": float(ref),
+                                          "robust_from_width_spans": threshold}
+    return {"widths_spans": widths, "masses_kg": masses, "cases": out,
+            "unhealthy": sum(not r["healthy"] for r in rows), "trials": len(rows)}
+
+
+def friction_summary(rows: list[dict]) -> dict:
+    """Per direction / mode: speed against friction, and the smallest friction from which the speed
+    stays within 5 % of its median over the 0.3-0.9 band."""
+    mus = sorted({r["friction"] for r in rows})
+    out = {}
+    for mode in MODES:
+        for direction in DIRECTIONS:
+            speed = np.full(len(mus), np.nan)
+            for r in rows:
+                if r["mode"] == mode and r["direction"] == direction:
+                    speed[mus.index(r["friction"])] = _speed(r) * 1e3
+            band = [(FRICTION_BAND[0] - 1e-9) <= m <= FRICTION_BAND[1] + 1e-9 for m in mus]
+            ref = float(np.nanmedian(speed[band])) if np.isfinite(speed[band]).any() else float("nan")
+            ok = [bool(abs(s - ref) <= 0.05 * abs(ref)) for s in speed]
+            threshold = next((mus[j] for j in range(len(mus)) if all(ok[j:])), None)
+            out[f"{mode} {direction}"] = {"speed_mm_s": speed.tolist(), "band_median_mm_s": ref,
+                                          "stable_from_friction": threshold}
+    return {"frictions": mus, "cases": out, "unhealthy": sum(not r["healthy"] for r in rows), "trials": len(rows)}
+
+
+def plot_mass_width(summary: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    widths, masses = summary["widths_spans"], np.array(summary["masses_kg"]) * 1e3
+    fig, axes = plt.subplots(2, 4, figsize=(16, 7), sharex=True, sharey=True, constrained_layout=True)
+    grids = [np.array(c["speed_mm_s"]) for c in summary["cases"].values()]
+    vmax = max(np.nanmax(g) for g in grids if np.isfinite(g).any()) if any(np.isfinite(g).any() for g in grids) else 1
+    for i, mode in enumerate(MODES):
+        for j, direction in enumerate(DIRECTIONS):
+            ax = axes[i, j]
+            case = summary["cases"][f"{mode} {direction}"]
+            im = ax.imshow(np.array(case["speed_mm_s"], float), origin="lower", aspect="auto", cmap="viridis",
+                           vmin=min(0.0, np.nanmin(np.concatenate([g.ravel() for g in grids]))), vmax=vmax,
+                           extent=[widths[0] - 0.625, widths[-1] + 0.625, masses[0] - 75, masses[-1] + 75])
+            ax.axvline(COVERAGE_THRESHOLD_SPANS, color="w", ls="--", lw=1)
+            if case["robust_from_width_spans"] is not None:
+                ax.axvline(case["robust_from_width_spans"] - 0.625, color="r", lw=1.5)
+            ax.set_title(f"{mode} {direction}")
+            if i == 1:
+                ax.set_xlabel("width [module spans, 120 mm]")
+            if j == 0:
+                ax.set_ylabel("mass [g]")
+    fig.colorbar(im, ax=axes, label="speed along the task direction [mm/s]")
+    fig.suptitle("Fig. 6(a): speed over mass x width (white dashed: 3 module spans, the paper's threshold; "
+                 "red: measured robust threshold)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_friction(summary: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    mus = summary["frictions"]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True, constrained_layout=True)
+    for ax, mode in zip(axes, MODES):
+        ax.axvspan(*FRICTION_BAND, color="0.85", label="0.3-0.9")
+        for direction in DIRECTIONS:
+            ax.plot(mus, summary["cases"][f"{mode} {direction}"]["speed_mm_s"], marker=".", label=direction)
+        ax.axvline(0.3, color="k", ls="--", lw=0.8)
+        ax.set_title(f"{mode} mode")
+        ax.set_xlabel("sliding friction plate/object")
+        ax.legend()
+    axes[0].set_ylabel("speed along the task direction [mm/s]")
+    fig.suptitle("Fig. 6(b): object i, speed against friction")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+SWEEPS = {
+    "mass-width": (mass_width_cases, mass_width_summary, plot_mass_width),
+    "friction": (friction_cases, friction_summary, plot_friction),
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="oripixel-sweep", description=__doc__.split("\n\n")[0])
+    parser.add_argument("sweep", choices=tuple(SWEEPS))
+    parser.add_argument("--out", type=Path, default=None, help="output folder (default runs/sweep-<sweep>[-quick])")
+    parser.add_argument("--quick", action="store_true", help="a coarse subset with 2 s trials, for a demonstration")
+    parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    parser.add_argument("--physics", choices=("paper", "fast"), default="fast", help="physics preset (default fast)")
+    parser.add_argument("--duration", type=float, default=None, help="s of CPG per trial (default 5, --quick 2)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    args = parser.parse_args(argv)
+    if args.workers is not None and args.workers < 1:
+        parser.error(f"--workers must be >= 1, got {args.workers}")
+    if args.duration is not None and not (0.001 <= args.duration <= 600):
+        parser.error(f"--duration must be in [0.001, 600] s, got {args.duration}")
+    make_cases, summarise, plot = SWEEPS[args.sweep]
+    out = args.out or Path("runs") / (f"sweep-{args.sweep}" + ("-quick" if args.quick else ""))
+    cases = make_cases(args.quick, args.duration, args.physics)
+    t0 = time.time()
+    rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
+    write_csv(rows, out / "results.csv")
+    summary = summarise(rows)
+    summary["wall_s"] = time.time() - t0
+    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    figure = out / f"{args.sweep}.png"
+    plot(summary, figure)
+    key = "robust_from_width_spans" if args.sweep == "mass-width" else "stable_from_friction"
+    print(f"{len(rows)} trials ({summary['unhealthy']} unhealthy) in {out}: results.jsonl, results.csv, "
+          f"summary.json, {figure.name}")
+    for name, case in summary["cases"].items():
+        print(f"  {name}: {key} = {case[key]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

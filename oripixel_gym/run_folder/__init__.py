@@ -1,0 +1,1 @@
+"""What every long run keeps in its folder: the lock that admits one writer (:mod:`.lock`)."""

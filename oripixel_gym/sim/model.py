@@ -1,0 +1,275 @@
+"""The MuJoCo model of the Ori-Pixel surface, built with ``mujoco.MjSpec``.
+
+One Canfield module is built once (:func:`canfield_module_spec`) and attached ``rows x cols``
+times. Each module is the full closed-chain linkage: a fixed base with three leg seats; per leg an
+active hinge B (servo), a lower link, a ball joint M (three hinges), an upper link, a hinge R and
+a short link welded to the free-floating top plate. Only top plates, the object and the floor
+collide.
+
+The linkage is laid out in its assembled rest pose (every leg angle 45 deg, plate level), with
+each hinge's ``ref`` set so that joint values read as geometric angles: the B and R hinges give the
+leg angle theta of :mod:`oripixel_gym.core.kinematics`, the M fold hinge the angle between the links.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..core import constants as C
+from ..core.config import SurfaceConfig
+from ..core.geometry import B_JOINT_HEIGHT, REST_HEIGHT, module_grid, top_plate_rest_z
+from ..core.objects import OBJECTS, BoxObject, ClothObject, CylinderObject, HatObject, SurfaceObject, is_deformable
+
+_HINGE = mujoco.mjtJoint.mjJNT_HINGE
+_BOX = mujoco.mjtGeom.mjGEOM_BOX
+_CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
+_TRUE = mujoco.mjtLimited.mjLIMITED_TRUE
+
+PLATE_BITS = dict(contype=1, conaffinity=2)  # plates touch the object and floor, not each other
+OBJECT_BITS = dict(contype=2, conaffinity=1)
+NO_COLLISION = dict(contype=0, conaffinity=0)
+INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "discrete": mujoco.mjtIntegrator.mjINT_DISCRETE}
+# Weld data: anchor at body2's origin, relative pose taken from the assembled rest pose (zero
+# quaternion), torque scale 1.
+WELD_AT_REST_POSE = np.array([0.0] * 10 + [1.0, 0.0])
+
+
+@dataclass(frozen=True)
+class LegGeometry:
+    """Rest-pose positions [m] of one leg's joints, relative to the module centre on the floor."""
+
+    azimuth: float  # world azimuth of the leg seat, rad
+    b: np.ndarray = field(repr=False)
+    m: np.ndarray = field(repr=False)
+    r: np.ndarray = field(repr=False)
+
+    @property
+    def radial(self) -> np.ndarray:
+        return np.array([math.cos(self.azimuth), math.sin(self.azimuth), 0.0])
+
+    @property
+    def lift_axis(self) -> np.ndarray:
+        """Hinge axis whose positive rotation raises a link pointing outwards (radial x z)."""
+        return np.cross(self.radial, [0.0, 0.0, 1.0])
+
+
+def leg_geometry(k: int) -> LegGeometry:
+    """Leg ``k`` of Eq. 1 (kinematic azimuth 120k deg) in the assembled rest pose."""
+    azimuth = C.IK_LEG_AZIMUTHS[k] + C.IK_FRAME_YAW
+    radial = np.array([math.cos(azimuth), math.sin(azimuth), 0.0])
+    up = np.array([0.0, 0.0, 1.0])
+    theta = C.SETTLE_LEG_ANGLE
+    b = C.JOINT_RADIUS * radial + B_JOINT_HEIGHT * up
+    m = b + C.LINK_LENGTH * (math.cos(theta) * radial + math.sin(theta) * up)
+    r = b + REST_HEIGHT * up
+    return LegGeometry(azimuth, b, m, r)
+
+
+def _hinge(body, name: str, axis: np.ndarray, ref: float, rng, config: SurfaceConfig):
+    joint = body.add_joint(type=_HINGE, name=name, axis=axis, ref=ref)
+    joint.springref = ref
+    joint.stiffness = [config.joint_stiffness, 0.0, 0.0]  # linear term of MuJoCo 4 polynomial spring
+    joint.damping = [config.joint_damping, 0.0, 0.0]
+    if rng is not None:
+        joint.limited = _TRUE
+        joint.range = rng
+    return joint
+
+
+def _link(body, start: np.ndarray, end: np.ndarray):
+    body.add_geom(type=_CAPSULE, fromto=np.concatenate([start, end]), size=[C.LINK_RADIUS, 0, 0],
+                  mass=C.LINK_MASS, rgba=[0.8, 0.8, 0.8, 1.0], **NO_COLLISION)
+
+
+def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
+    """One Canfield module as a spec, centred at the origin, ready to be attached."""
+    spec = mujoco.MjSpec()
+    spec.compiler.degree = False
+    world = spec.worldbody
+    base = world.add_body(name="base")
+    base.add_geom(type=_BOX, size=np.array(C.BASE_SIZE) / 2, pos=[0, 0, C.BASE_SIZE[2] / 2],
+                  mass=C.BASE_MASS, rgba=[0.3, 0.3, 0.35, 1.0], **NO_COLLISION)
+    plate_pos = np.array([0.0, 0.0, B_JOINT_HEIGHT + REST_HEIGHT])
+    short_links = []
+    for k in range(3):
+        g = leg_geometry(k)
+        seat_centre = g.b - np.array([0.0, 0.0, C.SEAT_SIZE[2] / 2])
+        base.add_geom(type=_BOX, size=np.array(C.SEAT_SIZE) / 2, pos=seat_centre,
+                      rgba=[0.3, 0.3, 0.35, 1.0], mass=0.0, **NO_COLLISION)
+        axis = g.lift_axis
+        lower = base.add_body(name=f"lower{k}", pos=g.b)
+        _hinge(lower, f"B{k}", axis, C.SETTLE_LEG_ANGLE, (C.LEG_ANGLE_MIN, C.LEG_ANGLE_MAX), config)
+        _link(lower, np.zeros(3), g.m - g.b)
+        upper = lower.add_body(name=f"upper{k}", pos=g.m - g.b)
+        _hinge(upper, f"Mx{k}", -axis, 2.0 * C.SETTLE_LEG_ANGLE, C.ELBOW_ANGLE_RANGE, config)
+        _hinge(upper, f"My{k}", g.radial, 0.0, C.BALL_SIDE_RANGE, config)
+        _hinge(upper, f"Mz{k}", np.array([0.0, 0.0, 1.0]), 0.0, None, config)
+        _link(upper, np.zeros(3), g.r - g.m)
+        short = upper.add_body(name=f"short{k}", pos=g.r - g.m)
+        _hinge(short, f"R{k}", axis, C.SETTLE_LEG_ANGLE, (C.LEG_ANGLE_MIN, C.LEG_ANGLE_MAX), config)
+        _link(short, np.zeros(3), plate_pos - g.r)
+        short_links.append((short, g))
+        servo = spec.add_actuator(name=f"servo{k}", target=f"B{k}", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        servo.set_to_position(kp=config.servo_kp)
+        servo.ctrllimited = _TRUE
+        servo.ctrlrange = C.SERVO_CTRL_RANGE
+    if config.plate_on_leg:
+        leg0, g0 = short_links[0]
+        plate = leg0.add_body(name="plate", pos=plate_pos - g0.r)
+    else:
+        plate = world.add_body(name="plate", pos=plate_pos)
+        plate.add_freejoint(name="plate_free")
+    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
+                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
+                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+    for k in range(1 if config.plate_on_leg else 0, 3):
+        spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name=f"weld{k}", name1=f"short{k}", name2="plate",
+                          objtype=mujoco.mjtObj.mjOBJ_BODY, solref=C.WELD_SOLREF, solimp=C.WELD_SOLIMP,
+                          data=WELD_AT_REST_POSE)
+    return spec
+
+
+def object_spawn_z(obj: SurfaceObject) -> float:
+    """Height [m] of the object's centre when released DROP_HEIGHT above the rest-pose plates."""
+    return top_plate_rest_z() + C.DROP_HEIGHT + obj.height / 2.0
+
+
+# --- Table II v (a flexcomp cloth) and vi (a rigid hat shell); see oripixel_gym.sim.deformables ---------
+CLOTH_PREFIX = "object_"
+CLOTH_FLEX = CLOTH_PREFIX + "cloth"
+CLOTH_DROP = 0.005  # m above the rest-pose plates: a 20 mm drop at 5 ms steps tunnels through 4 mm plates
+
+
+def check_cloth_physics(obj, physics: str) -> None:
+    if is_deformable(obj) and physics != "fast":
+        raise ValueError(f"obj {obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
+                         f"(flex elasticity is integrated only by the discrete integrator), got physics={physics!r}")
+
+
+def cloth_spawn_z(obj: ClothObject) -> float:
+    return top_plate_rest_z() + CLOTH_DROP + obj.radius
+
+
+def cloth_spec(obj: ClothObject, friction: float) -> mujoco.MjSpec:
+    """A spec holding only the cloth (flexcomp grid centred at the origin, at its spawn height)."""
+    nx, ny = obj.resolution
+    sx, sy = obj.spacing
+    xml = f"""<mujoco><worldbody>
+<flexcomp name="cloth" type="grid" count="{nx} {ny} 1" spacing="{sx!r} {sy!r} {min(sx, sy)!r}" mass="{obj.mass!r}"
+ radius="{obj.radius!r}" dim="2" pos="0 0 {cloth_spawn_z(obj)!r}" rgba="0.3 0.6 0.9 1">
+ <contact condim="3" selfcollide="none" contype="2" conaffinity="1"
+  friction="{friction!r} {C.TORSIONAL_FRICTION!r} {C.ROLLING_FRICTION!r}" solref="{C.CONTACT_SOLREF[0]!r} {C.CONTACT_SOLREF[1]!r}"/>
+ <elasticity young="{obj.young!r}" poisson="0.3" thickness="{obj.thickness!r}" damping="{obj.damping!r}" elastic2d="both"/>
+</flexcomp></worldbody></mujoco>"""
+    return mujoco.MjSpec.from_string(xml)
+
+
+def add_cloth(spec: mujoco.MjSpec, obj: ClothObject, config) -> None:
+    check_cloth_physics(obj, config.physics)
+    frame = spec.worldbody.add_frame(pos=[0.0, 0.0, 0.0])
+    spec.attach(cloth_spec(obj, config.friction), frame=frame, prefix=CLOTH_PREFIX)
+
+
+def add_hat(spec: mujoco.MjSpec, obj: HatObject, config) -> None:
+    """The hat as one rigid body whose origin (and pose site) is its centre height/2 above its bottom."""
+    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
+    body.add_freejoint(name="object_free")
+    common = dict(rgba=[0.85, 0.75, 0.45, 1.0], condim=3,
+                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
+    bottom = -obj.height / 2.0
+    cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
+    body.add_geom(name="object", type=_BOX, size=[obj.brim_size[0] / 2, obj.brim_size[1] / 2, obj.brim_thickness / 2],
+                  pos=[0, 0, bottom + obj.brim_thickness / 2], mass=obj.mass * obj.brim_mass_fraction, **common)
+    # the crown never touches the plates (it sits on the brim): mass and looks only
+    crown = {**common, **NO_COLLISION}
+    body.add_geom(name="object_crown", type=cyl, size=[obj.crown_radius, obj.crown_height / 2, 0],
+                  pos=[0, 0, bottom + obj.brim_thickness + obj.crown_height / 2],
+                  mass=obj.mass * (1.0 - obj.brim_mass_fraction), **crown)
+    body.add_site(name="object_centre")
+    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
+        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
+
+
+def _add_object(spec: mujoco.MjSpec, obj: SurfaceObject, config: SurfaceConfig) -> None:
+    if isinstance(obj, (ClothObject, HatObject)):  # Table II v and vi
+        (add_cloth if isinstance(obj, ClothObject) else add_hat)(spec, obj, config)
+        return
+    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
+    body.add_freejoint(name="object_free")
+    common = dict(name="object", mass=obj.mass, rgba=[0.3, 0.6, 0.9, 0.9], condim=3,
+                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
+    if isinstance(obj, BoxObject):
+        body.add_geom(type=_BOX, size=np.array(obj.size) / 2, **common)
+    elif isinstance(obj, CylinderObject):
+        quat = [1.0, 0.0, 0.0, 0.0] if obj.upright else [math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0]
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[obj.radius, obj.length / 2, 0], quat=quat, **common)
+    else:
+        raise TypeError(f"unsupported object type {type(obj).__name__}")
+    body.add_site(name="object_centre")
+    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
+        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
+
+
+def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjSpec:
+    """The whole surface with ``config.rows x config.cols`` modules and the object (if any)."""
+    spec = mujoco.MjSpec()
+    spec.modelname = "oripixel"
+    opt = spec.option
+    opt.timestep = config.timestep
+    opt.integrator = INTEGRATORS[config.preset.integrator]
+    opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    opt.tolerance = C.SOLVER_TOLERANCE
+    opt.ls_iterations = C.LS_ITERATIONS
+    opt.gravity = [0.0, 0.0, C.GRAVITY]
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 720
+    world = spec.worldbody
+    extent = np.array([(config.cols - 1) * config.pitch, (config.rows - 1) * config.pitch])
+    world.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[extent[0] + 1.0, extent[1] + 1.0, 0.05],
+                   pos=[extent[0] / 2, extent[1] / 2, 0.0], rgba=[0.2, 0.22, 0.25, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], contype=1, conaffinity=2)
+    world.add_light(pos=[extent[0] / 2, extent[1] / 2, 1.5], dir=[0, 0, -1], diffuse=[0.8, 0.8, 0.8])
+    view = np.array([0.0, 0.69, -0.82]) / np.linalg.norm([0.0, 0.69, -0.82])  # looking +y and down
+    span = max(extent) + C.TOP_PLATE_SIZE[0]
+    world.add_camera(name="overview", pos=np.array([extent[0] / 2, extent[1] / 2, 0.08]) - 1.7 * span * view,
+                     xyaxes=[1, 0, 0, 0, -view[2], view[1]])
+    module = canfield_module_spec(config)
+    index, centres = module_grid(config.rows, config.cols, config.pitch)
+    for (ix, iy), (x, y) in zip(index, centres):
+        frame = world.add_frame(pos=[x, y, 0.0])
+        spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
+    if obj is not None:
+        _add_object(spec, obj, config)
+    return spec
+
+
+def build_model(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjModel:
+    """Compile the surface and object (None: the bare surface) into an ``MjModel``."""
+    return surface_spec(config, obj).compile()
+
+
+ASSET_FILES = {"canfield_module.xml": None, "oripixel_5x5_object_i.xml": "i"}
+
+
+def write_mjcf_assets(directory) -> list:
+    """Write the MJCF of one module and of the default surface with object i into ``directory``.
+
+    The package ships these files in ``envs_assets/`` (regenerate with
+    ``python -c "import oripixel_gym.sim.model as m; m.write_mjcf_assets('envs_assets')"``); the env
+    itself builds its model with ``MjSpec`` from the arguments it is given.
+    """
+    directory = Path(directory)
+    written = []
+    for name, obj in ASSET_FILES.items():
+        spec = canfield_module_spec(SurfaceConfig()) if obj is None else surface_spec(SurfaceConfig(), OBJECTS[obj])
+        spec.compile()
+        path = directory / name
+        path.write_text(spec.to_xml())
+        written.append(path)
+    return written

@@ -1,0 +1,139 @@
+"""Per-episode context randomisation, MuJoCo Playground style: draw a context, write it into the model.
+
+A *context* is what an episode is about besides the CPG: the object (footprint and mass), the
+friction and the start pose. :func:`sample_context` draws one from the ranges of
+:class:`~oripixel_gym.core.config.ContextRanges` with the env's reset generator (so it is reproducible
+from the reset seed), and :func:`apply_context` writes it into a compiled ``MjModel`` in place (no
+recompilation): the object geom's ``geom_size`` and its bounding sphere / box
+(``geom_rbound``, ``geom_aabb``), the object body's ``body_mass`` and ``body_inertia``, the
+``geom_friction`` of every colliding geom (plates, object, floor), then ``mj_setConst`` for the
+constants derived from masses (``body_invweight0``, ``dof_invweight0``, ``stat``), so the model is
+the one :func:`~oripixel_gym.sim.model.build_model` would compile for that context
+(``tests/test_env_context.py`` checks it field by field and by trajectory).
+
+:class:`ContextSimulator` binds this to a :class:`~oripixel_gym.sim.simulation.SurfaceSimulator`:
+its settle cache is keyed by the context as well as the start pose (friction, object size and mass
+all change the settled state), and the simulator's ``obj`` and ``config`` follow the context so
+module activation, scoring and the observation see it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from ..core import constants as C
+from ..core.config import ContextRanges, SurfaceConfig
+from ..core.objects import BoxObject, CylinderObject, SurfaceObject
+from ..core.trial import Context
+from .simulation import SettleCache, SettledState, SurfaceSimulator
+
+N_DRAWS = 7  # uniform draws per context, always in this order: scale x, scale y, mass, friction, offset x, offset y, yaw
+
+
+def _uniform(u: float, bounds: tuple[float, float] | None, nominal: float) -> float:
+    if bounds is None:
+        return nominal
+    lo, hi = bounds
+    return lo + u * (hi - lo)
+
+
+def sample_context(rng: np.random.Generator, ranges: ContextRanges, nominal: Context, extent: np.ndarray) -> Context:
+    """A context drawn from ``ranges`` (None: keep ``nominal``'s value) with ``rng``.
+
+    Always takes :data:`N_DRAWS` uniforms from ``rng``, so which ranges are set does not change
+    the draws of the others. The start offset is clipped onto the module centres' span
+    ``extent`` (2,) [m], as ``start_noise`` is.
+    """
+    u = rng.random(N_DRAWS)
+    obj = nominal.obj
+    if ranges.object_scale_range is not None:
+        obj = obj.scaled(_uniform(u[0], ranges.object_scale_range, 1.0), _uniform(u[1], ranges.object_scale_range, 1.0))
+    if ranges.object_mass_range is not None:
+        obj = replace(obj, mass=_uniform(u[2], ranges.object_mass_range, obj.mass))
+    friction = _uniform(u[3], ranges.friction_range, nominal.friction)
+    start = np.asarray(nominal.start_xy, float)
+    if ranges.start_offset_range is not None:
+        offset = np.array([_uniform(u[4], ranges.start_offset_range, 0.0), _uniform(u[5], ranges.start_offset_range, 0.0)])
+        start = np.clip(start + offset, 0.0, extent)
+    yaw = _uniform(u[6], ranges.start_yaw_range, nominal.start_yaw)
+    return Context(obj, float(friction), (float(start[0]), float(start[1])), float(yaw))
+
+
+def colliding_geoms(model: mujoco.MjModel) -> np.ndarray:
+    """Ids of the geoms that collide (the top plates, the object and the floor)."""
+    return np.flatnonzero((model.geom_contype != 0) | (model.geom_conaffinity != 0))
+
+
+def apply_context(model: mujoco.MjModel, data: mujoco.MjData, obj: SurfaceObject, friction: float) -> None:
+    """Write ``obj``'s size and mass and the ``friction`` into ``model`` in place (``data``: scratch
+    for ``mj_setConst``; reset it afterwards). ``obj`` must be of the type the model was built with."""
+    geom, body = model.geom("object").id, model.body("object").id
+    if isinstance(obj, BoxObject):
+        if model.geom_type[geom] != mujoco.mjtGeom.mjGEOM_BOX:
+            raise ValueError("the model's object is not a box")
+        half = np.asarray(obj.size, float) / 2.0
+        model.geom_size[geom] = half
+        model.geom_aabb[geom, 3:] = half
+        model.geom_rbound[geom] = float(np.linalg.norm(half))
+    elif isinstance(obj, CylinderObject):
+        if model.geom_type[geom] != mujoco.mjtGeom.mjGEOM_CYLINDER:
+            raise ValueError("the model's object is not a cylinder")
+        r, half_length = obj.radius, obj.length / 2.0
+        model.geom_size[geom, :2] = [r, half_length]
+        model.geom_aabb[geom, 3:] = [r, r, half_length]
+        model.geom_rbound[geom] = math.hypot(r, half_length)
+    else:
+        raise TypeError(f"unsupported object type {type(obj).__name__}")
+    model.body_mass[body] = obj.mass
+    model.body_inertia[body] = obj.principal_inertia()
+    model.geom_friction[colliding_geoms(model)] = [friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION]
+    mujoco.mj_setConst(model, data)
+    # The compiler's statistics that depend on masses (the solver scales its tolerance by meaninertia),
+    # summed in the compiler's order; meansize and extent (visualisation scales only) keep their values.
+    model.stat.meanmass = sum(model.body_mass[1:].tolist()) / (model.nbody - 1)
+    model.stat.meaninertia = sum(model.dof_M0.tolist()) / model.nv
+
+
+class ContextSettleCache(SettleCache):
+    """A :class:`SettleCache` whose keys also hold the current context (``context_key``)."""
+
+    def __init__(self, capacity: int = 64):
+        super().__init__(capacity)
+        self.context_key: tuple = ()
+
+    def get_or_compute(self, key: tuple, compute: Callable[[], SettledState]) -> SettledState:
+        return super().get_or_compute(self.context_key + tuple(key), compute)
+
+    def __getstate__(self) -> dict:
+        return {**super().__getstate__(), "context_key": self.context_key}
+
+
+class ContextSimulator:
+    """Applies contexts to one :class:`SurfaceSimulator` (its model is changed in place).
+
+    ``nominal``: the context of the model as compiled. :meth:`apply` writes a context into the
+    model only when its physics differ from the one in place, points the settle cache at it,
+    and sets the simulator's ``obj`` and ``config`` (friction) to it.
+    """
+
+    def __init__(self, sim: SurfaceSimulator, nominal: Context):
+        self.sim, self.nominal = sim, nominal
+        self.base_config: SurfaceConfig = sim.config
+        cache = ContextSettleCache(sim.settle_cache.capacity)
+        cache.context_key = nominal.physics_key()
+        sim.settle_cache = cache
+        self.current = nominal
+
+    def apply(self, context: Context) -> None:
+        if context.physics_key() != self.current.physics_key():
+            apply_context(self.sim.model, self.sim.data, context.obj, context.friction)
+        self.sim.settle_cache.context_key = context.physics_key()
+        self.sim.obj = context.obj
+        if context.friction != self.sim.config.friction:
+            self.sim.config = replace(self.base_config, friction=context.friction)
+        self.current = context

@@ -1,0 +1,249 @@
+"""One CPG trial on the simulated surface, at the cost of the physics engine.
+
+The CPG is open loop in time, so every servo target of a trial is computed up front in one
+vectorised IK pass over all roles and instants. Module activation is closed loop: at each control
+tick (``control_rate`` Hz) the object's pose gives every module's contact ratio, and the chunk of
+physics steps up to the next tick is driven with the precomputed targets of the active modules.
+The settled state of an object start pose is computed once per simulator and reused. Every
+trial is checked for simulation health (:mod:`oripixel_gym.sim.health`); a trial that went
+non-physical carries the reason in :attr:`TrialRecord.problem`.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from dataclasses import dataclass
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from ..core import constants as C
+from ..core.config import SurfaceConfig
+from ..core.controller import REST, CPGController, SurfaceLayout, module_targets
+from ..core.geometry import yaw_of, yaw_quat
+from ..core.metrics import Trajectory
+from ..core.objects import SurfaceObject
+from ..core.trial import TrialSettings, over_surface
+from .health import (
+    LIMITS,
+    ConstraintMonitor,
+    HealthLimits,
+    TrialHealth,
+    settle_problem,
+    warning_counts,
+    warning_problem,
+)
+from .model import build_model, object_spawn_z
+
+STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
+
+
+@dataclass
+class TrialRecord:
+    """What one trial produced: the object trajectory, its start pose and the activation log."""
+
+    trajectory: Trajectory
+    start_pos: np.ndarray  # (3,) m, object centre when the CPG starts
+    start_quat: np.ndarray  # (4,)
+    roles: np.ndarray  # (n_ticks, n_modules) role of every module at each control tick, REST if inactive
+    steps_per_tick: int
+    health: TrialHealth | None = None  # what the physics did (oripixel_gym.sim.health)
+    limits: HealthLimits = LIMITS  # the bounds the health is judged against
+
+    @property
+    def problem(self) -> str | None:
+        """Why the simulation is not healthy, or None."""
+        return None if self.health is None else self.health.problem(self.limits)
+
+    @property
+    def active(self) -> np.ndarray:
+        return self.roles != REST
+
+    def controls(self, controller: CPGController, dt: float) -> np.ndarray:
+        """The servo targets (n_steps, nu) [rad] applied at every physics step of the trial."""
+        n_steps = len(self.trajectory.t)
+        role_targets = controller.role_targets(np.arange(n_steps) * dt)
+        per_tick = self.steps_per_tick
+        chunks = [module_targets(role_targets[k * per_tick:(k + 1) * per_tick], roles)
+                  for k, roles in enumerate(self.roles)]
+        return np.concatenate(chunks).reshape(n_steps, -1)
+
+
+@dataclass(frozen=True)
+class SettledState:
+    """A settled simulator state and, if the settle went wrong, why."""
+
+    state: np.ndarray
+    problem: str | None
+
+
+class SettleCache:
+    """Settled states keyed by object start pose, shared by the simulators of one model.
+
+    Holds at most ``capacity`` start poses (the least recently used is dropped; one costs about
+    32 KB and, recomputed, one settle). Pickles without its lock.
+    """
+
+    def __init__(self, capacity: int = 64):
+        self.capacity = int(capacity)
+        self._states: OrderedDict[tuple, SettledState] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def get_or_compute(self, key: tuple, compute: Callable[[], SettledState]) -> SettledState:
+        """The state stored under ``key``; computed (once, other threads wait) on first use."""
+        with self._lock:
+            if key in self._states:
+                self._states.move_to_end(key)
+            else:
+                self._states[key] = compute()
+                while len(self._states) > self.capacity:
+                    self._states.popitem(last=False)
+            return self._states[key]
+
+    def __len__(self) -> int:
+        return len(self._states)
+
+    def __getstate__(self) -> dict:
+        return {"capacity": self.capacity, "_states": self._states}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._lock = threading.Lock()
+
+
+class SurfaceSimulator:
+    """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model.
+
+    A subclass declared with ``object_type=T`` simulates objects of type ``T`` (a cloth,
+    :class:`~oripixel_gym.core.objects.ClothObject`, gets :class:`~oripixel_gym.sim.deformables.ClothSimulator`:
+    pose and activation from its vertices); ``SurfaceSimulator(config, obj)`` picks it.
+    """
+
+    _for_object_type: dict[type, type] = {}
+
+    def __init_subclass__(cls, object_type: type | None = None, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if object_type is not None:
+            SurfaceSimulator._for_object_type[object_type] = cls
+
+    def __new__(cls, *args, **kwargs):
+        obj = args[1] if len(args) > 1 else kwargs.get("obj")
+        if cls is SurfaceSimulator:
+            cls = SurfaceSimulator._for_object_type.get(type(obj), cls)
+        return super().__new__(cls)
+
+    def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,
+                 _settle_cache: SettleCache | None = None):
+        self.config, self.obj = config, obj
+        self.model = _model if _model is not None else build_model(config, obj)
+        self.data = mujoco.MjData(self.model)
+        self.settle_cache = _settle_cache if _settle_cache is not None else SettleCache()
+        self.layout = SurfaceLayout.from_config(config)
+
+    def clone(self) -> "SurfaceSimulator":
+        """A simulator sharing this one's model and settle cache, with its own ``MjData``."""
+        return SurfaceSimulator(self.config, self.obj, _model=self.model, _settle_cache=self.settle_cache)
+
+    # --- the object: the hooks a simulator of another object type overrides ------------------------
+    health_limits: HealthLimits = LIMITS
+
+    def object_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Object centre (3,) [m] and orientation quaternion (4,) from the pose sensors."""
+        return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
+
+    def _stepped_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The pose recorded after each physics step (views; the caller copies them)."""
+        return self.data.sensordata[:3], self.data.sensordata[3:7]
+
+    def _place_object(self, start_xy: tuple[float, float], start_yaw: float) -> None:
+        """Release the object above the rest-pose plates at ``start_xy`` [m], turned by ``start_yaw`` [rad]."""
+        adr = self.model.jnt_qposadr[self.model.joint("object_free").id]
+        self.data.qpos[adr:adr + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
+        self.data.qpos[adr + 3:adr + 7] = yaw_quat(start_yaw)
+
+    def module_roles(self, controller: CPGController, settings: TrialSettings, centre: np.ndarray,
+                     quat: np.ndarray) -> np.ndarray:
+        """Role of every module (REST if inactive) for the object at ``centre`` / ``quat``."""
+        return controller.module_roles(centre[:2], yaw_of(quat))
+
+    # --- settling --------------------------------------------------------------------------------
+    def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> SettledState:
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        warnings_before = warning_counts(d)
+        self._place_object(start_xy, start_yaw)
+        d.ctrl[:] = C.SETTLE_LEG_ANGLE
+        n_steps = int(round(settle_duration / m.opt.timestep))
+        if n_steps:
+            mujoco.mj_step(m, d, nstep=n_steps)
+        else:
+            mujoco.mj_forward(m, d)
+        state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
+        mujoco.mj_getState(m, d, state, STATE_SPEC)
+        pos, quat = self.object_pose()
+        problem = warning_problem(warnings_before, warning_counts(d)) or settle_problem(
+            pos, yaw_of(quat), start_xy, start_yaw, self.obj.height, self.health_limits)
+        return SettledState(state, problem)
+
+    def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> str | None:
+        """Put the simulator in the settled state of this start pose (computed on first use).
+
+        Returns why the settle is not healthy, or None.
+        """
+        key = (float(start_xy[0]), float(start_xy[1]), float(start_yaw), float(settle_duration))
+        settled = self.settle_cache.get_or_compute(key, lambda: self._settle(start_xy, start_yaw, settle_duration))
+        mujoco.mj_setState(self.model, self.data, settled.state, STATE_SPEC)
+        mujoco.mj_forward(self.model, self.data)
+        return settled.problem
+
+    # --- one trial -------------------------------------------------------------------------------
+    def run_trial(
+        self,
+        params: np.ndarray,
+        settings: TrialSettings,
+        frame_callback: Callable[[mujoco.MjData], None] | None = None,
+        frame_rate: float = 30.0,
+    ) -> TrialRecord:
+        """Settle (cached), then run ``settings.duration`` s of the CPG ``params`` under the task's
+        motion plan.
+
+        ``frame_callback(data)`` is called at ``frame_rate`` Hz (for video) if given.
+        """
+        m, d = self.model, self.data
+        settle_problem_found = self.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+        warnings_before = warning_counts(d)
+        constraints = ConstraintMonitor()
+        dt = m.opt.timestep
+        n_steps = int(round(settings.duration / dt))
+        steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
+        steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
+        t = np.arange(n_steps) * dt
+        controller = CPGController(params, settings.task, self.layout, self.obj)
+        role_targets = controller.role_targets(t)  # (n_steps, n_roles, 3)
+
+        start_pos, start_quat = self.object_pose()
+        pos = np.empty((n_steps, 3))
+        quat = np.empty((n_steps, 4))
+        roles_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.layout.n_modules), np.int8)
+        for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
+            last = min(first + steps_per_tick, n_steps)
+            centre, q = self.object_pose()
+            if over_surface(self.config, centre):  # a fall off the surface is physics, not a failure of it
+                constraints.observe(d)
+            roles = self.module_roles(controller, settings, centre, q)
+            roles_log[tick] = roles
+            controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
+            for i, k in enumerate(range(first, last)):
+                d.ctrl[:] = controls[i]
+                mujoco.mj_step(m, d)
+                pos[k], quat[k] = self._stepped_pose()
+                if frame_callback is not None and k % steps_per_frame == 0:
+                    frame_callback(d)
+        on = over_surface(self.config, pos)
+        until = len(pos) if on.all() else int(np.argmin(on))  # the object's motion until it left the surface
+        health = TrialHealth.measure(pos[:until], quat[:until], start_pos[2], dt, constraints,
+                                     warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health,
+                           self.health_limits)
