@@ -43,8 +43,8 @@ from oripixel_gym.core.goal_task import run_goal_episode
 from oripixel_gym.core.objects import OBJECTS
 
 from .controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
+from .env_settings import TRAINING_ENV, parse_env_argument
 from .hybrid import HybridConfig, HybridPolicy, load_agent
-from .train import TRAINING_ENV, parse_env_argument
 
 CONTROLLERS = ("hybrid", "open-loop", "scripted")
 HELD_OUT_OBJECTS = ("i", "ii", "iv")
