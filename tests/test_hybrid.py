@@ -9,9 +9,10 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from baselines.learning import evaluate_goal, train  # noqa: E402
+from baselines.learning import evaluate_goal, rollouts, train, virtual_comparison  # noqa: E402
 from baselines.learning.controllers import DIRECTION, ROTATION, OpenLoopController, ScriptedController, goal_errors  # noqa: E402
 from baselines.learning.hybrid import OBSERVATION_SCALE, HybridConfig, ResidualPrior, ScaledObservation, make_hybrid_env  # noqa: E402
+from baselines.learning.summary import summarize, table_markdown  # noqa: E402
 from oripixel_gym.core.goal_task import run_goal_episode  # noqa: E402
 
 
@@ -190,13 +191,13 @@ def record(controller, obj, success, distance_mm, time_s=None):
 def test_summary_counts_success_and_averages_over_objects():
     records = [record("scripted", "i", True, 2.0, 4.0), record("scripted", "i", False, 40.0),
                record("scripted", "ii", True, 6.0, 8.0), record("open-loop", "i", False, 30.0)]
-    summary = evaluate_goal.summarize(records)
+    summary = summarize(records)
     assert summary["scripted"]["i"]["success_rate"] == 0.5
     assert summary["scripted"]["all"]["success_rate"] == pytest.approx(2 / 3)
     assert summary["scripted"]["all"]["mean_final_distance_mm"] == pytest.approx(16.0)
     assert summary["scripted"]["all"]["mean_time_to_goal_s"] == pytest.approx(6.0)  # successes only
     assert summary["open-loop"]["i"]["mean_time_to_goal_s"] is None
-    table = evaluate_goal.table_markdown(summary)
+    table = table_markdown(summary)
     assert "| scripted | all | 3 | 0.67 | 16.0 |" in table
 
 
@@ -205,11 +206,11 @@ def test_a_stopped_controller_succeeds_only_within_both_tolerances():
     info = {"distance": 0.008, "yaw_error": math.radians(2.0), "time": 3.0, "goal_xy": (0, 0), "goal_yaw": 0.0}
     result = {"reset_info": {}, "infos": [info], "stopped": True, "reward": np.ones(1), "object_xy": np.zeros((2, 2)),
               "object_yaw": np.zeros(2)}
-    assert evaluate_goal.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
+    assert rollouts.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
     info["yaw_error"] = math.radians(4.0)
-    assert not evaluate_goal.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
+    assert not rollouts.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
     info["yaw_error"], result["stopped"] = 0.0, False  # ran out of time near the goal: not a success
-    assert not evaluate_goal.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
+    assert not rollouts.episode_record("open-loop", "i", 0, 1, result, [], goal)["success"]
 
 
 def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_path):
@@ -217,12 +218,12 @@ def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_pat
     args = ["--out", str(out), "--controllers", "open-loop", "scripted", "--objects", "ii", "--episodes", "2",
             "--workers", "1", "--env", "max_time=1.0", "--env", "settle=0.2"]
     assert evaluate_goal.main(args) == 0
-    records = evaluate_goal.load_records(out / "episodes.jsonl")
+    records = rollouts.load_records(out / "episodes.jsonl")
     assert len(records) == 4
     by = {(r["controller"], r["episode"]): r for r in records}
     for episode in range(2):
         a, b = by[("open-loop", episode)], by[("scripted", episode)]
-        assert a["seed"] == b["seed"] == evaluate_goal.episode_seed("ii", episode)
+        assert a["seed"] == b["seed"] == rollouts.episode_seed("ii", episode)
         assert a["goal_xy"] == b["goal_xy"] and a["context"] == b["context"]
         assert a["path_xy"][0] == b["path_xy"][0]
         assert a["z_std_mm"] >= 0.0 and b["tilt_std_rad"] >= 0.0
@@ -231,9 +232,9 @@ def test_evaluate_goal_runs_every_controller_on_the_same_seeded_episodes(tmp_pat
     assert summary["scripted"]["ii"]["episodes"] == 2
     assert (out / "table.md").exists() and (out / "paths.png").exists()
     assert evaluate_goal.main(args) == 0  # nothing left to run: the same four episodes
-    assert len(evaluate_goal.load_records(out / "episodes.jsonl")) == 4
+    assert len(rollouts.load_records(out / "episodes.jsonl")) == 4
     assert evaluate_goal.main([*args, "--first-episode", "1"]) == 0  # episodes 1 and 2: only 2 is new
-    records = evaluate_goal.load_records(out / "episodes.jsonl")
+    records = rollouts.load_records(out / "episodes.jsonl")
     assert sorted(r["episode"] for r in records if r["controller"] == "scripted") == [0, 1, 2]
     assert json.loads((out / "summary.json").read_text())["summary"]["scripted"]["ii"]["episodes"] == 2
 
@@ -281,13 +282,13 @@ def test_hybrid_policy_is_the_wrapped_env_around_the_model():
 
 
 def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypatch):
-    monkeypatch.setattr(evaluate_goal, "make_controller", lambda *args: ScriptedController().act)
-    summary = evaluate_goal.virtual_comparison("unused.zip", "ii", 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
-    assert summary["seed"] == evaluate_goal.episode_seed("ii", 1) == 11001
+    monkeypatch.setattr(virtual_comparison, "make_controller", lambda *args: ScriptedController().act)
+    summary = virtual_comparison.virtual_comparison("unused.zip", "ii", 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
+    assert summary["seed"] == rollouts.episode_seed("ii", 1) == 11001
     sim, virtual = summary["sim"], summary["virtual"]
     assert sim["decisions"] == virtual["decisions"] == 2
     np.testing.assert_allclose(sim["path_xy"][0], virtual["path_xy"][0], atol=2e-3)  # the same settled start
-    env = gym.make("OriPixelGoal-v0", **evaluate_goal.held_out_env_kwargs("ii", {"settle": 0.2}))  # its held-out draw
+    env = gym.make("OriPixelGoal-v0", **rollouts.held_out_env_kwargs("ii", {"settle": 0.2}))  # its held-out draw
     _, info = env.reset(seed=summary["seed"])
     env.close()
     assert tuple(summary["goal_xy"]) == pytest.approx(info["goal_xy"])

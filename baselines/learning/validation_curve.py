@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluate_goal import HELD_OUT_OBJECTS, evaluate_object
+from .rollouts import HELD_OUT_OBJECTS, evaluate_object
 from .train import CHECKPOINT_RE, learning_curve, read_monitor
 
 
