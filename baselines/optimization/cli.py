@@ -8,6 +8,7 @@ Example::
 Every option is derived from a definition elsewhere: the env's settings from
 :mod:`oripixel_gym.core.config` (every command-line setting of a trial), the run's own from the
 fields of :class:`~baselines.optimization.run_config.RunConfig`; their defaults and help text come with them.
+Options are spelled out in full: an abbreviation (``--budg``) is an error, not another option.
 
 Exit status: 0 when the run is complete, 2 on a bad argument (nothing simulated, nothing
 written) or when another process is writing the run folder, 1 if the run folder's files are
@@ -34,6 +35,7 @@ from oripixel_gym.core.config import (
 )
 from oripixel_gym.core.cpg import PARAM_NAMES, PARAM_UNITS
 from oripixel_gym.run_folder.lock import RunLockedError
+from oripixel_gym.run_folder.options import argument_parser, conflicts_message, option_conflicts
 
 from .backends import BACKEND_NAMES, DEFAULT_BACKEND
 from .journal import BEST_FILE, CSV_FILE, JOURNAL_FILE, PLOT_FILE, JournalError
@@ -75,7 +77,7 @@ def add_run_options(group: argparse.ArgumentParser | argparse._ArgumentGroup,
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = argument_parser(
         prog="oripixel-optimize",
         description="Optimise the 8 CPG parameters of Ori-Pixel for a task and mode (paper Sec. III-C) "
                     "with HEBO, CMA-ES or random search, journaling every evaluation.",
@@ -101,31 +103,27 @@ def cli_message(message: str) -> str:
     return message
 
 
-def _shown(value) -> str:
-    """A setting's value as written on the command line."""
-    return " ".join(str(v) for v in value) if isinstance(value, (list, tuple)) else str(value)
-
-
 def resume_conflicts(args: argparse.Namespace, config: RunConfig) -> list[str]:
     """Options given on the command line that differ from the run being resumed (``config``, as
     stored in its ``run.json``).
 
-    An env setting conflicts when the trial it gives differs from the stored one, both resolved
-    by :mod:`oripixel_gym.core.config` (so repeating a default, or the mode the run resolved, is no
+    Options are compared as parsed values (the parser takes no abbreviation). An env setting
+    conflicts when the trial it gives differs from the stored one, both resolved by
+    :mod:`oripixel_gym.core.config` (so repeating a default, or the mode the run resolved, is no
     conflict). ``ValueError`` if a given setting is not valid.
     """
-    conflicts = []
-    for name, given in given_arguments(args, RUN_OPTIONS).items():
-        stored = getattr(config, name)
-        if given != stored:
-            conflicts.append(f"{option_name(name)} {given} (the run has {stored})")
+    run_options = {name: getattr(config, name) for name in RUN_OPTIONS}
+    conflicts = option_conflicts(given_arguments(args, RUN_OPTIONS), run_options)
+    given_env = given_arguments(args)
     stored = EnvConfig.from_kwargs(TRIAL_PARTS, **config.env).flat(TRIAL_PARTS)
     defaults = default_config()
-    for name, given in given_arguments(args).items():
-        if EnvConfig.from_kwargs(TRIAL_PARTS, **{**config.env, name: given}).flat(TRIAL_PARTS) != stored:
-            has = config.env.get(name, stored[name] if defaults[name] is None else defaults[name])
-            conflicts.append(f"{option_name(name)} {_shown(given)} (the run has {_shown(has)})")
-    return conflicts
+    shown = {name: config.env.get(name, stored[name] if defaults[name] is None else defaults[name])
+             for name in given_env}
+
+    def same_trial(name: str, given) -> bool:
+        return EnvConfig.from_kwargs(TRIAL_PARTS, **{**config.env, name: given}).flat(TRIAL_PARTS) == stored
+
+    return conflicts + option_conflicts(given_env, shown, same_trial)
 
 
 def summary(result: OptimizationResult) -> str:
@@ -164,8 +162,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             config = load_run(args.out)
             conflicts = resume_conflicts(args, config)
             if conflicts:
-                parser.error(f"--resume: options conflict with the run in {args.out}: " + "; ".join(conflicts)
-                             + ". Drop them, or start a new run in another folder.")
+                parser.error(conflicts_message(args.out, conflicts))
         else:  # checks every argument, then the folder
             create_run(args.out, RunConfig(env=given_arguments(args), **given_arguments(args, RUN_OPTIONS)))
     except ValueError as exc:

@@ -32,10 +32,8 @@ A line or file that is not what this module writes is a :class:`JournalError` na
 from __future__ import annotations
 
 import csv
-import json
 import math
 import numbers
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,6 +44,8 @@ import numpy as np
 from oripixel_gym.core.cpg import PARAM_NAMES
 from oripixel_gym.core.metrics import METRIC_NAMES
 from oripixel_gym.core.trial import TrialResult
+from oripixel_gym.run_folder import journal as run_journal
+from oripixel_gym.run_folder.files import RunFolderError, atomic_write, read_json, write_json_atomic
 
 RUN_FILE = "run.json"
 JOURNAL_FILE = "journal.jsonl"
@@ -61,28 +61,8 @@ INFO_FIELDS = ("J", "feasible", "healthy", "unhealthy_reason", "object_left_surf
 INFO_DEFAULTS: dict[str, Any] = {"healthy": True, "unhealthy_reason": None}
 
 
-class JournalError(RuntimeError):
-    """A run folder's files are inconsistent (a corrupt line, a duplicate index, ...)."""
-
-
-def write_json_atomic(path: Path, data: Any) -> None:
-    """Write ``data`` as JSON to ``path`` so that a reader sees the old or the new file, never half."""
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8") as fh:
-        json.dump(data, fh, indent=2)
-        fh.write("\n")
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-
-
-def read_json(path: Path) -> Any:
-    """The JSON document in ``path``; :class:`JournalError` naming the file if it is not valid JSON."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            return json.load(fh)
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise JournalError(f"{path}: not valid JSON ({exc})") from exc
+# The optimiser's name for a run folder file that is not what this module writes (its API raises it).
+JournalError = RunFolderError
 
 
 def _plain(value: Any) -> Any:
@@ -161,63 +141,26 @@ def checked_evaluation(record: dict[str, Any]) -> dict[str, Any]:
 RecordCheck = Callable[[dict[str, Any]], dict[str, Any]]
 
 
-def _journal_line(line: bytes) -> dict[str, Any]:
-    """One line's record: a JSON object with an integer index ``i`` >= 0 (``json.JSONDecodeError``
-    if not JSON, ``ValueError`` if not such an object)."""
-    record = json.loads(line)
-    if not isinstance(record, dict):
-        raise ValueError(f"not a JSON object but {line[:40].decode('utf-8', 'replace')!r}")
+def evaluation_index(record: dict[str, Any]) -> int:
+    """A journal line's key: its evaluation index ``i`` (``ValueError`` unless an integer >= 0)."""
     if not _is_int(record.get("i")) or record["i"] < 0:
         raise ValueError(f"no evaluation index: i must be an integer >= 0, got {record.get('i')!r}")
-    return record
+    return record["i"]
 
 
 def read_journal(path: Path, repair: bool = False, check: RecordCheck | None = None) -> list[dict[str, Any]]:
-    """The records of a journal file in index order (none if it does not exist).
-
-    A last line that a kill left unfinished (no newline, or not valid JSON) is ignored, and with
-    ``repair`` cut off the file; any other bad line (not JSON, not an object with an integer
-    ``i``, or refused by ``check``, e.g. :func:`checked_evaluation`, which may also fill it in),
-    or an index seen twice, is a :class:`JournalError` naming the file and the line.
-    """
-    path = Path(path)
-    if not path.exists():
-        return []
-    data = path.read_bytes()
-    lines = data.split(b"\n")
-    complete, tail = lines[:-1], lines[-1]  # tail: bytes after the last newline
-    records, good_bytes = [], 0
-    for n, line in enumerate(complete):
-        try:
-            record = _journal_line(line)
-        except json.JSONDecodeError as exc:
-            if n == len(complete) - 1 and not tail:
-                break  # a final line cut short and newline-terminated by chance: drop it
-            raise JournalError(f"{path}: line {n + 1} is not valid JSON ({exc})") from exc
-        except ValueError as exc:
-            raise JournalError(f"{path}: line {n + 1}: {exc}") from exc
-        if check is not None:
-            try:
-                record = check(record)
-            except ValueError as exc:
-                raise JournalError(f"{path}: line {n + 1} (evaluation {record['i']}): {exc}") from exc
-        records.append(record)
-        good_bytes += len(line) + 1
-    if repair and good_bytes != len(data):
-        with open(path, "r+b") as fh:  # drop the unfinished last line before appending
-            fh.truncate(good_bytes)
-            fh.flush()
-            os.fsync(fh.fileno())
-    by_index: dict[int, dict[str, Any]] = {}
-    for record in records:
-        if record["i"] in by_index:
-            raise JournalError(f"{path}: evaluation {record['i']} appears twice")
-        by_index[record["i"]] = record
-    return [by_index[i] for i in sorted(by_index)]
+    """The evaluations of a journal file in index order (none if it does not exist), as
+    :func:`oripixel_gym.run_folder.journal.read_journal` reads them keyed by ``i``: a last line a
+    kill left unfinished is ignored (with ``repair`` cut off the file); any other bad line (not
+    JSON, not an object with an integer ``i``, or refused by ``check``, e.g.
+    :func:`checked_evaluation`, which may also fill it in), or an index seen twice, is a
+    :class:`JournalError` naming the file and the line."""
+    return run_journal.read_journal(path, evaluation_index, validate=check, what="evaluation", repair=repair)
 
 
-class Journal:
-    """Append-only JSON-lines journal of evaluations, one ``fsync`` per line.
+class Journal(run_journal.Journal):
+    """Append-only JSON-lines journal of evaluations keyed by their index ``i``, one ``fsync`` per
+    line (:class:`oripixel_gym.run_folder.journal.Journal`).
 
     Opening an existing journal reads it and cuts off a last line that a kill left unfinished
     (see :func:`read_journal`). ``check`` (e.g. :func:`checked_evaluation`) vets every record
@@ -225,38 +168,7 @@ class Journal:
     """
 
     def __init__(self, path: Path, check: RecordCheck | None = None):
-        self.path = Path(path)
-        self._check = check
-        self._by_index = {r["i"]: r for r in read_journal(self.path, repair=True, check=check)}
-        self._fh = open(self.path, "a", encoding="utf-8")
-
-    def append(self, record: dict[str, Any]) -> None:
-        """Write one evaluation and make it durable before returning."""
-        if record["i"] in self._by_index:
-            raise JournalError(f"evaluation {record['i']} is already in the journal")
-        if self._check is not None:
-            try:
-                record = self._check(record)
-            except ValueError as exc:
-                raise JournalError(f"evaluation {record['i']} cannot be journaled: {exc}") from exc
-        self._fh.write(json.dumps(record) + "\n")
-        self._fh.flush()
-        os.fsync(self._fh.fileno())
-        self._by_index[record["i"]] = record
-
-    @property
-    def records(self) -> list[dict[str, Any]]:
-        """Every evaluation so far, in index order."""
-        return [self._by_index[i] for i in sorted(self._by_index)]
-
-    def __contains__(self, i: int) -> bool:
-        return i in self._by_index
-
-    def __len__(self) -> int:
-        return len(self._by_index)
-
-    def close(self) -> None:
-        self._fh.close()
+        super().__init__(path, evaluation_index, validate=check, what="evaluation")
 
 
 def best_record(records: Iterable[dict[str, Any]]) -> dict[str, Any] | None:
@@ -278,13 +190,11 @@ CSV_COLUMNS = ("i", "batch", *PARAM_NAMES, "reward", *INFO_FIELDS, "seed", "wall
 
 def write_csv(records: list[dict[str, Any]], path: Path) -> None:
     """The journal as a CSV table, one row per evaluation in index order, parameters as columns."""
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", newline="", encoding="utf-8") as fh:
+    with atomic_write(path, "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
         writer.writeheader()
         for record in records:
             writer.writerow({**record, **record["params"]})
-    os.replace(tmp, path)
 
 
 @dataclass(frozen=True)
@@ -316,6 +226,10 @@ class PendingBatch:
         if not isinstance(data.get("state"), dict):
             raise ValueError(f"state must be a JSON object, got {data.get('state')!r}")
         return cls(int(data["batch"]), int(data["start"]), coords, dict(data["state"]))
+
+    def write(self, path: Path) -> None:
+        """Save the batch in ``path``, replacing the one there atomically."""
+        write_json_atomic(path, self.to_json())
 
     @classmethod
     def read(cls, path: Path) -> "PendingBatch":

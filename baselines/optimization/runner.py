@@ -43,6 +43,7 @@ from tqdm import tqdm
 from oripixel_gym.core.config import TrialConfig
 from oripixel_gym.core.cpg import PARAM_NAMES
 from oripixel_gym.core.trial import TrialResult
+from oripixel_gym.run_folder.files import write_json_atomic
 from oripixel_gym.run_folder.lock import RunLock
 
 from .backends import DEFAULT_BACKEND, Backend, make_backend
@@ -65,7 +66,6 @@ from .journal import (
     read_journal,
     read_json,
     write_csv,
-    write_json_atomic,
 )
 from .optimizer_base import Optimizer
 from .optimizers import make_optimizer
@@ -409,7 +409,7 @@ class RunLoop:
             if projected is not None:
                 state = {**state, "projected": projected}
             self.current = PendingBatch(k, start, coords, state)
-            write_json_atomic(self.pending_path, self.current.to_json())
+            self.current.write(self.pending_path)
         return self.current
 
     def _project(self, coords: np.ndarray) -> tuple[np.ndarray, list[bool]]:

@@ -1,1 +1,28 @@
-"""What every long run keeps in its folder: the lock that admits one writer (:mod:`.lock`)."""
+"""What every long run keeps in its folder, and how: one home for the mechanisms that let a run be
+killed at any moment and resumed without losing or repeating anything (no MuJoCo, no learner).
+
+:mod:`.lock` (one writer per run folder)
+    ``RunLock(run_dir)``: a context manager holding ``run_dir/run.lock`` (``fcntl.flock``, the
+    holder's pid inside); a second writer gets ``RunLockedError`` naming the folder and the pid
+    before it reads or writes anything. A lock left by a killed process is taken over (logged).
+:mod:`.files` (files a resume reads, never half-written)
+    ``write_bytes_atomic(path, data)``, ``write_text_atomic(path, text)``,
+    ``write_json_atomic(path, obj)`` (indented by 2, newline-terminated), and
+    ``with atomic_write(path[, "w"]) as fh: ...`` for writers that want an open file
+    (``np.savez(fh, ...)``, ``model.save(fh)``): a temporary file beside ``path``, flushed and
+    fsync'd, ``os.replace``'d over it, the folder fsync'd; a failed or killed writer leaves the old
+    file intact. ``read_json(path)``: ``RunFolderError`` naming the file if it is not JSON.
+    ``RunFolderError``: a file of a run folder is damaged or not what its writer writes.
+:mod:`.journal` (append-only JSON lines)
+    ``Journal(path, key, validate=None, what="record")``: ``append(record)`` writes one line,
+    flushes and fsyncs it; ``records`` (in key order), ``key in journal``, ``len``.
+    ``read_journal(path, key, validate=None, what="record", repair=False)``: heals a line a kill cut
+    short (the last one: dropped with a warning naming the file and line, and with ``repair`` cut
+    off the file); refuses a damaged or invalid line elsewhere, and a key on two lines, with
+    ``JournalError`` (a ``RunFolderError``) naming the file, the line(s) and the reason.
+:mod:`.options` (``--resume`` may repeat an option, never change it)
+    ``argument_parser(**kwargs)``: argparse without abbreviations; ``given_options(parser, argv)``:
+    the options given, as parsed values; ``option_conflicts(given, stored, same=None)``: those that
+    differ from the stored run, each as ``--name VALUE (the run has STORED)``;
+    ``conflicts_message(run_dir, conflicts)``: the error that refuses them.
+"""
