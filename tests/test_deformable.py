@@ -19,7 +19,6 @@ from oripixel_gym.core.objects import (
     ClothObject,
     HatObject,
     object_from_dict,
-    object_to_dict,
     resolve_object,
 )
 from oripixel_gym.sim.deformables import ClothSimulator, cloth_contact_ratio, cloth_pose
@@ -35,8 +34,8 @@ def test_table_two_v_and_vi():
     assert TRILBY_HAT.footprint_xy == pytest.approx((0.2393, 0.2216), abs=1e-4)
     assert math.isclose(np.prod(TRILBY_HAT.footprint_xy), math.pi * 0.135 * 0.125)  # the oval's area
     for obj in (POLO_SHIRT, TRILBY_HAT, SMALL_CLOTH):
-        assert object_from_dict(object_to_dict(obj)) == obj
-        d = object_to_dict(obj)
+        assert object_from_dict(obj.to_dict()) == obj
+        d = obj.to_dict()
         d.pop("type")
         assert object_from_dict(d) == obj  # an EnvSpec JSON round trip stores the fields only
 

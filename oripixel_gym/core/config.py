@@ -25,6 +25,7 @@ from typing import Any, Iterator, Sequence
 import numpy as np
 
 from . import constants as C
+from .checks import checked_array
 from .cpg import PARAM_NAMES, parameter_bounds, validate_params
 from .geometry import surface_extent
 from .objects import OBJECTS, SurfaceObject, resolve_object
@@ -172,7 +173,7 @@ class TrialConfig:
         choices=C.COST_UNITS)
     duration: float = setting(C.TRIAL_DURATION, "CPG time per trial", unit="s", low=1e-3, high=600)
     settle: float = setting(C.SETTLE_DURATION, "settling before the CPG starts", unit="s", low=0.0, high=60)
-    obj: str | SurfaceObject = setting("i", "object of Table II (in Python also a BoxObject / CylinderObject)", kind="obj",
+    obj: str | SurfaceObject = setting("i", "object of Table II (in Python also a SurfaceObject or its dict)", kind="obj",
                                        choices=tuple(OBJECTS))
     start_xy: tuple[float, float] | None = setting(
         None, "object start x y (default: the middle of the side opposite the travel direction)",
@@ -189,14 +190,9 @@ class TrialConfig:
         if self.cost_units is not None and self.cost_units not in C.COST_UNITS:
             raise ValueError(f"cost_units must be one of {C.COST_UNITS} or None (the mode's), got {self.cost_units!r}")
         if self.weights is not None:
-            try:
-                w = tuple(float(x) for x in np.asarray(self.weights, float).reshape(-1))
-            except (TypeError, ValueError):
-                w = ()
-            if len(w) != 4 or not all(math.isfinite(x) for x in w) or np.ndim(self.weights) != 1:
-                raise ValueError(f"weights must be four finite numbers (alpha, beta, gamma, varsigma), "
-                                 f"got {self.weights!r}")
-            object.__setattr__(self, "weights", w)
+            w = checked_array(self.weights, (4,), f"weights must be four finite numbers (alpha, beta, gamma, "
+                                                  f"varsigma), got {self.weights!r}")
+            object.__setattr__(self, "weights", tuple(float(x) for x in w))
         object.__setattr__(self, "obj", resolve_object(self.obj))
         if self.start_xy is not None:
             start = _float_pair("start_xy", self.start_xy)
@@ -221,12 +217,7 @@ class TrialConfig:
 
 
 def _float_pair(name: str, value: Any) -> tuple[float, float]:
-    try:
-        arr = np.asarray(value, float)
-    except (TypeError, ValueError):
-        arr = np.array([])
-    if arr.shape != (2,) or not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be two finite numbers (x, y) in m, got {value!r}")
+    arr = checked_array(value, (2,), f"{name} must be two finite numbers (x, y) in m, got {value!r}")
     return float(arr[0]), float(arr[1])
 
 
@@ -269,14 +260,9 @@ def check_range(name: str, value: Any, meta: dict[str, Any]) -> tuple[float, flo
     """A ``(low, high)`` range setting: None, or two finite numbers ``low <= high`` inside the setting's bounds."""
     if value is None:
         return None
-    try:
-        arr = np.asarray(value, float)
-    except (TypeError, ValueError):
-        arr = np.array([])
     lo, hi = meta["low"], meta["high"]
-    if arr.shape != (2,) or not np.all(np.isfinite(arr)) or arr[0] > arr[1] or arr[0] < lo or arr[1] > hi:
-        raise ValueError(f"{name} must be None or (low, high) with low <= high inside {_range_text(meta)}, "
-                         f"got {value!r}")
+    arr = checked_array(value, (2,), f"{name} must be None or (low, high) with low <= high inside "
+                                     f"{_range_text(meta)}, got {value!r}", valid=lambda a: lo <= a[0] <= a[1] <= hi)
     return float(arr[0]), float(arr[1])
 
 
@@ -332,7 +318,7 @@ class EnvConfig:
     context: ContextRanges = field(default_factory=ContextRanges)
 
     def __post_init__(self):
-        if getattr(self.trial.obj, "deformable", False) and self.surface.physics != "fast":
+        if self.trial.obj.is_deformable and self.surface.physics != "fast":
             raise ValueError(f"obj {self.trial.obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
                              f"(flex elasticity runs only under the discrete integrator), got physics="
                              f"{self.surface.physics!r}")
@@ -492,12 +478,8 @@ def resolve_base_params(value: Any) -> tuple[float, ...]:
         params = entry
     else:
         params = value
-    try:
-        arr = np.asarray(params, float).reshape(-1)
-    except (TypeError, ValueError):
-        arr = np.array([])
-    if arr.shape != (len(PARAM_NAMES),):
-        raise ValueError(f"base_params must give {len(PARAM_NAMES)} parameters {PARAM_NAMES}, got {value!r}")
+    arr = checked_array(params, (len(PARAM_NAMES),), f"base_params must give {len(PARAM_NAMES)} parameters "
+                        f"{PARAM_NAMES}, got {value!r}", flatten=True, finite=False)
     return tuple(float(v) for v in validate_params(arr, *parameter_bounds(None)))
 
 

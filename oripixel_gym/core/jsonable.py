@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from .objects import BoxObject, CylinderObject, object_to_dict
+from .objects import SurfaceObject
 
 
 # --- JSON --------------------------------------------------------------------------------------------
@@ -31,8 +31,8 @@ def jsonable(value: Any) -> Any:
         return v if math.isfinite(v) else None
     if value is None or isinstance(value, str):
         return value
-    if isinstance(value, (BoxObject, CylinderObject)):
-        return jsonable(object_to_dict(value))
+    if isinstance(value, SurfaceObject):
+        return jsonable(value.to_dict())
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return jsonable(dataclasses.asdict(value))
     return str(value)

@@ -18,7 +18,7 @@ from .config import EnvConfig, SurfaceConfig
 from .cpg import parameter_bounds
 from .geometry import B_JOINT_HEIGHT
 from .metrics import METRIC_NAMES, Trajectory, cost_terms, infeasible_cost, trajectory_metrics
-from .objects import SurfaceObject, object_to_dict
+from .objects import SurfaceObject
 from .tasks import Task
 
 
@@ -65,7 +65,7 @@ class Context:
 def context_info(context: Context) -> dict[str, Any]:
     """The context as JSON-friendly ``info`` entries."""
     return {"start_xy": (float(context.start_xy[0]), float(context.start_xy[1])), "start_yaw": float(context.start_yaw),
-            "object": object_to_dict(context.obj), "friction": float(context.friction)}
+            "object": context.obj.to_dict(), "friction": float(context.friction)}
 
 
 @dataclass

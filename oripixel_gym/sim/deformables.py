@@ -1,13 +1,4 @@
-"""Deformable and irregular objects of Table II: cloth (v, a polo shirt) and a hat (vi, a trilby).
-
-* :class:`ClothObject`: a square-gridded cloth, MuJoCo ``flexcomp`` (``type="grid"``, ``dim=2``)
-  with shell elasticity (``elastic2d="both"``: stretch and bend, Young's modulus ``young``).
-  MuJoCo 4.0 integrates flex elasticity only under the ``discrete`` integrator, so a cloth needs
-  ``physics="fast"`` (a ``ValueError`` naming the setting otherwise). Its vertices collide with the
-  plates and the floor through ordinary contacts (condim 3, the plates' friction), no self-collision.
-* :class:`HatObject`: a rigid shell of the hat's shape, one body: a flat brim (a box of the oval
-  brim's area) plus a crown cylinder; it runs through the rigid pipeline unchanged (the brim's
-  rectangle is its footprint for activation).
+"""The simulator of a cloth (Table II v, :class:`~oripixel_gym.core.objects.cloth.ClothObject`).
 
 What "the object's pose" means for a cloth (:func:`cloth_pose`): its position is the centroid of
 its vertices, its orientation the rotation of the best-fit (Kabsch, least-squares) frame that maps
@@ -24,16 +15,14 @@ so its centroid settles lower than a rigid plate's and may drift a little.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict
 
 import mujoco
 import numpy as np
 
 from ..core.controller import REST
 from ..core.geometry import B_JOINT_HEIGHT
-from ..core.objects import ClothObject
+from ..core.objects.cloth import CLOTH_FLEX
 from .health import HealthLimits
-from .model import CLOTH_FLEX
 from .simulation import SurfaceSimulator
 
 # Settle bounds for a cloth (HealthLimits' others unchanged): the centroid of a draped cloth sits up
@@ -72,7 +61,7 @@ def cloth_contact_ratio(vertices: np.ndarray, areas: np.ndarray, plate_min: np.n
 
 # --- simulator --------------------------------------------------------------------------------------
 
-class ClothSimulator(SurfaceSimulator, object_type=ClothObject):
+class ClothSimulator(SurfaceSimulator):
     """:class:`~oripixel_gym.sim.simulation.SurfaceSimulator` for a cloth: pose from the vertices
     (:func:`cloth_pose`), activation from their footprint (:func:`cloth_contact_ratio`), the
     cloth's settle bounds (:data:`CLOTH_LIMITS`)."""
@@ -114,6 +103,3 @@ class ClothSimulator(SurfaceSimulator, object_type=ClothObject):
         role = settings.task.plan.assign_roles(lay.grid_index, lay.module_xy, centre[:2])
         return np.where(active, role, REST)
 
-
-def deformable_to_dict(obj) -> dict:
-    return {"type": "cloth" if isinstance(obj, ClothObject) else "hat", **asdict(obj)}

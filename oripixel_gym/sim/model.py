@@ -22,17 +22,15 @@ import numpy as np
 
 from ..core import constants as C
 from ..core.config import SurfaceConfig
-from ..core.geometry import B_JOINT_HEIGHT, REST_HEIGHT, module_grid, top_plate_rest_z
-from ..core.objects import OBJECTS, BoxObject, ClothObject, CylinderObject, HatObject, SurfaceObject, is_deformable
+from ..core.geometry import B_JOINT_HEIGHT, REST_HEIGHT, module_grid
+from ..core.objects import OBJECTS, SurfaceObject
+from ..core.objects.base import NO_COLLISION, PLATE_BITS
 
 _HINGE = mujoco.mjtJoint.mjJNT_HINGE
 _BOX = mujoco.mjtGeom.mjGEOM_BOX
 _CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
 _TRUE = mujoco.mjtLimited.mjLIMITED_TRUE
 
-PLATE_BITS = dict(contype=1, conaffinity=2)  # plates touch the object and floor, not each other
-OBJECT_BITS = dict(contype=2, conaffinity=1)
-NO_COLLISION = dict(contype=0, conaffinity=0)
 INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "discrete": mujoco.mjtIntegrator.mjINT_DISCRETE}
 # Weld data: anchor at body2's origin, relative pose taken from the assembled rest pose (zero
 # quaternion), torque scale 1.
@@ -135,89 +133,9 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     return spec
 
 
-def object_spawn_z(obj: SurfaceObject) -> float:
-    """Height [m] of the object's centre when released DROP_HEIGHT above the rest-pose plates."""
-    return top_plate_rest_z() + C.DROP_HEIGHT + obj.height / 2.0
-
-
-# --- Table II v (a flexcomp cloth) and vi (a rigid hat shell); see oripixel_gym.sim.deformables ---------
-CLOTH_PREFIX = "object_"
-CLOTH_FLEX = CLOTH_PREFIX + "cloth"
-CLOTH_DROP = 0.005  # m above the rest-pose plates: a 20 mm drop at 5 ms steps tunnels through 4 mm plates
-
-
-def check_cloth_physics(obj, physics: str) -> None:
-    if is_deformable(obj) and physics != "fast":
-        raise ValueError(f"obj {obj.name!r} is a cloth (MuJoCo flex): it needs physics='fast' "
-                         f"(flex elasticity is integrated only by the discrete integrator), got physics={physics!r}")
-
-
-def cloth_spawn_z(obj: ClothObject) -> float:
-    return top_plate_rest_z() + CLOTH_DROP + obj.radius
-
-
-def cloth_spec(obj: ClothObject, friction: float) -> mujoco.MjSpec:
-    """A spec holding only the cloth (flexcomp grid centred at the origin, at its spawn height)."""
-    nx, ny = obj.resolution
-    sx, sy = obj.spacing
-    xml = f"""<mujoco><worldbody>
-<flexcomp name="cloth" type="grid" count="{nx} {ny} 1" spacing="{sx!r} {sy!r} {min(sx, sy)!r}" mass="{obj.mass!r}"
- radius="{obj.radius!r}" dim="2" pos="0 0 {cloth_spawn_z(obj)!r}" rgba="0.3 0.6 0.9 1">
- <contact condim="3" selfcollide="none" contype="2" conaffinity="1"
-  friction="{friction!r} {C.TORSIONAL_FRICTION!r} {C.ROLLING_FRICTION!r}" solref="{C.CONTACT_SOLREF[0]!r} {C.CONTACT_SOLREF[1]!r}"/>
- <elasticity young="{obj.young!r}" poisson="0.3" thickness="{obj.thickness!r}" damping="{obj.damping!r}" elastic2d="both"/>
-</flexcomp></worldbody></mujoco>"""
-    return mujoco.MjSpec.from_string(xml)
-
-
-def add_cloth(spec: mujoco.MjSpec, obj: ClothObject, config) -> None:
-    check_cloth_physics(obj, config.physics)
-    frame = spec.worldbody.add_frame(pos=[0.0, 0.0, 0.0])
-    spec.attach(cloth_spec(obj, config.friction), frame=frame, prefix=CLOTH_PREFIX)
-
-
-def add_hat(spec: mujoco.MjSpec, obj: HatObject, config) -> None:
-    """The hat as one rigid body whose origin (and pose site) is its centre height/2 above its bottom."""
-    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
-    body.add_freejoint(name="object_free")
-    common = dict(rgba=[0.85, 0.75, 0.45, 1.0], condim=3,
-                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
-    bottom = -obj.height / 2.0
-    cyl = mujoco.mjtGeom.mjGEOM_CYLINDER
-    body.add_geom(name="object", type=_BOX, size=[obj.brim_size[0] / 2, obj.brim_size[1] / 2, obj.brim_thickness / 2],
-                  pos=[0, 0, bottom + obj.brim_thickness / 2], mass=obj.mass * obj.brim_mass_fraction, **common)
-    # the crown never touches the plates (it sits on the brim): mass and looks only
-    crown = {**common, **NO_COLLISION}
-    body.add_geom(name="object_crown", type=cyl, size=[obj.crown_radius, obj.crown_height / 2, 0],
-                  pos=[0, 0, bottom + obj.brim_thickness + obj.crown_height / 2],
-                  mass=obj.mass * (1.0 - obj.brim_mass_fraction), **crown)
-    body.add_site(name="object_centre")
-    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
-        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
-
-
-def _add_object(spec: mujoco.MjSpec, obj: SurfaceObject, config: SurfaceConfig) -> None:
-    if isinstance(obj, (ClothObject, HatObject)):  # Table II v and vi
-        (add_cloth if isinstance(obj, ClothObject) else add_hat)(spec, obj, config)
-        return
-    body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, object_spawn_z(obj)])
-    body.add_freejoint(name="object_free")
-    common = dict(name="object", mass=obj.mass, rgba=[0.3, 0.6, 0.9, 0.9], condim=3,
-                  friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
-    if isinstance(obj, BoxObject):
-        body.add_geom(type=_BOX, size=np.array(obj.size) / 2, **common)
-    elif isinstance(obj, CylinderObject):
-        quat = [1.0, 0.0, 0.0, 0.0] if obj.upright else [math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0]
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[obj.radius, obj.length / 2, 0], quat=quat, **common)
-    else:
-        raise TypeError(f"unsupported object type {type(obj).__name__}")
-    body.add_site(name="object_centre")
-    for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
-        spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
-
-
 def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjSpec:
-    """The whole surface with ``config.rows x config.cols`` modules and the object (if any)."""
+    """The whole surface with ``config.rows x config.cols`` modules and the object (if any; it adds itself,
+    :meth:`~oripixel_gym.core.objects.base.SurfaceObject.build`)."""
     spec = mujoco.MjSpec()
     spec.modelname = "oripixel"
     opt = spec.option
@@ -245,7 +163,7 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
         frame = world.add_frame(pos=[x, y, 0.0])
         spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
     if obj is not None:
-        _add_object(spec, obj, config)
+        obj.build(spec, config)
     return spec
 
 

@@ -19,7 +19,6 @@ module activation, scoring and the observation see it.
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from typing import Callable
 
@@ -28,7 +27,7 @@ import numpy as np
 
 from ..core import constants as C
 from ..core.config import ContextRanges, SurfaceConfig
-from ..core.objects import BoxObject, CylinderObject, SurfaceObject
+from ..core.objects import SurfaceObject
 from ..core.trial import Context
 from .simulation import SettleCache, SettledState, SurfaceSimulator
 
@@ -71,24 +70,11 @@ def colliding_geoms(model: mujoco.MjModel) -> np.ndarray:
 
 def apply_context(model: mujoco.MjModel, data: mujoco.MjData, obj: SurfaceObject, friction: float) -> None:
     """Write ``obj``'s size and mass and the ``friction`` into ``model`` in place (``data``: scratch
-    for ``mj_setConst``; reset it afterwards). ``obj`` must be of the type the model was built with."""
+    for ``mj_setConst``; reset it afterwards). ``obj`` must be of the type the model was built with, one
+    that can be resized in place (:meth:`~oripixel_gym.core.objects.base.SurfaceObject.write_geom_size`:
+    boxes and cylinders)."""
     geom, body = model.geom("object").id, model.body("object").id
-    if isinstance(obj, BoxObject):
-        if model.geom_type[geom] != mujoco.mjtGeom.mjGEOM_BOX:
-            raise ValueError("the model's object is not a box")
-        half = np.asarray(obj.size, float) / 2.0
-        model.geom_size[geom] = half
-        model.geom_aabb[geom, 3:] = half
-        model.geom_rbound[geom] = float(np.linalg.norm(half))
-    elif isinstance(obj, CylinderObject):
-        if model.geom_type[geom] != mujoco.mjtGeom.mjGEOM_CYLINDER:
-            raise ValueError("the model's object is not a cylinder")
-        r, half_length = obj.radius, obj.length / 2.0
-        model.geom_size[geom, :2] = [r, half_length]
-        model.geom_aabb[geom, 3:] = [r, r, half_length]
-        model.geom_rbound[geom] = math.hypot(r, half_length)
-    else:
-        raise TypeError(f"unsupported object type {type(obj).__name__}")
+    obj.write_geom_size(model, geom)
     model.body_mass[body] = obj.mass
     model.body_inertia[body] = obj.principal_inertia()
     model.geom_friction[colliding_geoms(model)] = [friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION]

@@ -35,7 +35,7 @@ from .health import (
     warning_counts,
     warning_problem,
 )
-from .model import build_model, object_spawn_z
+from .model import build_model
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
 
@@ -116,22 +116,15 @@ class SettleCache:
 class SurfaceSimulator:
     """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model.
 
-    A subclass declared with ``object_type=T`` simulates objects of type ``T`` (a cloth,
-    :class:`~oripixel_gym.core.objects.ClothObject`, gets :class:`~oripixel_gym.sim.deformables.ClothSimulator`:
-    pose and activation from its vertices); ``SurfaceSimulator(config, obj)`` picks it.
+    ``SurfaceSimulator(config, obj)`` is the simulator the object names,
+    :meth:`~oripixel_gym.core.objects.base.SurfaceObject.simulator_class`: this class for a rigid
+    object, :class:`~oripixel_gym.sim.deformables.ClothSimulator` for a cloth (pose and activation
+    from its vertices).
     """
 
-    _for_object_type: dict[type, type] = {}
-
-    def __init_subclass__(cls, object_type: type | None = None, **kwargs):
-        super().__init_subclass__(**kwargs)
-        if object_type is not None:
-            SurfaceSimulator._for_object_type[object_type] = cls
-
-    def __new__(cls, *args, **kwargs):
-        obj = args[1] if len(args) > 1 else kwargs.get("obj")
-        if cls is SurfaceSimulator:
-            cls = SurfaceSimulator._for_object_type.get(type(obj), cls)
+    def __new__(cls, config: SurfaceConfig | None = None, obj: SurfaceObject | None = None, **kwargs):
+        if cls is SurfaceSimulator and obj is not None:  # None: unpickling
+            cls = obj.simulator_class()
         return super().__new__(cls)
 
     def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,
@@ -160,7 +153,7 @@ class SurfaceSimulator:
     def _place_object(self, start_xy: tuple[float, float], start_yaw: float) -> None:
         """Release the object above the rest-pose plates at ``start_xy`` [m], turned by ``start_yaw`` [rad]."""
         adr = self.model.jnt_qposadr[self.model.joint("object_free").id]
-        self.data.qpos[adr:adr + 3] = [start_xy[0], start_xy[1], object_spawn_z(self.obj)]
+        self.data.qpos[adr:adr + 3] = [start_xy[0], start_xy[1], self.obj.spawn_z]
         self.data.qpos[adr + 3:adr + 7] = yaw_quat(start_yaw)
 
     def module_roles(self, controller: CPGController, settings: TrialSettings, centre: np.ndarray,
