@@ -9,20 +9,26 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def baselines_imports() -> dict[str, set[str]]:
-    """Module -> the baselines modules it imports anywhere in its source (top level or inside a function)."""
-    modules = {p.stem for p in (REPO / "baselines").glob("*.py")} - {"__init__"}
+    """Module (dotted, below baselines) -> the baselines modules it imports anywhere in its source (top level
+    or inside a function)."""
+    paths = {".".join(p.relative_to(REPO / "baselines").with_suffix("").parts): p
+             for p in (REPO / "baselines").rglob("*.py") if p.name != "__init__.py"}
     graph = {}
-    for name in sorted(modules):
-        tree = ast.parse((REPO / "baselines" / f"{name}.py").read_text())
+    for name, path in sorted(paths.items()):
+        package = name.split(".")[:-1]
         found = set()
-        for node in ast.walk(tree):
-            if isinstance(node, ast.ImportFrom) and node.level == 1:
-                found |= {node.module.split(".")[0]} if node.module else {a.name for a in node.names}
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level >= 1:
+                base = package[:len(package) - (node.level - 1)]
+                if node.module:
+                    found.add(".".join(base + node.module.split(".")))
+                found |= {".".join(base + ([node.module] if node.module else []) + [a.name]) for a in node.names}
             elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("baselines."):
-                found.add(node.module.split(".")[1])
+                module = node.module.split(".", 1)[1]
+                found |= {module} | {f"{module}.{a.name}" for a in node.names}
             elif isinstance(node, ast.Import):
-                found |= {a.name.split(".")[1] for a in node.names if a.name.startswith("baselines.")}
-        graph[name] = found & modules
+                found |= {a.name.split(".", 1)[1] for a in node.names if a.name.startswith("baselines.")}
+        graph[name] = found & set(paths)
     return graph
 
 
@@ -48,7 +54,7 @@ def import_loop(graph: dict[str, set[str]]) -> list[str] | None:
 
 def test_no_import_loop_in_baselines():
     graph = baselines_imports()
-    assert graph["hebo_agent"] == {"optimizer_base", "space"}
-    assert "hebo_agent" not in graph["optimizer_base"]
+    assert graph["optimization.hebo_agent"] == {"optimization.optimizer_base", "optimization.space"}
+    assert "optimization.hebo_agent" not in graph["optimization.optimizer_base"]
     assert import_loop(graph) is None, " -> ".join(import_loop(graph))
 
