@@ -3,7 +3,9 @@ agreement arithmetic, the trial cache, and the emulated authors' leg order. Tria
 runner (no 5 s trials); one real trial of 0.3 s checks the runner's figures."""
 
 import json
+import logging
 import math
+import os
 import re
 
 import numpy as np
@@ -14,6 +16,7 @@ from oripixel_gym.core.geometry import yaw_quat
 from oripixel_gym.core.kinematics import canfield_ik
 from oripixel_gym.core.tasks import AXIS_AZIMUTH
 from oripixel_gym.experiments import report, sweeps
+from oripixel_gym.run_folder.lock import RunLock, RunLockedError
 
 CLAIMS = (
     "fast mode speed along Y", "fast mode speed along X", "smooth mode speed along Y", "smooth mode speed along X",
@@ -191,3 +194,80 @@ def test_the_real_runner_returns_the_figures_the_page_uses():
     assert figures["healthy"] and figures["feasible"]
     for key in ("v", "displacement_x", "displacement_y", "z_std", "yaw_std", "tilt_std"):
         assert math.isfinite(figures[key]), key
+
+
+@pytest.mark.parametrize("content,reason", [
+    ('{"budget": 8, "cases": [', "not valid JSON"),
+    ('{"budget": 8, "physics": "fast", "rescore_physics": "paper", "cases": [{"case": "c", "task": "cw"}]}',
+     r"cases\[0\].metric must be 'v' or 'omega', got None"),
+])
+def test_a_garbage_paper_cases_table_is_not_available_naming_the_file(tmp_path, content, reason):
+    write_inputs(tmp_path / "runs")
+    path = tmp_path / "runs" / "paper-cases" / "table.json"
+    path.write_text(content)
+    page = build(tmp_path, FakeRunner())
+    for claim in ("pure rotation cw", "pure rotation ccw"):
+        row = table_row(page, claim)
+        assert re.fullmatch(rf"not available: {re.escape(str(path))}: .*{reason}.*", row[2]) and row[4] == "n/a"
+    assert re.search(rf"## Optimiser table\n\nNot available: {re.escape(str(path))}: .*{reason}", page)
+    assert table_row(page, "Fig. 6(a)")[4] == "yes"  # the other inputs are read as before
+
+
+@pytest.mark.parametrize("content,reason", [
+    ("garbage", "not valid JSON"),
+    ('{"widths_spans": [1, 2], "cases": {"fast y+": {"reference_mm_s": 20.0}}}',
+     "cases.fast y+.robust_from_width_spans must be a finite number or null, got None"),
+])
+def test_a_garbage_sweep_summary_is_not_available_naming_the_file(tmp_path, content, reason):
+    write_inputs(tmp_path / "runs")
+    path = tmp_path / "runs" / "sweep-mass-width" / "summary.json"
+    path.write_text(content)
+    page = build(tmp_path, FakeRunner())
+    row = table_row(page, "Fig. 6(a)")
+    assert row[2].startswith(f"not available: {path}: ") and reason in row[2] and row[4] == "n/a"
+    assert table_row(page, "Fig. 6(b)")[4] == "yes"
+
+
+def test_a_garbage_deformables_result_is_not_available_naming_the_file(tmp_path):
+    write_inputs(tmp_path / "runs")
+    path = tmp_path / "runs" / "deformables" / "results_test.json"
+    path.write_text(json.dumps([{"obj": "v", "label": "X+", "v_mm_s": "fast", "dx_mm": 1.0}]))
+    page = build(tmp_path, FakeRunner())
+    problem = f"{path}: row 0.v_mm_s must be a finite number, got 'fast'"
+    assert table_row(page, "Table II")[2] == f"4 of 4 run moved; v, vi not available: {problem}"
+    assert f"| v | fast | not available: {problem} |" in page and f"Not read: {problem}." in page
+
+
+@pytest.mark.parametrize("damage", ["cut", "garbage"])
+def test_a_damaged_trial_cache_is_said_moved_aside_and_rebuilt(tmp_path, caplog, damage):
+    write_inputs(tmp_path / "runs")
+    build(tmp_path, FakeRunner())
+    cache = tmp_path / "out" / report.CACHE_FILE
+    text = cache.read_text()
+    cache.write_text(text[: len(text) // 2] if damage == "cut" else '["not", "a", "cache"]')
+    damaged = cache.read_text()
+    again = FakeRunner()
+    with caplog.at_level(logging.WARNING):
+        page = build(tmp_path, again)
+    assert f"{cache}: " in caplog.text and "every trial runs again" in caplog.text
+    assert (tmp_path / "out" / "trials.json.damaged").read_text() == damaged
+    assert len(again.calls) == 8 + len(report.OBJECT_TRIALS) - 2 + 4 and "6 of 6 moved" in page
+    assert json.loads(cache.read_text()).keys() == json.loads(text).keys()  # rebuilt whole
+    assert not [p.name for p in cache.parent.iterdir() if p.name.endswith(".tmp")]
+    third = FakeRunner()
+    build(tmp_path, third)
+    assert third.calls == []
+
+
+def test_a_second_report_on_one_out_folder_is_refused(tmp_path, capsys):
+    write_inputs(tmp_path / "runs")
+    out = tmp_path / "out"
+    out.mkdir()
+    runner = FakeRunner()
+    with RunLock(out):  # the first report, still writing
+        with pytest.raises(RunLockedError, match=f"run folder '{out}' is in use: process {os.getpid()}"):
+            report.build_report(out, tmp_path / "runs", runner=runner, progress=False)
+        assert report.main(["--out", str(out), "--runs", str(tmp_path / "runs"), "--no-progress"]) == 2
+    assert runner.calls == [] and not (out / report.REPORT_FILE).exists()
+    err = capsys.readouterr().err
+    assert err.startswith(f"oripixel-report: error: run folder '{out}' is in use") and "Wait for it to finish" in err

@@ -10,10 +10,15 @@ What it runs by default (cheap, about a minute on one core): the published fast 
 smooth set of every direction on object i with the paper physics (Sec. II-B), the X+ direction's
 sets on objects i-iv in the modes Table II tested them in (physics ``fast``, as the deformables ran),
 and the four fast sets with the authors' leg order (section "Leg assignment"). Every trial's
-figures are cached in ``OUT/trials.json`` by its full description, so a second run simulates nothing.
+figures are cached in ``OUT/trials.json`` by its full description, so a second run simulates nothing;
+the cache is rewritten atomically after each trial, and a damaged one is said (a warning), moved
+aside to ``trials.json.damaged`` and rebuilt. One report writes ``OUT`` at a time: a second one
+is refused (exit status 2) while the first holds ``OUT/run.lock``
+(:class:`~oripixel_gym.run_folder.lock.RunLock`).
 
 What it reads from ``--runs`` (each optional; a missing one gives the row "not available: run
-<command>"): ``sweep-mass-width/`` and ``sweep-friction/`` (``oripixel-sweep``; ``sweep-*-quick/``
+<command>", one that is damaged or not what its command writes "not available: <file>: <reason>",
+naming the field): ``sweep-mass-width/`` and ``sweep-friction/`` (``oripixel-sweep``; ``sweep-*-quick/``
 if only those exist), ``paper-cases/table.json`` (``python -m baselines.optimization.paper_cases``: the
 optimiser table and the rotation cases), ``deformables/results_*.json`` (objects v and vi).
 ``--run-missing`` also runs the cheap missing pieces into ``OUT``: the quick sweeps
@@ -29,7 +34,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
+import numbers
+import os
 import shutil
 import sys
 import time
@@ -47,6 +55,8 @@ from ..core.geometry import quat_to_rpy
 from ..core.kinematics import canfield_ik, workspace_map
 from ..core.tasks import default_start_xy, make_task
 from ..core.trial import TrialSettings
+from ..run_folder.files import RunFolderError, read_json, write_text_atomic
+from ..run_folder.lock import RunLock, RunLockedError
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 from . import sweeps
@@ -72,6 +82,11 @@ TRIAL_DURATION = 5.0  # s of CPG, as in the paper's optimiser
 MOVED_MM = 10.0  # displacement along the rigid plate's direction [mm] in 5 s that counts as moved
 CACHE_FILE = "trials.json"
 REPORT_FILE = "report.md"
+# What a trial's figures hold (run_trial's keys): a cached entry without one of them is run again.
+TRIAL_FIGURES = ("v", "speed", "displacement_x", "displacement_y", "z_std", "max_z", "yaw_change", "feasible",
+                 "healthy", "unhealthy_reason", "yaw_std", "tilt_std", "wall_s")
+
+LOG = logging.getLogger(__name__)
 
 # The authors' model drives IK leg k on the seat at world azimuth 150, 30, 270 deg (k = 0, 1, 2);
 # this package drives it on the seat at 30, 150, 270 deg. Per seat of this package's model (seat
@@ -136,6 +151,11 @@ def missing_row(claim: str, paper: str, command: str) -> Row:
     return Row(claim, paper, f"not available: run `{command}`", "", None, "")
 
 
+def damaged_row(claim: str, paper: str, problem: str) -> Row:
+    """The row of a claim whose input is there but cannot be used (``problem``: the file and why)."""
+    return Row(claim, paper, f"not available: {problem}", "", None, "")
+
+
 @dataclass
 class Section:
     """One claim's section of the page: its rows of the claims table and its text (markdown)."""
@@ -143,6 +163,94 @@ class Section:
     title: str
     rows: list[Row]
     body: str
+
+
+# --- the inputs it reads, checked before use ------------------------------------------------------
+def _is_number(value: object, finite: bool = True) -> bool:
+    return (isinstance(value, numbers.Real) and not isinstance(value, bool)
+            and (not finite or math.isfinite(value)))
+
+
+def _require(ok: bool, path: Path, field: str, what: str, value: object) -> None:
+    """``RunFolderError`` naming the file and the field unless ``ok``."""
+    if not ok:
+        shown = repr(value)
+        raise RunFolderError(f"{path}: {field} must be {what}, got {shown if len(shown) <= 60 else shown[:57] + '...'}")
+
+
+def _scored(path: Path, field: str, entry: object, metric: str) -> None:
+    """A scored set (a JSON object with a finite ``reward`` and ``metric``)."""
+    _require(isinstance(entry, dict), path, field, "a JSON object", entry)
+    for name in ("reward", metric):
+        _require(_is_number(entry.get(name)), path, f"{field}.{name}", "a finite number", entry.get(name))
+
+
+def check_table(table: object, path: Path) -> dict:
+    """``table`` (the paper-cases table read from ``path``) checked for every field the report reads;
+    ``RunFolderError`` naming the file and the first bad field."""
+    _require(isinstance(table, dict), path, "the table", "a JSON object", table)
+    _require(isinstance(table.get("physics"), str), path, "physics", "a physics name", table.get("physics"))
+    _require(table.get("rescore_physics") is None or isinstance(table["rescore_physics"], str), path,
+             "rescore_physics", "a physics name or null", table.get("rescore_physics"))
+    _require("budget" in table, path, "budget", "present", None)
+    _require(isinstance(table.get("cases"), list), path, "cases", "a list", table.get("cases"))
+    for k, case in enumerate(table["cases"]):
+        at = f"cases[{k}]"
+        _require(isinstance(case, dict), path, at, "a JSON object", case)
+        for name in ("case", "task"):
+            _require(isinstance(case.get(name), str), path, f"{at}.{name}", "a string", case.get(name))
+        metric = case.get("metric")
+        _require(metric in ("v", "omega"), path, f"{at}.metric", "'v' or 'omega'", metric)
+        reference = case.get("reference")
+        published = reference.get("published") if isinstance(reference, dict) else None
+        _require(isinstance(published, dict), path, f"{at}.reference.published", "a JSON object", published)
+        for physics, entry in published.items():
+            if entry is not None:
+                _scored(path, f"{at}.reference.published.{physics}", entry, metric)
+        optimizers = case.get("optimizers")
+        _require(isinstance(optimizers, dict), path, f"{at}.optimizers", "a JSON object", optimizers)
+        for name, runs in optimizers.items():
+            seeds = runs.get("seeds") if isinstance(runs, dict) else None
+            _require(isinstance(seeds, list), path, f"{at}.optimizers.{name}.seeds", "a list", seeds)
+            for j, seed in enumerate(seeds):
+                field = f"{at}.optimizers.{name}.seeds[{j}]"
+                _scored(path, field, seed, metric)
+                _require("seed" in seed, path, f"{field}.seed", "present", None)
+                if seed.get("rescore") is not None:
+                    _scored(path, f"{field}.rescore", seed["rescore"], metric)
+    return table
+
+
+def check_summary(summary: object, path: Path, claim: "SweepClaim") -> dict:
+    """A sweep's summary (read from ``path``, or summarised from its rows) checked for the fields
+    ``claim`` reads; ``RunFolderError`` naming the file and the first bad field."""
+    _require(isinstance(summary, dict), path, "the summary", "a JSON object", summary)
+    grid = summary.get(claim.grid)
+    _require(isinstance(grid, list) and bool(grid) and all(_is_number(v) for v in grid), path, claim.grid,
+             "a non-empty list of finite numbers", grid)
+    _require(isinstance(summary.get("cases"), dict), path, "cases", "a JSON object", summary.get("cases"))
+    for name, case in summary["cases"].items():
+        _require(isinstance(case, dict), path, f"cases.{name}", "a JSON object", case)
+        value = case.get(claim.key)
+        _require(claim.key in case and (value is None or _is_number(value)), path, f"cases.{name}.{claim.key}",
+                 "a finite number or null", value)
+        _require(_is_number(case.get(claim.reference), finite=False), path, f"cases.{name}.{claim.reference}",
+                 "a number", case.get(claim.reference))
+    return summary
+
+
+def check_deformables(rows: object, path: Path) -> list:
+    """The rows of a deformables result checked for the fields the report reads (of the X+ rows of
+    objects v and vi); ``RunFolderError`` naming the file and the first bad field."""
+    _require(isinstance(rows, list), path, "the results", "a list of rows", rows)
+    for k, row in enumerate(rows):
+        _require(isinstance(row, dict), path, f"row {k}", "a JSON object", row)
+        if row.get("obj") in DEFORMABLES and row.get("label") == "X+":
+            for name in ("v_mm_s", "dx_mm", "dy_mm"):
+                _require(_is_number(row.get(name)), path, f"row {k}.{name}", "a finite number", row.get(name))
+            _require(isinstance(row.get("healthy"), bool), path, f"row {k}.healthy", "true or false",
+                     row.get("healthy"))
+    return rows
 
 
 # --- trials, cached -------------------------------------------------------------------------------
@@ -199,13 +307,35 @@ def run_trial(spec: dict) -> dict:
 TrialRunner = Callable[[dict], dict]
 
 
+def read_cache(cache_path: Path) -> dict[str, dict]:
+    """The trial cache in ``cache_path`` (none if there is none). A file that is not a cache is
+    said (a warning), moved aside to ``<name>.damaged`` and started again; an entry without the
+    figures of a trial is dropped (its trial runs again), also with a warning."""
+    if not cache_path.exists():
+        return {}
+    try:
+        cache = read_json(cache_path)
+        _require(isinstance(cache, dict), cache_path, "the cache", "a JSON object of trial figures", cache)
+    except RunFolderError as exc:
+        damaged = cache_path.with_name(cache_path.name + ".damaged")
+        os.replace(cache_path, damaged)
+        LOG.warning("%s: moved to %s; every trial runs again", exc, damaged)
+        return {}
+    usable = {key: t for key, t in cache.items() if isinstance(t, dict) and all(f in t for f in TRIAL_FIGURES)}
+    if len(usable) < len(cache):
+        LOG.warning("%s: %d of %d entries are not a trial's figures; their trials run again", cache_path,
+                    len(cache) - len(usable), len(cache))
+    return usable
+
+
 def cached_trials(specs: list[dict], runner: TrialRunner, cache_path: Path, progress: bool) -> list[dict]:
-    """The figures of every spec: from ``cache_path`` (JSON) where there, else run and stored at once."""
-    cache = json.loads(cache_path.read_text()) if cache_path.exists() else {}
+    """The figures of every spec: from ``cache_path`` (JSON, :func:`read_cache`) where there, else run
+    and stored at once (the cache rewritten atomically after each trial)."""
+    cache = read_cache(cache_path)
     todo = [s for s in specs if trial_key(s) not in cache]
     for spec in tqdm(todo, desc="oripixel-report trials", unit="trial", disable=not (progress and todo)):
         cache[trial_key(spec)] = runner(spec)
-        cache_path.write_text(json.dumps(cache, indent=1))
+        write_text_atomic(cache_path, json.dumps(cache, indent=1))
     return [cache[trial_key(s)] for s in specs]
 
 
@@ -299,8 +429,10 @@ def headline_section(trials: dict[tuple[str, str], dict]) -> Section:
 
 # --- section: rotation ----------------------------------------------------------------------------
 def read_table(runs: Path) -> dict | None:
+    """The paper-cases table (None if there is none); ``RunFolderError`` naming the file and the
+    field if it is not what ``paper_cases`` writes."""
     path = runs / "paper-cases" / "table.json"
-    return json.loads(path.read_text()) if path.exists() else None
+    return check_table(read_json(path), path) if path.exists() else None
 
 
 def best_run(case: dict) -> tuple[str, dict] | None:
@@ -314,14 +446,16 @@ def case_figure(case: dict, entry: dict) -> float:
     return entry[case["metric"]] * (1e3 if case["metric"] == "v" else 1.0)
 
 
-def rotation_section(table: dict | None) -> Section:
+def rotation_section(table: dict | None, problem: str | None = None) -> Section:
+    """``problem``: why the table (None) cannot be read, if it is there."""
     cases = {c["task"]: c for c in (table or {}).get("cases", [])}
     rows = []
     for sense, paper in PROTOTYPE_ROTATION_RAD_S.items():
         claim = f"pure rotation {sense} angular speed"
         best = best_run(cases[sense]) if sense in cases else None
         if best is None:
-            rows.append(missing_row(claim, f"{paper} rad/s", COMMANDS["rotation"]))
+            rows.append(damaged_row(claim, f"{paper} rad/s", problem) if problem else
+                        missing_row(claim, f"{paper} rad/s", COMMANDS["rotation"]))
             continue
         optimizer, seed = best
         scored = seed.get("rescore") or seed
@@ -347,24 +481,37 @@ def run_quick_sweep(out: Path, name: str, progress: bool) -> None:
     sweeps.main([name, "--quick", "--out", str(out / f"sweep-{name}-quick")] + ([] if progress else ["--no-progress"]))
 
 
-def load_sweep(folder: Path, name: str) -> tuple[dict, dict]:
-    """The sweep's summary (``summary.json``, else summarised from ``results.jsonl``) and its first trial row."""
-    done = sweeps.read_done(folder / "results.jsonl")
-    if (folder / "summary.json").exists():
-        summary = json.loads((folder / "summary.json").read_text())
-    else:
-        summary = sweeps.SWEEPS[name][1](list(done.values()))
-    return summary, next(iter(done.values()), {})
+def load_sweep(folder: Path, c: "SweepClaim") -> tuple[dict, dict]:
+    """The sweep's summary (``summary.json``, else summarised from ``results.jsonl``), checked for
+    what ``c`` reads, and its first trial row; ``RunFolderError`` naming the file (and the field)
+    that is not what ``oripixel-sweep`` writes."""
+    rows_path, summary_path = folder / "results.jsonl", folder / "summary.json"
+    try:
+        done = sweeps.read_done(rows_path)
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise RunFolderError(f"{rows_path}: a row is not a sweep trial ({exc!r})") from exc
+    if summary_path.exists():
+        return check_summary(read_json(summary_path), summary_path, c), next(iter(done.values()), {})
+    try:
+        summary = sweeps.SWEEPS[c.sweep][1](list(done.values()))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise RunFolderError(f"{rows_path}: its rows cannot be summarised ({exc!r})") from exc
+    return check_summary(summary, rows_path, c), next(iter(done.values()), {})
 
 
-def sweep_figure(folder: Path, out: Path, name: str, summary: dict) -> str:
-    """The sweep's figure copied into ``out`` (drawn from the summary if the folder has none); its file name."""
+def sweep_figure(folder: Path, out: Path, name: str, summary: dict) -> str | None:
+    """The sweep's figure copied into ``out`` (drawn from the summary if the folder has none); its
+    file name, or None if the summary lacks what the figure draws."""
     target = out / f"{folder.name}.png"
     source = folder / f"{name}.png"
     if source.exists():
         shutil.copyfile(source, target)
-    else:
+        return target.name
+    try:
         sweeps.SWEEPS[name][2](summary, target)
+    except (KeyError, TypeError, ValueError) as exc:
+        LOG.warning("%s: no figure drawn from the summary (%r)", folder, exc)
+        return None
     return target.name
 
 
@@ -427,7 +574,10 @@ def sweep_section(runs: Path, out: Path, c: SweepClaim) -> Section:
     folder = sweep_folder(runs, out, c.sweep)
     if folder is None:
         return Section(c.title, [missing_row(c.claim, c.paper_text, COMMANDS[c.sweep])], "")
-    summary, first = load_sweep(folder, c.sweep)
+    try:
+        summary, first = load_sweep(folder, c)
+    except RunFolderError as exc:
+        return Section(c.title, [damaged_row(c.claim, c.paper_text, str(exc))], "")
     thresholds = _thresholds(summary, c.key)
     figure = sweep_figure(folder, out, c.sweep, summary)
     if not thresholds:
@@ -435,27 +585,36 @@ def sweep_section(runs: Path, out: Path, c: SweepClaim) -> Section:
     else:
         row = threshold_row(c.claim, c.paper, max(thresholds), summary[c.grid], c.unit, sweep_setup(folder, first))
     body = "\n".join([*c.description, "", threshold_table(summary, c.key, c.reference, c.unit or "-"), "",
-                      f"![{c.sweep} sweep]({figure})"])
+                      f"![{c.sweep} sweep]({figure})" if figure else "Figure not available: the summary lacks "
+                      "what it draws."])
     return Section(c.title, [row], body)
 
 
 # --- section: Table II objects --------------------------------------------------------------------
-def read_deformables(runs: Path) -> dict[tuple[str, str], dict]:
+def read_deformables(runs: Path) -> tuple[dict[tuple[str, str], dict], list[str]]:
     """The X+ rows of objects v and vi in ``runs/deformables/results_*.json`` (newest file wins), as
-    trial figures with their file, keyed by (object, mode)."""
-    found = {}
+    trial figures with their file, keyed by (object, mode); and a file that cannot be read, each as
+    "<file>: <reason>" (it is skipped)."""
+    found, problems = {}, []
     for path in sorted((runs / "deformables").glob("results_*.json"), key=lambda p: p.stat().st_mtime):
-        for row in json.loads(path.read_text()):
+        try:
+            rows = check_deformables(read_json(path), path)
+        except RunFolderError as exc:
+            problems.append(str(exc))
+            continue
+        for row in rows:
             if row.get("obj") in DEFORMABLES and row.get("label") == "X+":
                 found[row["obj"], "fast"] = {"v": row["v_mm_s"] * 1e-3, "displacement_x": row["dx_mm"] * 1e-3,
                                              "displacement_y": row["dy_mm"] * 1e-3, "healthy": row["healthy"],
                                              "feasible": True, "source": str(path)}
-    return found
+    return found, problems
 
 
-def objects_section(objects: dict[tuple[str, str], dict | None]) -> Section:
+def objects_section(objects: dict[tuple[str, str], dict | None], problems: list[str] = ()) -> Section:
     """``objects``: trial figures under the X+ direction's set per (object, mode) of :data:`OBJECT_TRIALS`
-    (None: not available); each compared with object i under the same set."""
+    (None: not available); each compared with object i under the same set. ``problems``: result
+    files that could not be read ("<file>: <reason>")."""
+    unavailable = "not available: " + ("; ".join(problems) if problems else f"run `{COMMANDS['deformables']}`")
     lines = ["X+ direction (fast: the published X+ set; smooth: the published smooth Y+ set on task x+), physics",
              "fast, 5 s from the default x+ start. Along: displacement along the rigid plate's (object i, same set)",
              f"direction; moved: at least {MOVED_MM:g} mm along it. Table II's tested modes: "
@@ -468,7 +627,7 @@ def objects_section(objects: dict[tuple[str, str], dict | None]) -> Section:
     for name, mode in OBJECT_TRIALS:
         t, plate = objects[name, mode], objects["i", mode]
         if t is None:
-            lines.append(f"| {name} | {mode} | not available: run `{COMMANDS['deformables']}` | | | | | | | |")
+            lines.append(f"| {name} | {mode} | {unavailable} | | | | | | | |")
             continue
         ref = np.array([plate["displacement_x"], plate["displacement_y"]])
         unit = ref / np.linalg.norm(ref)
@@ -484,10 +643,10 @@ def objects_section(objects: dict[tuple[str, str], dict | None]) -> Section:
     missing = [name for name, results in tested.items() if not results]
     n_moved = sum(any(results) for results in tested.values())
     source = "this report (i-iv); runs/deformables (v, vi)"
+    lines += ["", *(f"Not read: {problem}." for problem in problems)]
     if missing:
         return Section("Table II objects", [Row(claim, "6 of 6", f"{n_moved} of {6 - len(missing)} run moved; "
-                       f"{', '.join(missing)} not available: run `{COMMANDS['deformables']}`", "", None, source)],
-                       "\n".join(lines))
+                       f"{', '.join(missing)} {unavailable}", "", None, source)], "\n".join(lines))
     row = Row(claim, "6 of 6", f"{n_moved} of 6 moved", f"{n_moved - 6:+d} objects", n_moved == 6, source)
     return Section("Table II objects", [row], "\n".join(lines))
 
@@ -555,7 +714,10 @@ def workspace_section(out: Path) -> Section:
 
 
 # --- section: optimiser table ---------------------------------------------------------------------
-def optimiser_section(table: dict | None) -> Section:
+def optimiser_section(table: dict | None, problem: str | None = None) -> Section:
+    """``problem``: why the table (None) cannot be read, if it is there."""
+    if problem:
+        return Section("Optimiser table", [], f"Not available: {problem}.")
     if table is None:
         return Section("Optimiser table", [], f"Not available: run `{COMMANDS['paper-cases']}`.")
     lines = [f"From runs/paper-cases/table.json (budget {table['budget']} simulated trials, search physics "
@@ -652,7 +814,7 @@ def leg_assignment_section(package: dict[str, dict], authors: dict[str, dict]) -
 # --- the page -------------------------------------------------------------------------------------
 def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, progress: bool) -> list[Section]:
     """Run (or read from the cache) every trial the page needs, then build its sections."""
-    deformables = read_deformables(runs)
+    deformables, deformable_problems = read_deformables(runs)
     missing = tuple(n for n in DEFORMABLES if (n, "fast") not in deformables) if run_missing else ()
     groups = {"published": published_specs(), "objects": object_specs(RIGID), "authors": authors_order_specs(),
               "deformables": object_specs(missing)}
@@ -664,18 +826,22 @@ def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, pr
             if sweep_folder(runs, out, name) is None:
                 run_quick_sweep(out, name, progress)
     objects = {**dict.fromkeys(OBJECT_TRIALS), **got["objects"], **deformables, **got["deformables"]}
-    table = read_table(runs)
+    try:
+        table, table_problem = read_table(runs), None
+    except RunFolderError as exc:
+        table, table_problem = None, str(exc)
     package_fast = {d: got["published"]["fast", d] for d in sweeps.DIRECTIONS}
-    return [headline_section(got["published"]), rotation_section(table),
-            *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS), objects_section(objects), workspace_section(out),
-            leg_assignment_section(package_fast, got["authors"]), optimiser_section(table)]
+    return [headline_section(got["published"]), rotation_section(table, table_problem),
+            *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS), objects_section(objects, deformable_problems),
+            workspace_section(out), leg_assignment_section(package_fast, got["authors"]),
+            optimiser_section(table, table_problem)]
 
 
 def render_page(sections: list[Section], wall_s: float) -> str:
     rows = [r for s in sections for r in s.rows]
     disagree = [r.claim for r in rows if r.agrees is False]
     lines = ["# Ori-Pixel: this simulation next to the paper's claims", "",
-             "Written by `oripixel-report` (`oripixel_gym/report.py`). A figure agrees when it is within "
+             "Written by `oripixel-report` (`oripixel_gym/experiments/report.py`). A figure agrees when it is within "
              f"{RELATIVE_TOLERANCE:.0%} of the paper's; a threshold read off a sweep when the paper's value lies between "
              "the sweep's grid points either side of it. "
              "The paper's figures are the prototype's (Sec. IV) unless the claim names a figure of its simulation.", "",
@@ -693,12 +859,15 @@ def render_page(sections: list[Section], wall_s: float) -> str:
 
 def build_report(out: Path, runs: Path, run_missing: bool = False, runner: TrialRunner = run_trial,
                  progress: bool = True) -> Path:
-    """Write ``out/report.md`` and its figures; returns the page's path."""
+    """Write ``out/report.md`` and its figures, holding ``out``'s lock; returns the page's path.
+    :class:`~oripixel_gym.run_folder.lock.RunLockedError` (before anything runs) if another report
+    writes ``out``."""
     start = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
-    sections = run_pieces(out, runs, run_missing, runner, progress)
-    page = out / REPORT_FILE
-    page.write_text(render_page(sections, time.perf_counter() - start))
+    with RunLock(out):
+        sections = run_pieces(out, runs, run_missing, runner, progress)
+        page = out / REPORT_FILE
+        write_text_atomic(page, render_page(sections, time.perf_counter() - start))
     return page
 
 
@@ -711,7 +880,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     start = time.perf_counter()
-    page = build_report(args.out, args.runs, args.run_missing, progress=not args.no_progress)
+    try:
+        page = build_report(args.out, args.runs, args.run_missing, progress=not args.no_progress)
+    except RunLockedError as exc:
+        print(f"oripixel-report: error: {exc}", file=sys.stderr)
+        return 2
     print(f"oripixel-report: {page} ({time.perf_counter() - start:.1f} s wall)")
     return 0
 
