@@ -19,7 +19,7 @@ import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.core.constants import RETRACTED_LEG_ANGLE
 from oripixel_gym.envs.oripixel_goal_v0 import ACTION_NAMES
-from oripixel_gym.sim.closed_loop import TrialHealth
+from oripixel_gym.sim.health import TrialHealth
 
 SMALL = dict(**SMALL_SURFACE, settle=0.3, physics="fast")
 FAST = dict(SMALL, decision_period=0.25)

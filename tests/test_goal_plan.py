@@ -9,6 +9,7 @@ import pytest
 from oripixel_gym.core.config import SurfaceConfig
 from oripixel_gym.core.constants import IK_FRAME_YAW
 from oripixel_gym.core.controller import SurfaceLayout
+from oripixel_gym.core.goal.commands import CPGCommand
 from oripixel_gym.core.objects import OBJECTS
 from oripixel_gym.core.published import PUBLISHED_PARAMS
 from oripixel_gym.core.tasks import (
@@ -21,7 +22,7 @@ from oripixel_gym.core.tasks import (
     make_task,
     world_direction_azimuth,
 )
-from oripixel_gym.sim.closed_loop import ClosedLoopSurface, CPGCommand
+from oripixel_gym.sim.closed_loop import ClosedLoopSurface
 from oripixel_gym.sim.simulation import SurfaceSimulator
 
 AXES = [(axis, sign) for axis in "xy" for sign in (+1, -1)]

@@ -13,7 +13,7 @@ from baselines.learning import evaluate_goal, rollouts, train, virtual_compariso
 from baselines.learning.controllers import DIRECTION, ROTATION, OpenLoopController, ScriptedController, goal_errors  # noqa: E402
 from baselines.learning.hybrid import OBSERVATION_SCALE, HybridConfig, ResidualPrior, ScaledObservation, make_hybrid_env  # noqa: E402
 from baselines.learning.summary import summarize, table_markdown  # noqa: E402
-from oripixel_gym.core.goal_task import run_goal_episode  # noqa: E402
+from oripixel_gym.core.goal.rollout import run_goal_episode  # noqa: E402
 
 
 def goal_obs(dx: float, dy: float, yaw_error: float) -> np.ndarray:

@@ -20,14 +20,9 @@ import oripixel_gym  # noqa: F401 (the import registers the envs)
 from oripixel_gym.core.config import GoalConfig, SurfaceConfig
 from oripixel_gym.core.controller import CPGController, SurfaceLayout
 from oripixel_gym.core.geometry import yaw_of, yaw_quat
-from oripixel_gym.core.goal_task import (
-    CommandSchedule,
-    CPGCommand,
-    GoalTask,
-    PeriodMotion,
-    residual_params,
-    run_goal_episode,
-)
+from oripixel_gym.core.goal.commands import CommandSchedule, CPGCommand
+from oripixel_gym.core.goal.rollout import run_goal_episode
+from oripixel_gym.core.goal.task import GoalTask, PeriodMotion, residual_params
 from oripixel_gym.core.published import PUBLISHED_PARAMS
 from oripixel_gym.core.tasks import make_task
 from oripixel_gym.real.env import HARDWARE_INFO_KEY
@@ -121,7 +116,9 @@ def test_same_episode_in_simulation_and_on_the_virtual_robot():
 
 # --- the shared goal task ---------------------------------------------------------------------------
 def imported_modules(module: str) -> set[str]:
-    """Every module ``oripixel_gym.<module>`` imports, following the package's own imports."""
+    """Every module importing ``oripixel_gym.<module>`` imports (the package's own by their dotted names
+    below ``oripixel_gym``), following the package's own imports: the imports at module level (not those
+    inside functions or under ``if TYPE_CHECKING``)."""
     root = Path(oripixel_gym.__file__).parent
     seen, todo = set(), [module]
     while todo:
@@ -129,20 +126,26 @@ def imported_modules(module: str) -> set[str]:
         if name in seen:
             continue
         seen.add(name)
-        tree = ast.parse((root / f"{name.replace('.', '/')}.py").read_text())
-        for node in ast.walk(tree):
-            if isinstance(node, ast.ImportFrom) and node.level == 1:
+        path = root / name.replace(".", "/")
+        is_package = path.is_dir()
+        if not (is_package or path.with_suffix(".py").is_file()):
+            continue  # a name imported from a package, not a module
+        tree = ast.parse((path / "__init__.py" if is_package else path.with_suffix(".py")).read_text())
+        package = name.split(".") if is_package else name.split(".")[:-1]
+        for node in tree.body:
+            if isinstance(node, ast.ImportFrom) and node.level >= 1:
+                base = package[:len(package) - node.level + 1]
                 targets = [node.module] if node.module else [alias.name for alias in node.names]
-                todo += [t for t in targets if (root / f"{t}.py").exists()]
-                seen |= {t for t in targets if not (root / f"{t}.py").exists()}
+                todo += [".".join(base + t.split(".")) for t in targets]
             elif isinstance(node, ast.Import):
                 seen |= {alias.name for alias in node.names}
     return seen
 
 
 def test_goal_task_imports_no_simulator():
-    modules = imported_modules("goal_task")
-    assert "mujoco" not in modules and "simulation" not in modules and "closed_loop" not in modules, modules
+    modules = imported_modules("core.goal")
+    modules |= {m for name in ("task", "commands", "rollout") for m in imported_modules(f"core.goal.{name}")}
+    assert "mujoco" not in modules and not any(m.startswith(("sim.", "envs.")) for m in modules), modules
 
 
 def test_schedule_at_tick_instants_is_the_open_loop_cpg_of_oripixel_real():

@@ -24,7 +24,7 @@ from typing import Callable, Protocol
 import gymnasium as gym
 import numpy as np
 
-from oripixel_gym.core.goal_task import ACTION_NAMES, OBSERVATION_NAMES
+from oripixel_gym.core.goal.task import ACTION_NAMES, OBSERVATION_NAMES
 
 OBS = {name: i for i, name in enumerate(OBSERVATION_NAMES)}
 ACTION_SIZE = len(ACTION_NAMES)  # 8 CPG residuals, direction, rotation

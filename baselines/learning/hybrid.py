@@ -27,7 +27,7 @@ import numpy as np
 from gymnasium import spaces
 
 import oripixel_gym  # noqa: F401  (registers the envs)
-from oripixel_gym.core.goal_task import OBSERVATION_NAMES
+from oripixel_gym.core.goal.task import OBSERVATION_NAMES
 
 from .controllers import DIRECTION, ROTATION, ScriptedController
 

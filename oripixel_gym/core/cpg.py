@@ -104,12 +104,16 @@ def cpg_height_inclination(params: np.ndarray, t: np.ndarray, group_phase: np.nd
     return p.h_amp * np.sin(phase) + p.h_0, p.psi_amp * np.sin(phase + p.sigma) + p.psi_0
 
 
+def group_phases(params: np.ndarray, roles: Sequence[Role]) -> np.ndarray:
+    """Phase offset (n_roles,) [rad] of every role's group: 0 for group 0, the inter-group phase phi for group 1."""
+    phi = CPGParams.from_vector(params).phi
+    return np.array([0.0 if r.group == 0 else phi for r in roles])
+
+
 def role_leg_angles(params: np.ndarray, roles: Sequence[Role], t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Leg angles [rad] of every role at times ``t``: shape (len(t), n_roles, 3), and feasibility (len(t), n_roles)."""
-    phi = CPGParams.from_vector(params).phi
-    group_phase = np.array([0.0 if r.group == 0 else phi for r in roles])
     azimuth = np.array([r.azimuth for r in roles])
-    height, inclination = cpg_height_inclination(params, t, group_phase)
+    height, inclination = cpg_height_inclination(params, t, group_phases(params, roles))
     return canfield_ik(height, inclination, azimuth)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 from ..core.config import PARTS, EnvConfig, GoalConfig, iter_settings
 from ..core.env_api import check_normalized, checked_reset_options
 from ..core.geometry import yaw_of
-from ..core.goal_task import (
+from ..core.goal.task import (
     ACTION_NAMES,
     GOAL_OPTIONS,
     OBSERVATION_NAMES,

@@ -20,7 +20,7 @@ import numpy as np
 from ..core import constants as C
 from ..core.controller import REST, CPGController, module_targets
 from ..core.geometry import LEGS_PER_MODULE, yaw_of
-from ..core.goal_task import PeriodTargets
+from ..core.goal.commands import PeriodTargets
 from .bus import ServoBus
 from .calibration import Calibration
 from .errors import PoseStreamError

@@ -1,7 +1,7 @@
 """``OriPixelRealGoal-v0``: ``OriPixelGoal-v0`` on the prototype (or the virtual Ori-Pixel).
 
 The goal task, the spaces, the reward terms, the success test and the CPG command logic are
-:mod:`oripixel_gym.core.goal_task`'s, the same code the simulated env runs; what differs is where the
+:mod:`oripixel_gym.core.goal`'s, the same code the simulated env runs; what differs is where the
 physics happens (servo commands through :class:`~.control_loop.ControlLoop` at 20 Hz) and how the
 object is seen (the pose stream).
 """
@@ -19,15 +19,8 @@ from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.controller import SurfaceLayout
 from ..core.env_api import check_normalized, checked_reset_options
 from ..core.geometry import yaw_of
-from ..core.goal_task import (
-    ACTION_NAMES,
-    GOAL_OPTIONS,
-    CommandSchedule,
-    GoalOfTask,
-    GoalTask,
-    PeriodMotion,
-    goal_arguments,
-)
+from ..core.goal.commands import CommandSchedule
+from ..core.goal.task import ACTION_NAMES, GOAL_OPTIONS, GoalOfTask, GoalTask, PeriodMotion, goal_arguments
 from ..core.trial import Context, context_info, object_left_surface
 from .calibration import Calibration
 from .control_loop import TickLog, period_command
@@ -50,9 +43,9 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     period of servo commands through the 20 Hz control loop of ``OriPixelReal-v0``: the command
     logic (residual -> CPG parameters, plan from direction and rotation, fitting into the IK
     workspace, the phase-continuous segments and the transition blend) is
-    :class:`~oripixel_gym.core.goal_task.CommandSchedule`'s on a clock of control ticks, and every
+    :class:`~oripixel_gym.core.goal.commands.CommandSchedule`'s on a clock of control ticks, and every
     tick's activation comes from the latest streamed pose. The observation, reward and success
-    come from the streamed poses through :class:`~oripixel_gym.core.goal_task.GoalTask`, as in
+    come from the streamed poses through :class:`~oripixel_gym.core.goal.task.GoalTask`, as in
     simulation from the physics.
 
     ## Action space

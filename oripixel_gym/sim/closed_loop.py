@@ -1,6 +1,6 @@
 """Closed-loop stepping of the simulated surface: the CPG as a phase-integrated oscillator, one
 decision period at a time (what ``OriPixelGoal-v0`` runs). The command logic is
-:mod:`oripixel_gym.core.goal_task`'s, shared with the hardware (``OriPixelRealGoal-v0``); this module
+:mod:`oripixel_gym.core.goal.commands`', shared with the hardware (``OriPixelRealGoal-v0``); this module
 steps MuJoCo under it.
 
 ``OriPixel-v0`` runs a whole trial of one parameter set open loop in time. Here the command (a CPG
@@ -35,7 +35,7 @@ import numpy as np
 
 from ..core.controller import REST
 from ..core.geometry import yaw_of
-from ..core.goal_task import CommandFit, CommandSchedule, CPGCommand, Segment
+from ..core.goal.commands import CommandFit, CommandSchedule, CPGCommand, Segment
 from ..core.tasks import MotionPlan
 from .health import ConstraintMonitor, TrialHealth, warning_counts, warning_problem
 from .simulation import SurfaceSimulator
@@ -63,7 +63,7 @@ class PeriodRecord:
 
 class ClosedLoopSurface:
     """Steps one :class:`SurfaceSimulator` a decision period at a time under changing CPG commands
-    (a :class:`~oripixel_gym.core.goal_task.CommandSchedule` on the physics step)."""
+    (a :class:`~oripixel_gym.core.goal.commands.CommandSchedule` on the physics step)."""
 
     def __init__(self, sim: SurfaceSimulator, control_rate: float, transition: float = 0.1):
         self.sim = sim
@@ -102,7 +102,7 @@ class ClosedLoopSurface:
         self.settle_problem = settle_problem
 
     def fit_command(self, base: np.ndarray, proposed: np.ndarray, plan: MotionPlan, n_steps: int) -> tuple[CPGCommand, CommandFit]:
-        """:meth:`CommandSchedule.fit_command <oripixel_gym.core.goal_task.CommandSchedule.fit_command>` over
+        """:meth:`CommandSchedule.fit_command <oripixel_gym.core.goal.commands.CommandSchedule.fit_command>` over
         ``n_steps`` physics steps."""
         return self.schedule.fit_command(base, proposed, plan, n_steps)
 

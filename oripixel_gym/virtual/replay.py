@@ -3,7 +3,7 @@
 :func:`sim_and_virtual_episode` runs ``policy(obs) -> action`` on ``OriPixelGoal-v0``, then on
 ``OriPixelRealGoal-v0`` driving a :class:`~.virtual_robot.VirtualOriPixel` started in this process
 with the simulated episode's start, and the goal of the simulated episode given as reset options,
-and returns both trajectories (:func:`oripixel_gym.core.goal_task.run_goal_episode`).
+and returns both trajectories (:func:`oripixel_gym.core.goal.rollout.run_goal_episode`).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from typing import Any, Iterator
 import gymnasium as gym
 
 from ..core.config import field_names
-from ..core.goal_task import Policy, run_goal_episode
+from ..core.goal.rollout import Policy, run_goal_episode
 from .robot import VirtualOriPixel
 
 # Goal env arguments the virtual robot's simulated surface and object take.

@@ -1,0 +1,250 @@
+"""How the goal envs' CPG commands run: the command logic on a clock of fixed steps ``dt`` (the
+simulator's physics step, or the hardware's control tick), shared by simulation and hardware.
+
+* **Phase integration** (:class:`Segment`): each command (:class:`CPGCommand`, a CPG parameter
+  set under a motion plan) runs on its own clock anchored where it started,
+  ``phase = anchor_phase + 2 pi f (k - anchor_step) dt``, and a new command is anchored at the
+  phase the old one had reached, so a change of frequency never jumps the oscillator. A command
+  equal to the running one changes nothing (its clock keeps running), so a constant command
+  reproduces ``OriPixel-v0``'s open-loop trial step for step.
+* **No servo jumps** (:class:`PeriodTargets`): after a change the servo targets blend from the old
+  command's (still running on its own clock; where it leaves the workspace it holds its last
+  target, :func:`hold_last_finite`) to the new one's over the transition (a :func:`smoothstep`).
+* **IK workspace** (:meth:`CommandSchedule.fit_command`): a command that leaves the workspace at
+  any step of the period is pulled back towards the base set (bisection on the residual), then
+  the base set's inclination is scaled down, and as a last resort the modules hold the rest pose;
+  what was done is a :class:`CommandFit`, nothing raises.
+
+:class:`CommandSchedule` holds the running command and the one it blends from.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .. import constants as C
+from ..controller import REST, CPGController, SurfaceLayout, module_targets
+from ..cpg import CPGParams, cpg_height_inclination, group_phases
+from ..kinematics import canfield_ik
+from ..objects import SurfaceObject
+from ..tasks import MotionPlan, Task, TranslationPlan, TwistPlan
+
+TWO_PI = 2.0 * math.pi
+N_BISECTION = 8  # halvings of the residual (and of the inclination) when a command leaves the workspace
+
+
+def plan_key(plan: MotionPlan) -> tuple:
+    """What makes two plans drive the same way (same roles, same assignment rule)."""
+    extra = ()
+    if isinstance(plan, TwistPlan):
+        extra = (plan.direction, plan.rotation, tuple(plan.role_angles.tolist()))
+    elif isinstance(plan, TranslationPlan):
+        extra = (plan.axis, plan.world_sign)
+    return (type(plan).__name__, plan.sigma_sign, tuple(plan.roles), *extra)
+
+
+@dataclass(frozen=True)
+class CPGCommand:
+    """A CPG parameter set (8,) under a motion plan; ``rest``: every module holds the rest pose instead."""
+
+    params: np.ndarray
+    plan: MotionPlan
+    rest: bool = False
+
+    def same_as(self, other: "CPGCommand | None") -> bool:
+        return (other is not None and self.rest == other.rest and np.array_equal(self.params, other.params)
+                and plan_key(self.plan) == plan_key(other.plan))
+
+
+@dataclass(frozen=True)
+class CommandFit:
+    """How a proposed command was fitted into the IK workspace (``info`` of the goal envs)."""
+
+    residual_fraction: float  # 1: the proposed residual as asked; less: pulled back towards the base set
+    inclination_scale: float  # 1 unless the base set itself left the workspace under this plan
+    fallback: str | None  # None, "base" (residual dropped), "inclination" or "rest"
+
+    @property
+    def clipped(self) -> bool:
+        return self.residual_fraction < 1.0 or self.fallback is not None
+
+
+class Segment:
+    """One command running from step ``anchor_step`` (steps of ``dt`` [s]) at CPG phase ``anchor_phase`` [rad]."""
+
+    def __init__(self, command: CPGCommand, controller: CPGController, anchor_step: int, anchor_phase: float, dt: float):
+        self.command, self.controller = command, controller
+        self.anchor_step, self.anchor_phase, self.dt = int(anchor_step), float(anchor_phase), dt
+        self.f = CPGParams.from_vector(command.params).f
+        roles = command.plan.roles
+        self._group_phase = group_phases(command.params, roles) + self.anchor_phase
+        self._azimuth = np.array([r.azimuth for r in roles])
+
+    def phase(self, k: int) -> float:
+        """Group-0 phase [rad] (not wrapped) at step ``k``."""
+        return self.anchor_phase + TWO_PI * self.f * (k - self.anchor_step) * self.dt
+
+    def role_targets(self, k0: int, k1: int) -> np.ndarray:
+        """Leg angles (k1 - k0, n_roles, 3) [rad] of every role at steps k0 .. k1 - 1 (NaN outside the workspace)."""
+        if self.command.rest:
+            return np.full((k1 - k0, len(self._azimuth), 3), C.SETTLE_LEG_ANGLE)
+        t = np.arange(k0 - self.anchor_step, k1 - self.anchor_step) * self.dt
+        height, inclination = cpg_height_inclination(self.command.params, t, self._group_phase)
+        theta, _ = canfield_ik(height, inclination, self._azimuth)
+        return theta
+
+    def module_targets(self, targets: np.ndarray, centre_xy: np.ndarray, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+        """Leg angles (n, M, 3) of every module for role targets (n, n_roles, 3) and this object pose,
+        and the modules' roles (M,) (:data:`REST` where inactive)."""
+        n_modules = self.controller.layout.n_modules
+        if self.command.rest:
+            return np.full((len(targets), n_modules, 3), C.SETTLE_LEG_ANGLE), np.full(n_modules, REST)
+        roles = self.controller.module_roles(centre_xy, yaw)
+        return module_targets(targets, roles), roles
+
+
+def hold_last_finite(x: np.ndarray) -> np.ndarray:
+    """``x`` (n, ...) with every non-finite entry replaced by the last finite one before it along axis 0
+    (the old command of a blend may leave the workspace after its own period: it holds its last target)."""
+    ok = np.isfinite(x)
+    steps = np.arange(len(x)).reshape(-1, *([1] * (x.ndim - 1)))
+    last = np.maximum.accumulate(np.where(ok, steps, 0), axis=0)
+    return np.take_along_axis(x, last, axis=0)
+
+
+def smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
+@dataclass(frozen=True)
+class PeriodTargets:
+    """The role targets of one period from step ``k0``: the running command's, and the old command's
+    with the blend weights over the first ``len(weight)`` steps (the rest of the transition)."""
+
+    k0: int
+    segment: Segment
+    targets: np.ndarray  # (n_steps, n_roles, 3) rad
+    previous: Segment | None
+    old_targets: np.ndarray | None  # (n_blend, n_old_roles, 3) rad
+    weight: np.ndarray  # (n_blend,) of the new command
+
+    def module_targets(self, first: int, last: int, centre_xy: np.ndarray, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+        """Leg angles (last - first, M, 3) [rad] of every module at the period's steps ``first`` .. ``last - 1``
+        for the object at ``centre_xy`` [m], ``yaw`` [rad] (one activation for them all), and the roles (M,)."""
+        controls, roles = self.segment.module_targets(self.targets[first:last], centre_xy, yaw)
+        n_blend = len(self.weight)
+        if first < n_blend:
+            upto = min(last, n_blend)
+            old, _ = self.previous.module_targets(self.old_targets[first:upto], centre_xy, yaw)
+            w = self.weight[first:upto, None, None]
+            new = controls[:upto - first]
+            controls[:upto - first] = np.where(np.isfinite(old), old + w * (new - old), new)
+        return controls, roles
+
+
+class CommandSchedule:
+    """The running CPG command on a clock of steps of ``dt`` [s], and the one it blends from.
+
+    ``layout``: where the modules are; :meth:`begin` names the episode's object (its footprint
+    sets the activation).
+    """
+
+    def __init__(self, layout: SurfaceLayout, dt: float, transition: float):
+        self.layout, self.dt = layout, float(dt)
+        self.transition_steps = int(round(transition / dt))
+        self.obj: SurfaceObject | None = None
+        self.begin(None)
+
+    @property
+    def time(self) -> float:
+        """CPG time [s] since the episode started."""
+        return self.k * self.dt
+
+    def phase(self) -> float:
+        """The running command's group-0 phase [rad] now (0 before the first command)."""
+        return 0.0 if self.segment is None else self.segment.phase(self.k)
+
+    def begin(self, obj: SurfaceObject | None) -> None:
+        """Start an episode with ``obj`` on the surface: no command, step 0."""
+        self.obj = obj
+        self.k, self.segment, self.previous = 0, None, None
+        self.blend_start = self.blend_end = 0
+
+    def _segment(self, command: CPGCommand) -> Segment:
+        task = Task("closed-loop", command.plan, None, 0)
+        controller = CPGController(command.params, task, self.layout, self.obj)
+        phase = 0.0 if self.segment is None else self.segment.phase(self.k) % TWO_PI
+        return Segment(command, controller, self.k, phase, self.dt)
+
+    def feasible(self, command: CPGCommand, n_steps: int) -> bool:
+        """True if every role's targets stay inside the IK workspace over the next ``n_steps`` steps."""
+        running = self.segment is not None and command.same_as(self.segment.command)
+        segment = self.segment if running else self._segment(command)
+        return bool(np.isfinite(segment.role_targets(self.k, self.k + n_steps)).all())
+
+    def fit_command(self, base: np.ndarray, proposed: np.ndarray, plan: MotionPlan, n_steps: int) -> tuple[CPGCommand, CommandFit]:
+        """The command closest to ``proposed`` on the segment from ``base`` that stays inside the
+        workspace for ``n_steps`` steps (see the module docstring for the fallbacks)."""
+        base, proposed = np.asarray(base, float), np.asarray(proposed, float)
+        command = CPGCommand(proposed, plan)
+        if self.feasible(command, n_steps):
+            return command, CommandFit(1.0, 1.0, None)
+        delta = proposed - base
+        if self.feasible(CPGCommand(base, plan), n_steps):
+            lo = self._bisect(lambda x: CPGCommand(base + x * delta, plan), n_steps)
+            return CPGCommand(base + lo * delta, plan), CommandFit(lo, 1.0, "base" if lo == 0.0 else None)
+
+        def tilted(scale: float) -> CPGCommand:
+            p = base.copy()
+            p[1] *= scale  # psi_amp
+            p[4] *= scale  # psi_0
+            return CPGCommand(p, plan)
+
+        if self.feasible(tilted(0.0), n_steps):
+            lo = self._bisect(tilted, n_steps)
+            return tilted(lo), CommandFit(0.0, lo, "inclination")
+        return CPGCommand(base, plan, rest=True), CommandFit(0.0, 0.0, "rest")
+
+    def _bisect(self, command_at: Callable[[float], CPGCommand], n_steps: int) -> float:
+        """The largest x in [0, 1] found in :data:`N_BISECTION` halvings with ``command_at(x)`` feasible
+        (``command_at(0)`` is)."""
+        lo, hi = 0.0, 1.0
+        for _ in range(N_BISECTION):
+            mid = (lo + hi) / 2.0
+            lo, hi = (mid, hi) if self.feasible(command_at(mid), n_steps) else (lo, mid)
+        return lo
+
+    def set_command(self, command: CPGCommand) -> None:
+        """Run ``command`` from now on; the servo targets blend into it over the transition."""
+        if command.same_as(self.segment.command if self.segment is not None else None):
+            return
+        new = self._segment(command)
+        if self.segment is not None and self.transition_steps > 0:
+            self.previous, self.blend_start, self.blend_end = self.segment, self.k, self.k + self.transition_steps
+        else:
+            self.previous = None
+        self.segment = new
+
+    def period_targets(self, n_steps: int) -> PeriodTargets:
+        """The role targets of the next ``n_steps`` steps (see :class:`PeriodTargets`)."""
+        if self.segment is None:
+            raise RuntimeError("set_command before running a period")
+        k0 = self.k
+        targets = self.segment.role_targets(k0, k0 + n_steps)
+        old_targets, weight = None, np.empty(0)
+        if self.previous is not None and self.blend_end > k0:
+            n_blend = min(self.blend_end, k0 + n_steps) - k0
+            old_targets = hold_last_finite(self.previous.role_targets(k0, k0 + n_blend))
+            weight = smoothstep((np.arange(k0, k0 + n_blend) - self.blend_start + 1) / self.transition_steps)
+        return PeriodTargets(k0, self.segment, targets, self.previous, old_targets, weight)
+
+    def advance(self, n_steps: int) -> None:
+        """The clock ``n_steps`` steps on (a period has run); a finished blend is dropped."""
+        self.k += n_steps
+        if self.previous is not None and self.k >= self.blend_end:
+            self.previous = None

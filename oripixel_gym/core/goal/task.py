@@ -1,0 +1,236 @@
+"""What an action and the object's motion mean for the goal task of ``OriPixelGoal-v0`` and
+``OriPixelRealGoal-v0``, in one place for simulation and hardware.
+
+Nothing here imports the MuJoCo simulator; both envs measure the object's pose their own way
+(physics steps, or the streamed poses at the control ticks) and hand it to :class:`GoalTask`:
+the spaces, the goal draw, the observation vector, the plan and CPG parameters an action asks
+for, the success test and the reward terms (over a :class:`PeriodMotion`). :func:`goal_arguments`
+splits an env's keyword arguments into the goal's own settings and the rest.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+
+from ..config import GOAL_SETTINGS, GoalConfig, SurfaceConfig, field_names, validate_start_xy
+from ..controller import SurfaceLayout
+from ..cpg import PARAM_NAMES, CPGParams, parameter_bounds
+from ..geometry import quat_to_rpy
+from ..objects import SurfaceObject
+from ..tasks import MotionPlan, TwistPlan, make_task
+
+ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
+OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
+                     "yaw_rate", "object_x", "object_y", "phase_sin", "phase_cos", "size_x", "size_y",
+                     "size_z", "mass", "friction")
+GOAL_OPTIONS = ("goal_xy", "goal_yaw")  # reset options that set the goal
+MAX_SPEED = 1.0  # m/s, observation bound (the health limit of the object's speed)
+MAX_YAW_RATE = 10.0  # rad/s, observation bound
+
+
+def wrap_angle(angle: float) -> float:
+    """``angle`` [rad] wrapped into (-pi, pi]."""
+    return float(np.angle(np.exp(1j * angle)))
+
+
+# --- CPG parameters of an action ----------------------------------------------------------------------
+def residual_params(base: np.ndarray, residual: np.ndarray, scale: float) -> np.ndarray:
+    """``base`` moved by ``residual`` (8,) in [-1, 1] times ``scale`` of each parameter's Table I width,
+    clipped onto Table I with sigma kept in the base set's interval (its sign sets the direction rule)."""
+    low, high = parameter_bounds(sigma_sign(base))
+    width = np.array(parameter_bounds(None)[1]) - np.array(parameter_bounds(None)[0])
+    width[5] = math.pi  # sigma's interval
+    return np.clip(np.asarray(base, float) + np.asarray(residual, float) * scale * width, low, high)
+
+
+def sigma_sign(params: np.ndarray) -> int:
+    """+1 if sigma lies in [0, pi], -1 if in (pi, 2 pi]."""
+    return +1 if float(np.asarray(params, float)[5]) <= math.pi else -1
+
+
+# --- the goal task ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PeriodMotion:
+    """The object's motion over one decision period, however it was measured.
+
+    ``tick_xy`` / ``tick_yaw`` hold the pose at every control tick of the period and at its end;
+    ``pos`` / ``quat`` every pose sample of the period (after every physics step, or the streamed
+    poses), the last one at its end.
+    """
+
+    start_xy: np.ndarray  # (2,) m, at the period's start
+    start_yaw: float  # rad
+    tick_xy: np.ndarray  # (n_ticks + 1, 2) m
+    tick_yaw: np.ndarray  # (n_ticks + 1,) rad
+    pos: np.ndarray  # (n, 3) m
+    quat: np.ndarray  # (n, 4)
+    duration: float  # s
+
+    def velocity(self) -> np.ndarray:
+        """vx, vy [m/s] and yaw rate [rad/s] over the period."""
+        yaws = np.unwrap(np.concatenate([[self.start_yaw], self.tick_yaw]))
+        return np.array([*((self.pos[-1, :2] - self.start_xy) / self.duration), (yaws[-1] - yaws[0]) / self.duration])
+
+
+class GoalTask:
+    """The goal of one env and what actions and the object's motion mean for it.
+
+    ``fixed_task`` (a task name of ``OriPixel-v0``, or None): drive that task's plan; its sigma
+    interval must be the base set's.
+    """
+
+    def __init__(self, goal_config: GoalConfig, surface: SurfaceConfig):
+        self.config, self.surface = goal_config, surface
+        self.base_params = goal_config.params
+        self.sigma_sign = sigma_sign(self.base_params)
+        self.fixed_task = None
+        if goal_config.fixed_task is not None:
+            self.fixed_task = make_task(goal_config.fixed_task)
+            if self.fixed_task.sigma_sign != self.sigma_sign:
+                raise ValueError(f"base_params has sigma = {self.base_params[5]:.4g} rad, outside the interval task "
+                                 f"{self.fixed_task.name} drives with (oripixel_gym.PUBLISHED_TASK names the task of "
+                                 f"each published set)")
+        self.action_space, self.observation_space = goal_spaces(surface)
+        self.goal_xy = surface.extent / 2.0
+        self.goal_yaw = 0.0
+
+    # --- goal ---------------------------------------------------------------------------------------
+    def draw_goal(self, rng: np.random.Generator, start_xy: tuple[float, float], start_yaw: float,
+                  options: dict[str, Any]) -> None:
+        """Set the goal from three draws of ``rng`` (distance, direction, yaw) around the start, or
+        from the reset ``options`` ``goal_xy`` / ``goal_yaw``."""
+        u = rng.random(3)  # always three draws: distance, direction, yaw
+        g = self.config
+        distance = g.goal_distance_range[0] + u[0] * (g.goal_distance_range[1] - g.goal_distance_range[0])
+        yaw_offset = g.goal_yaw_range[0] + u[2] * (g.goal_yaw_range[1] - g.goal_yaw_range[0])
+        angle = -math.pi + 2.0 * math.pi * u[1]
+        task = self.fixed_task
+        if task is not None and task.is_rotation:
+            distance, yaw_offset = 0.0, task.rotation_sense * abs(yaw_offset)
+        elif task is not None:
+            angle = math.atan2(task.direction[1], task.direction[0])
+        goal = np.asarray(start_xy) + distance * np.array([math.cos(angle), math.sin(angle)])
+        self.goal_xy = np.clip(goal, 0.0, self.surface.extent)
+        self.goal_yaw = wrap_angle(start_yaw + yaw_offset)
+        if "goal_xy" in options:
+            self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.surface))
+        if "goal_yaw" in options:
+            value = float(options["goal_yaw"])
+            if not math.isfinite(value):
+                raise ValueError(f"goal_yaw must be a finite angle in rad, got {options['goal_yaw']!r}")
+            self.goal_yaw = wrap_angle(value)
+
+    def errors(self, xy: np.ndarray, yaw: float) -> tuple[float, float]:
+        """Distance [m] to the goal and yaw error [rad] (goal - object, wrapped)."""
+        return float(np.hypot(*(self.goal_xy - xy[:2]))), wrap_angle(self.goal_yaw - yaw)
+
+    def goal_info(self, xy: np.ndarray, yaw: float) -> dict[str, Any]:
+        distance, error = self.errors(xy, yaw)
+        return {"distance": distance, "yaw_error": error, "object_xy": (float(xy[0]), float(xy[1])),
+                "object_yaw": float(yaw), "goal_xy": (float(self.goal_xy[0]), float(self.goal_xy[1])),
+                "goal_yaw": float(self.goal_yaw)}
+
+    def observation(self, xy: np.ndarray, yaw: float, velocity: np.ndarray, phase: float, obj: SurfaceObject,
+                    friction: float) -> np.ndarray:
+        """The 16 observation entries (:data:`OBSERVATION_NAMES`), clipped into the space."""
+        error = wrap_angle(self.goal_yaw - yaw)
+        centre = self.surface.extent / 2.0
+        obs = np.array([*(self.goal_xy - xy[:2]), math.sin(error), math.cos(error), *velocity,
+                        *(xy[:2] - centre), math.sin(phase), math.cos(phase), *obj.footprint_xy, obj.height,
+                        obj.mass, friction])
+        obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
+        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+
+    # --- what an action asks for ----------------------------------------------------------------------
+    def proposed_params(self, action: np.ndarray) -> np.ndarray:
+        """The CPG parameters (8,) of a normalised action's residual."""
+        return residual_params(self.base_params, action[:8], self.config.residual_scale)
+
+    def period(self, params: np.ndarray) -> float:
+        """The decision period [s]: ``decision_period``, or one cycle at ``params``' frequency."""
+        d = self.config.decision_period
+        return d if d is not None else 1.0 / CPGParams.from_vector(params).f
+
+    def plan(self, action: np.ndarray, layout: SurfaceLayout, centre_xy: np.ndarray
+             ) -> tuple[MotionPlan, float | None, float]:
+        """The motion plan, direction [rad] (None with ``fixed_task``) and rotation a normalised action asks for."""
+        if self.fixed_task is not None:
+            return self.fixed_task.plan, None, 0.0
+        direction, rotation = math.pi * float(action[8]), float(action[9])
+        plan = TwistPlan(direction, rotation, self.sigma_sign, layout.grid_index, layout.module_xy, centre_xy)
+        return plan, direction, rotation
+
+    # --- scoring ------------------------------------------------------------------------------------
+    def success(self, motion: PeriodMotion) -> bool:
+        """Within ``success_distance`` and ``success_yaw`` of the goal at every tick of the period and at its end."""
+        g = self.config
+        inside = [(np.hypot(*(self.goal_xy - p[:2])) <= g.success_distance) and
+                  abs(wrap_angle(self.goal_yaw - y)) <= g.success_yaw for p, y in zip(motion.tick_xy, motion.tick_yaw)]
+        return all(inside)
+
+    def reward_terms(self, before: tuple[float, float], after: tuple[float, float], motion: PeriodMotion,
+                     start_z: float, success: bool, failed: bool, unhealthy: bool) -> dict[str, float]:
+        """The reward's terms: progress of (distance [m], yaw error [rad]) from ``before`` to ``after``,
+        smoothness over ``motion`` (``start_z`` [m]: the episode's start height), success, failure
+        (``failed``: left the surface or unhealthy; ``unhealthy`` zeroes every other term)."""
+        g = self.config
+        (d_before, e_before), (d_after, e_after) = before, after
+        rpy = quat_to_rpy(motion.quat)
+        terms = {
+            "position_progress": g.position_weight * (d_before - d_after),
+            "yaw_progress": g.yaw_weight * (abs(e_before) - abs(e_after)),
+            "tilt": -g.tilt_weight * float(np.abs(rpy[:, 0]).max() + np.abs(rpy[:, 1]).max()),
+            "z": -g.z_weight * float(np.abs(motion.pos[:, 2] - start_z).max()),
+            "success": g.success_reward if success else 0.0,
+            "failure": -g.failure_penalty if failed else 0.0,
+        }
+        if unhealthy:
+            terms = {name: (value if name == "failure" else 0.0) for name, value in terms.items()}
+        return terms
+
+
+class GoalOfTask:
+    """``goal_xy`` and ``goal_yaw`` of an env that keeps its :class:`GoalTask` in ``self.task``."""
+
+    task: GoalTask
+
+    @property
+    def goal_xy(self) -> np.ndarray:
+        """The goal's centre x, y [m]."""
+        return self.task.goal_xy
+
+    @property
+    def goal_yaw(self) -> float:
+        """The goal's yaw [rad]."""
+        return self.task.goal_yaw
+
+
+def goal_arguments(kwargs: dict[str, Any], env_id: str, parts: tuple[str, ...], excluded: tuple[str, ...]
+                   ) -> tuple[GoalConfig, dict[str, Any]]:
+    """``kwargs`` split into the goal env's own settings (a :class:`GoalConfig`) and the rest; a
+    ``TypeError`` naming ``env_id`` and its arguments (the settings of ``parts`` but ``excluded``)
+    for any other name."""
+    goal_kwargs = {name: value for name, value in kwargs.items() if name in GOAL_SETTINGS}
+    rest = {name: value for name, value in kwargs.items() if name not in GOAL_SETTINGS}
+    rejected = sorted(set(rest) & set(excluded))
+    allowed = sorted(set(GOAL_SETTINGS) | {n for part in parts for n in field_names(part)} - set(excluded))
+    unknown = sorted(set(rest) - set(allowed) - set(rejected))
+    if rejected or unknown:
+        raise TypeError(f"unknown argument(s) {rejected + unknown} for {env_id}; the arguments are {allowed}")
+    return GoalConfig(**goal_kwargs), rest
+
+
+def goal_spaces(surface: SurfaceConfig) -> tuple[spaces.Box, spaces.Box]:
+    """The action space ``Box(-1, 1, (10,))`` and the observation space ``Box(16,)`` of a goal env on ``surface``."""
+    action_space = spaces.Box(-1.0, 1.0, (len(ACTION_NAMES),), np.float32)
+    span = float(max(surface.extent)) + 1.0
+    high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
+                    np.float32)
+    low = np.array([-span, -span, -1, -1, -MAX_SPEED, -MAX_SPEED, -MAX_YAW_RATE, -span, -span, -1, -1, 0, 0, 0, 0, 0],
+                   np.float32)
+    return action_space, spaces.Box(low, high, dtype=np.float32)
