@@ -12,21 +12,27 @@ every controller meets the same episodes. A controller succeeds when the env rep
 the open-loop controller, which stops at its expected time, when its final pose is within both
 tolerances.
 
-Writes into ``--out``: ``episodes.jsonl`` (one line per controller and episode, written as it
-goes; a rerun skips what is there), ``summary.json`` and ``table.md`` (per controller and
-object: success rate, final position and yaw error, time to goal, the paper's smoothness terms
-z std and roll / pitch std, :mod:`baselines.learning.summary`), ``paths.png`` (object paths of the
-first episodes); with ``--video``, ``episode.mp4`` of the first object's first hybrid episode
-(``MUJOCO_GL=egl`` on a headless machine); with ``--virtual [EPISODE]``, ``virtual.json`` /
-``virtual.png``: that held-out episode of the first object run by the hybrid agent in simulation
-and on the in-process virtual Ori-Pixel (``OriPixelRealGoal-v0``, real time,
-:mod:`baselines.learning.virtual_comparison`).
+Writes into ``--out``: ``episodes.jsonl`` (one line per controller and episode, written and
+fsync'd as it goes; a rerun skips what is there, heals a line a kill cut short and refuses a
+damaged line or an episode on two lines, naming the file and the line(s)), ``summary.json`` and
+``table.md`` (per controller and object, each episode once: success rate, final position and yaw
+error, time to goal, the paper's smoothness terms z std and roll / pitch std,
+:mod:`baselines.learning.summary`), ``paths.png`` (object paths of the first episodes); with
+``--video``, ``episode.mp4`` of the first object's first hybrid episode (``MUJOCO_GL=egl`` on a
+headless machine); with ``--virtual [EPISODE]``, ``virtual.json`` / ``virtual.png``: that held-out
+episode of the first object run by the hybrid agent in simulation and on the in-process virtual
+Ori-Pixel (``OriPixelRealGoal-v0``, real time, :mod:`baselines.learning.virtual_comparison`).
+One run at a time writes ``--out`` (``run.lock``, :mod:`oripixel_gym.run_folder.lock`).
+
+Every option and input is checked before any worker starts: the env arguments (each object's env
+built and reset once), the model (loaded once, as the algorithm its ``train.json`` names, its
+observation and action spaces against the env's); a bad one, a damaged ``episodes.jsonl`` or a
+folder in use is an error naming it, exit status 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -34,19 +40,25 @@ from pathlib import Path
 from typing import Any
 
 from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.run_folder.files import RunFolderError, write_json_atomic, write_text_atomic
+from oripixel_gym.run_folder.journal import Journal
+from oripixel_gym.run_folder.lock import RunLock, RunLockedError
 
 from .env_settings import parse_env_argument
 from .figures import plot_paths, write_video
 from .rollouts import (
     CONTROLLERS,
+    EPISODES_FILE,
     HELD_OUT_ENV,
     HELD_OUT_OBJECTS,
+    check_env_settings,
+    check_hybrid_model,
     episode_jobs,
+    episode_key,
     episode_seed,
-    load_records,
+    open_episode_journal,
     open_loop_calibrations,
     run_jobs,
-    train_json_beside,
 )
 from .summary import summarize, table_markdown
 from .virtual_comparison import virtual_comparison
@@ -73,30 +85,57 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def checked_model(parser: argparse.ArgumentParser, args: argparse.Namespace) -> str | None:
-    """The absolute path of ``--model`` (None without one); a parser error if it is missing or needed and not given."""
-    if args.episodes < 1 or args.workers < 1 or args.first_episode < 0:
-        parser.error("--episodes and --workers must be positive integers, --first-episode at least 0")
+def checked_inputs(parser: argparse.ArgumentParser, args: argparse.Namespace) -> str | None:
+    """Every option and input file checked in this process, before any worker starts: a parser error (exit
+    status 2) naming the option or file otherwise. Returns the absolute path of ``--model`` (None without one)."""
+    if args.episodes < 1 or args.workers < 1 or args.first_episode < 0 or (args.virtual or 0) < 0:
+        parser.error("--episodes and --workers must be positive integers, --first-episode and --virtual at least 0")
     if "hybrid" in args.controllers and not args.model:
         parser.error("the hybrid controller needs --model (or leave it out of --controllers)")
+    try:
+        spaces = check_env_settings(args.objects, dict(args.env), args.first_episode)
+    except (TypeError, ValueError) as exc:
+        parser.error(f"--env: {exc}")
     if not args.model:
         return None
-    if not Path(args.model).exists():
+    if not Path(args.model).is_file():
         parser.error(f"--model: no file {args.model}")
     model_path = str(Path(args.model).resolve())
     try:
-        train_json_beside(model_path)
+        check_hybrid_model(model_path, *spaces)
     except FileNotFoundError as exc:
         parser.error(f"--model: {exc}")
+    except (ValueError, RunFolderError) as exc:
+        parser.error(str(exc))
     return model_path
+
+
+def evaluate(args: argparse.Namespace, model_path: str | None, journal: Journal) -> tuple[str, int, float]:
+    """Run the episodes of the command line that ``journal`` lacks, appending each as it ends, and write the
+    results of the command line's episodes (each once, in the order controllers, objects, episodes); returns
+    the table, how many episodes were run and in how many seconds."""
+    env_overrides = dict(args.env)
+    calibrations = open_loop_calibrations(args.objects, env_overrides) if "open-loop" in args.controllers else {}
+    episodes = range(args.first_episode, args.first_episode + args.episodes)
+    jobs = episode_jobs(args.controllers, args.objects, episodes, journal)
+    start = time.perf_counter()
+    for record in run_jobs(jobs, env_overrides, model_path, calibrations, args.workers):
+        journal.append(record)
+    wall = time.perf_counter() - start
+    by_key = {episode_key(r): r for r in journal.records}
+    records = [by_key[(c, obj, e)] for c in args.controllers for obj in args.objects for e in episodes]
+    table = write_results(Path(args.out), records, {"calibration": calibrations,
+                                                    "held_out_env": {**HELD_OUT_ENV, **env_overrides},
+                                                    "model": model_path, "wall_s": wall})
+    return table, sum(len(eps) for _, _, eps in jobs), wall
 
 
 def write_results(out: Path, records: list[dict[str, Any]], run: dict[str, Any]) -> str:
     """``summary.json`` (the summary of ``records`` and ``run``), ``table.md`` and ``paths.png``; returns the table."""
     summary = summarize(records)
-    (out / "summary.json").write_text(json.dumps({"summary": summary, **run}, indent=2) + "\n")
+    write_json_atomic(out / "summary.json", {"summary": summary, **run})
     table = table_markdown(summary)
-    (out / "table.md").write_text(table)
+    write_text_atomic(out / "table.md", table)
     plot_paths(records, out / "paths.png")
     return table
 
@@ -120,32 +159,23 @@ def write_extras(args: argparse.Namespace, model_path: str, env_overrides: dict[
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    model_path = checked_model(parser, args)
-    env_overrides = dict(args.env)
+    model_path = checked_inputs(parser, args)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    episodes_path = out / "episodes.jsonl"
-    records = load_records(episodes_path)
-    calibrations = open_loop_calibrations(args.objects, env_overrides) if "open-loop" in args.controllers else {}
-    episodes = range(args.first_episode, args.first_episode + args.episodes)
-    jobs = episode_jobs(args.controllers, args.objects, episodes,
-                        {(r["controller"], r["object"], r["episode"]) for r in records})
-    start = time.perf_counter()
-    with open(episodes_path, "a") as log:
-        for record in run_jobs(jobs, env_overrides, model_path, calibrations, args.workers):
-            log.write(json.dumps(record) + "\n")
-            log.flush()
-            records.append(record)
-    wall = time.perf_counter() - start
-    records = [r for r in records if r["controller"] in args.controllers and r["object"] in args.objects
-               and r["episode"] in episodes]
-    table = write_results(out, records, {"calibration": calibrations, "held_out_env": {**HELD_OUT_ENV, **env_overrides},
-                                         "model": model_path, "wall_s": wall})
-    print(table)
-    print(f"{sum(len(eps) for _, _, eps in jobs)} episodes run in {wall:.0f} s; {out / 'table.md'}, "
-          f"{out / 'paths.png'}")
-    if model_path:
-        write_extras(args, model_path, env_overrides, out)
+    try:
+        with RunLock(out), open_episode_journal(out) as journal:
+            table, run, wall = evaluate(args, model_path, journal)
+            print(table)
+            print(f"{run} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
+            if model_path:
+                write_extras(args, model_path, dict(args.env), out)
+    except (RunLockedError, RunFolderError) as exc:
+        print(f"oripixel-evaluate-goal: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"\ninterrupted; every finished episode is in {out / EPISODES_FILE}: rerun the same command to "
+              f"run the rest", file=sys.stderr)
+        return 130
     return 0
 
 

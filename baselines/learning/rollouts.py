@@ -6,6 +6,13 @@ draws), episode ``e`` of the k-th Table II object (i: 0, ii: 1, iv: 3) reset wit
 and goal as :data:`HELD_OUT_ENV` says; so every controller meets the same episodes.
 :func:`evaluate_object` runs some episodes of one controller on one object in one process;
 :func:`run_jobs` spreads such jobs over a pool of worker processes.
+
+``episodes.jsonl`` is a journal (:mod:`oripixel_gym.run_folder.journal`) keyed by
+:func:`episode_key` (controller, object, episode): a line a kill cut short is healed, and a damaged
+line, a record :func:`check_record` refuses (a field missing or of the wrong type, a NaN or infinite
+number, a seed that is not the episode's) or an episode on two lines is an error naming the file
+and the line(s). :func:`check_env_settings` and :func:`check_hybrid_model` check a run's env
+arguments and model in the calling process, before any worker starts.
 """
 
 from __future__ import annotations
@@ -13,6 +20,10 @@ from __future__ import annotations
 import functools
 import json
 import math
+import multiprocessing
+import os
+import threading
+import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, Iterator
@@ -22,12 +33,14 @@ import numpy as np
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym.core.geometry import quat_to_rpy
-from oripixel_gym.core.goal_task import run_goal_episode
+from oripixel_gym.core.goal.rollout import run_goal_episode
 from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.run_folder.files import read_json
+from oripixel_gym.run_folder.journal import Journal, JournalError, read_journal
 
 from .controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
 from .env_settings import TRAINING_ENV
-from .hybrid import HybridConfig, HybridPolicy, load_agent
+from .hybrid import ALGORITHMS, HybridConfig, HybridPolicy, load_agent
 
 CONTROLLERS = ("hybrid", "open-loop", "scripted")
 HELD_OUT_OBJECTS = ("i", "ii", "iv")
@@ -37,7 +50,9 @@ HELD_OUT_ENV: dict[str, Any] = {name: value for name, value in TRAINING_ENV.item
                                 if name not in ("obj", "object_scale_range", "object_mass_range")}
 CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")  # drawn per held-out episode
 EPISODES_PER_JOB = 5  # episodes one worker runs before their results are written
+EPISODES_FILE = "episodes.jsonl"
 
+EpisodeKey = tuple[str, str, int]  # controller, object, episode
 Job = tuple[str, str, list[int]]  # controller, object, episodes
 
 
@@ -76,7 +91,7 @@ class TrajectoryLog(gym.Wrapper):
 
 def episode_record(controller: str, obj: str, episode: int, seed: int, result: dict[str, Any],
                    trajectory: list[dict[str, np.ndarray]], goal: dict[str, float]) -> dict[str, Any]:
-    """One line of ``episodes.jsonl`` from an episode of :func:`~oripixel_gym.core.goal_task.run_goal_episode`."""
+    """One line of ``episodes.jsonl`` from an episode of :func:`~oripixel_gym.core.goal.rollout.run_goal_episode`."""
     info = {**result["reset_info"], **(result["infos"][-1] if result["infos"] else {})}
     reached = info["distance"] <= goal["success_distance"] and abs(info["yaw_error"]) <= goal["success_yaw"]
     success = bool(info.get("is_success", False) or (result["stopped"] and reached))
@@ -158,12 +173,24 @@ def episode_jobs(controllers: list[str], objects: list[str], episodes: range,
     return jobs
 
 
+def stop_with_parent(parent: int) -> None:
+    """A worker's initializer: end the worker once ``parent``, the evaluation that started it, is gone (killed)."""
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="stop-with-parent", daemon=True).start()
+
+
 def run_jobs(jobs: list[Job], env_overrides: dict[str, Any], model_path: str | None,
              calibrations: dict[str, dict[str, float]], workers: int) -> Iterator[dict[str, Any]]:
     """The records of ``jobs`` run on ``workers`` processes, in the order of the jobs (with a progress bar)."""
     from tqdm import tqdm
 
-    pool = ProcessPoolExecutor(max_workers=workers)
+    # Spawned, not forked: a worker holds no copy of the run folder's lock (nor of the torch the checks loaded).
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=stop_with_parent, initargs=(os.getpid(),))
     try:
         futures = [pool.submit(evaluate_object, c, obj, eps, env_overrides, model_path if c == "hybrid" else None,
                                calibrations.get(obj)) for c, obj, eps in jobs]
@@ -176,13 +203,117 @@ def run_jobs(jobs: list[Job], env_overrides: dict[str, Any], model_path: str | N
         pool.shutdown(cancel_futures=True)  # on an error or interrupt, the jobs not yet started are dropped
 
 
+def episode_key(record: dict[str, Any]) -> EpisodeKey:
+    """The (controller, object, episode) of an ``episodes.jsonl`` record; ``ValueError`` naming a bad one."""
+    controller, obj, episode = record.get("controller"), record.get("object"), record.get("episode")
+    if controller not in CONTROLLERS:
+        raise ValueError(f"controller {controller!r} is not one of {', '.join(CONTROLLERS)}")
+    if obj not in OBJECTS:
+        raise ValueError(f"object {obj!r} is not one of {', '.join(OBJECTS)}")
+    if not isinstance(episode, int) or isinstance(episode, bool) or episode < 0:
+        raise ValueError(f"episode {episode!r} is not an episode index (an integer >= 0)")
+    return controller, obj, episode
+
+
+# Fields of a record that the summary and the figures read, and their types (a float field may hold an int).
+RECORD_FIELDS: dict[str, tuple[type, ...]] = {
+    "seed": (int,), "success": (bool,), "final_distance_mm": (float, int), "final_yaw_error_deg": (float, int),
+    "time_to_goal_s": (float, int, type(None)), "time_s": (float, int), "object_left_surface": (bool,),
+    "healthy": (bool,), "goal_xy": (list, tuple), "path_xy": (list, tuple)}
+
+
+def non_finite_field(value: Any, name: str) -> str | None:
+    """The name of the first NaN or infinite number in ``value`` (nested lists, tuples and dicts), or None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return name
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, (list, tuple)) else ()
+    for key, item in items:
+        if (found := non_finite_field(item, f"{name}.{key}" if isinstance(value, dict) else f"{name}[{key}]")):
+            return found
+    return None
+
+
+def check_record(record: dict[str, Any]) -> dict[str, Any]:
+    """``record`` if it is a whole episode record of the held-out set; ``ValueError`` naming the field otherwise."""
+    for name, types in RECORD_FIELDS.items():
+        if name not in record:
+            raise ValueError(f"no field {name!r}")
+        value = record[name]
+        if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
+            raise ValueError(f"field {name!r} is {value!r}, not of type {' or '.join(t.__name__ for t in types)}")
+    for name, value in record.items():
+        if (found := non_finite_field(value, name)):
+            raise ValueError(f"field {found} is not a finite number")
+    controller, obj, episode = episode_key(record)
+    if record["seed"] != episode_seed(obj, episode):
+        raise ValueError(f"seed {record['seed']} is not the seed of held-out episode {episode} of object {obj} "
+                         f"({episode_seed(obj, episode)})")
+    return record
+
+
 def load_records(path: Path) -> list[dict[str, Any]]:
-    if not path.exists():
-        return []
-    records = []
-    for line in path.read_text().splitlines():
+    """The records of an ``episodes.jsonl`` in key order, read as :class:`~oripixel_gym.run_folder.journal.Journal`
+    does (a cut last line is left out, with a warning) without changing the file."""
+    return read_journal(path, episode_key, validate=check_record, what="episode")
+
+
+def open_episode_journal(out: Path) -> Journal:
+    """``out``'s ``episodes.jsonl`` open for appending, healed and checked (a :class:`JournalError` that says
+    what to do otherwise)."""
+    try:
+        return Journal(out / EPISODES_FILE, episode_key, validate=check_record, what="episode")
+    except JournalError as exc:
+        raise JournalError(f"{exc}. Fix or delete the line(s) it names (an episode without a line is run again) "
+                           f"and rerun") from exc
+
+
+def check_env_settings(objects: list[str], env_overrides: dict[str, Any],
+                       first_episode: int) -> tuple[gym.Space, gym.Space]:
+    """Build each object's held-out env as a worker does and reset it to its first episode: the env's
+    ``TypeError`` / ``ValueError`` names an argument it refuses. Returns the observation and action spaces."""
+    for obj in objects:
+        env = gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, record_trajectory=True))
         try:
-            records.append(json.loads(line))
-        except json.JSONDecodeError:
-            break  # a line cut by a kill: it is run again
-    return records
+            env.reset(seed=episode_seed(obj, first_episode))
+            spaces = env.observation_space, env.action_space
+        finally:
+            env.close()
+    return spaces
+
+
+def check_hybrid_model(model_path: str, observation_space: gym.Space, action_space: gym.Space) -> None:
+    """Load the model at ``model_path`` once as the algorithm its ``train.json`` names and check its spaces'
+    shapes against the goal env's; ``ValueError`` (or :class:`~oripixel_gym.run_folder.files.RunFolderError`)
+    naming the file otherwise."""
+    train_json = train_json_beside(model_path)
+    settings = read_json(train_json)
+    try:
+        algo = settings["algo"]
+        HybridConfig(**settings["hybrid"])
+        if algo not in ALGORITHMS:
+            raise ValueError(f"algo {algo!r} is not one of {', '.join(ALGORITHMS)}")
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"{train_json}: not the train.json of an oripixel-train run "
+                         f"({type(exc).__name__}: {exc})") from exc
+    try:
+        model = load_agent(model_path, algo)
+    except Exception as exc:  # SB3 fails on a damaged zip or another algorithm's model in many ways
+        for other in ALGORITHMS:
+            if other != algo and loads_as(model_path, other):
+                raise ValueError(f"--model {model_path} is a {other} model, but {train_json} says "
+                                 f"algo {algo!r}") from exc
+        raise ValueError(f"--model {model_path} is not a {algo} model ({type(exc).__name__}: {exc})") from exc
+    for name, env_space, model_space in (("observation", observation_space, model.observation_space),
+                                         ("action", action_space, model.action_space)):
+        if model_space.shape != env_space.shape:
+            raise ValueError(f"--model {model_path}: its {name} space has shape {model_space.shape}, "
+                             f"the held-out OriPixelGoal-v0's has {env_space.shape}")
+
+
+def loads_as(model_path: str, algo: str) -> bool:
+    """Whether the model at ``model_path`` loads as an ``algo`` model."""
+    try:
+        load_agent(model_path, algo)
+    except Exception:
+        return False
+    return True
