@@ -39,6 +39,15 @@ from .model import build_model
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
 
+# The servo targets (last - first, nu) [rad] of a control tick's physics steps first .. last - 1, for the
+# object at centre (3,) [m] / quat (4,) at the tick: tick_controls(tick, first, last, centre, quat).
+TickControls = Callable[[int, int, int, np.ndarray, np.ndarray], np.ndarray]
+
+
+def steps_per_tick(control_rate: float, dt: float) -> int:
+    """Physics steps of ``dt`` [s] per control tick at ``control_rate`` [Hz] (at least one)."""
+    return max(1, int(round(1.0 / (control_rate * dt))))
+
 
 @dataclass
 class TrialRecord:
@@ -191,6 +200,38 @@ class SurfaceSimulator:
         mujoco.mj_forward(self.model, self.data)
         return settled.problem
 
+    # --- stepping --------------------------------------------------------------------------------
+    def run_ticks(self, n_steps: int, per_tick: int, tick_controls: TickControls, constraints: ConstraintMonitor,
+                  *, watch_off_surface: bool = False,
+                  frame_callback: Callable[[mujoco.MjData], None] | None = None, frame_rate: float = 30.0,
+                  steps_before: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """``n_steps`` physics steps in control ticks of ``per_tick`` steps (the last one may be short).
+
+        At every tick: the object's pose (:meth:`object_pose`), the constraints observed (only while
+        the object is over the surface, a fall off it being physics, unless ``watch_off_surface``),
+        and ``tick_controls`` gives the servo targets of the tick's steps; then per physics step: the
+        targets, ``mj_step``, the object's pose (:meth:`_stepped_pose`) and, every ``1 / frame_rate``
+        s of the episode (``steps_before``: its physics steps before these), ``frame_callback(data)``.
+        Returns the object's centre (n_steps, 3) [m] and quaternion (n_steps, 4) after every step.
+        """
+        m, d = self.model, self.data
+        steps_per_frame = max(1, int(round(1.0 / (frame_rate * m.opt.timestep))))
+        pos = np.empty((n_steps, 3))
+        quat = np.empty((n_steps, 4))
+        for tick, first in enumerate(range(0, n_steps, per_tick)):
+            last = min(first + per_tick, n_steps)
+            centre, q = self.object_pose()
+            if watch_off_surface or over_surface(self.config, centre):
+                constraints.observe(d)
+            controls = tick_controls(tick, first, last, centre, q)
+            for i, k in enumerate(range(first, last)):
+                d.ctrl[:] = controls[i]
+                mujoco.mj_step(m, d)
+                pos[k], quat[k] = self._stepped_pose()
+                if frame_callback is not None and (steps_before + k) % steps_per_frame == 0:
+                    frame_callback(d)
+        return pos, quat
+
     # --- one trial -------------------------------------------------------------------------------
     def run_trial(
         self,
@@ -200,7 +241,7 @@ class SurfaceSimulator:
         frame_rate: float = 30.0,
     ) -> TrialRecord:
         """Settle (cached), then run ``settings.duration`` s of the CPG ``params`` under the task's
-        motion plan.
+        motion plan (:meth:`run_ticks`, the activation of :meth:`module_roles` at every tick).
 
         ``frame_callback(data)`` is called at ``frame_rate`` Hz (for video) if given.
         """
@@ -210,33 +251,23 @@ class SurfaceSimulator:
         constraints = ConstraintMonitor()
         dt = m.opt.timestep
         n_steps = int(round(settings.duration / dt))
-        steps_per_tick = max(1, int(round(1.0 / (settings.control_rate * dt))))
-        steps_per_frame = max(1, int(round(1.0 / (frame_rate * dt))))
+        per_tick = steps_per_tick(settings.control_rate, dt)
         t = np.arange(n_steps) * dt
         controller = CPGController(params, settings.task, self.layout, self.obj)
         role_targets = controller.role_targets(t)  # (n_steps, n_roles, 3)
+        roles_log = np.empty(((n_steps + per_tick - 1) // per_tick, self.layout.n_modules), np.int8)
 
-        start_pos, start_quat = self.object_pose()
-        pos = np.empty((n_steps, 3))
-        quat = np.empty((n_steps, 4))
-        roles_log = np.empty(((n_steps + steps_per_tick - 1) // steps_per_tick, self.layout.n_modules), np.int8)
-        for tick, first in enumerate(range(0, n_steps, steps_per_tick)):
-            last = min(first + steps_per_tick, n_steps)
-            centre, q = self.object_pose()
-            if over_surface(self.config, centre):  # a fall off the surface is physics, not a failure of it
-                constraints.observe(d)
+        def tick_controls(tick: int, first: int, last: int, centre: np.ndarray, q: np.ndarray) -> np.ndarray:
             roles = self.module_roles(controller, settings, centre, q)
             roles_log[tick] = roles
-            controls = module_targets(role_targets[first:last], roles).reshape(last - first, -1)
-            for i, k in enumerate(range(first, last)):
-                d.ctrl[:] = controls[i]
-                mujoco.mj_step(m, d)
-                pos[k], quat[k] = self._stepped_pose()
-                if frame_callback is not None and k % steps_per_frame == 0:
-                    frame_callback(d)
+            return module_targets(role_targets[first:last], roles).reshape(last - first, -1)
+
+        start_pos, start_quat = self.object_pose()
+        pos, quat = self.run_ticks(n_steps, per_tick, tick_controls, constraints, frame_callback=frame_callback,
+                                   frame_rate=frame_rate)
         on = over_surface(self.config, pos)
         until = len(pos) if on.all() else int(np.argmin(on))  # the object's motion until it left the surface
         health = TrialHealth.measure(pos[:until], quat[:until], start_pos[2], dt, constraints,
                                      warning_problem(warnings_before, warning_counts(d)), settle_problem_found)
-        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, steps_per_tick, health,
+        return TrialRecord(Trajectory(t + dt, pos, quat), start_pos, start_quat, roles_log, per_tick, health,
                            self.health_limits)
