@@ -90,12 +90,12 @@ def test_phase_is_integrated_across_a_frequency_change():
     env = gym.make("OriPixelGoal-v0", fixed_task="y-", transition=0.0, **FAST).unwrapped
     env.reset(seed=0)
     env.step(ZERO)
-    loop = env.loop
-    old = loop.segment
+    schedule = env.loop.schedule
+    old = schedule.segment
     faster = ZERO.copy()
     faster[2] = 0.5  # f + 0.5 * 0.1 * 0.7 Hz
     env.step(faster)
-    new = loop.segment
+    new = schedule.segment
     assert new is not old and new.f > old.f
     assert new.anchor_step == old.anchor_step + 50 and math.isclose(new.anchor_phase, old.phase(50) % (2 * math.pi))
 

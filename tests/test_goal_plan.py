@@ -97,8 +97,8 @@ def test_direction_sweep_moves_the_object_within_10_deg_of_the_command():
     for deg in range(0, 360, 30):
         loop.begin(sim.reset_to_settled(centre, 0.0, 0.5))
         plan = TwistPlan(math.radians(deg), 0.0, +1, sim.layout.grid_index, sim.layout.module_xy, np.array(centre))
-        loop.set_command(CPGCommand(base, plan))
-        record = loop.run(loop.ticks_for(2.0))
+        loop.schedule.set_command(CPGCommand(base, plan))
+        record = loop.run_period(loop.ticks_for(2.0))
         assert record.problem is None
         moved = record.pos[-1, :2] - np.array(centre)
         error = math.degrees(math.remainder(math.atan2(moved[1], moved[0]) - math.radians(deg), 2 * math.pi))

@@ -144,7 +144,7 @@ def imported_modules(module: str) -> set[str]:
 
 def test_goal_task_imports_no_simulator():
     modules = imported_modules("core.goal")
-    modules |= {m for name in ("task", "commands", "rollout") for m in imported_modules(f"core.goal.{name}")}
+    modules |= {m for name in ("task", "commands", "step", "rollout") for m in imported_modules(f"core.goal.{name}")}
     assert "mujoco" not in modules and not any(m.startswith(("sim.", "envs.")) for m in modules), modules
 
 

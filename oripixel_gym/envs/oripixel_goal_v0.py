@@ -8,19 +8,10 @@ from typing import Any
 import numpy as np
 
 from ..core.config import PARTS, EnvConfig, GoalConfig, iter_settings
-from ..core.env_api import check_normalized, checked_reset_options
-from ..core.geometry import yaw_of
-from ..core.goal.task import (
-    ACTION_NAMES,
-    GOAL_OPTIONS,
-    OBSERVATION_NAMES,
-    GoalOfTask,
-    GoalTask,
-    PeriodMotion,
-    goal_arguments,
-)
+from ..core.env_api import checked_reset_options
+from ..core.goal.step import GoalEpisode
+from ..core.goal.task import ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalOfTask, GoalTask, goal_arguments
 from ..core.tasks import default_start_xy
-from ..core.trial import context_info, object_left_surface
 from ..sim.closed_loop import ClosedLoopSurface
 from ..sim.render import Rendering
 from ..sim.simulation import SurfaceSimulator
@@ -50,8 +41,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     the four-axis rule of ``OriPixel-v0`` turned to any angle
     (:func:`oripixel_gym.core.tasks.world_direction_azimuth`; a sweep in 30 deg steps moves object i
     within 0.2 deg of the command, ``python -m oripixel_gym.experiments.direction_sweep``). Module activation is the paper's contact-ratio rule at
-    ``control_rate``. The simulation is ``OriPixel-v0``'s model; :mod:`oripixel_gym.sim.closed_loop`
-    does the stepping.
+    ``control_rate``. The simulation is ``OriPixel-v0``'s model; the step is
+    :class:`oripixel_gym.core.goal.step.GoalEpisode`'s (the hardware twin's too), and
+    :mod:`oripixel_gym.sim.closed_loop` runs its periods in MuJoCo.
 
     ## Action space
     ``Box(-1, 1, (10,), float32)``:
@@ -132,82 +124,31 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
         self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         trial, options = self.env_config.trial, self.env_config.options
         self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
-        self.record_trajectory = trial.record_trajectory
         self.task = GoalTask(self.goal_config, self.config)
-        self.base_params, self.sigma_sign = self.task.base_params, self.task.sigma_sign
-        self.fixed_task = self.task.fixed_task
         if trial.start_xy is not None:
             self._nominal_start = trial.start_xy
-        elif self.fixed_task is not None:
-            start = default_start_xy(self.fixed_task, self.config.rows, self.config.cols, self.config.pitch)
+        elif self.task.fixed_task is not None:
+            start = default_start_xy(self.task.fixed_task, self.config.rows, self.config.cols, self.config.pitch)
             self._nominal_start = (float(start[0]), float(start[1]))
         else:
             self._nominal_start = tuple(float(v) for v in self.config.extent / 2.0)
         self.simulator = SurfaceSimulator(self.config, self.obj)
         self.context = EpisodeContext(self.simulator, self.obj, self.config, trial.start_yaw, self.env_config.context,
                                       options.start_noise)
-        self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition)
         self._rendering = Rendering(self.render_mode, self.width, self.height)
+        self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition, self._rendering,
+                                      self.metadata["render_fps"], trial.record_trajectory)
+        self.episode = GoalEpisode(self.task, self.loop)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
         self.task.goal_xy = np.array(self._nominal_start)
-        self._velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
 
-    # --- pose and observation ------------------------------------------------------------------------
-    def _pose(self) -> tuple[np.ndarray, float]:
-        pos, quat = self.simulator.object_pose()
-        return pos, yaw_of(quat)
-
-    def _observation(self) -> np.ndarray:
-        pos, yaw = self._pose()
-        ctx = self.context.current
-        return self.task.observation(pos, yaw, self._velocity, self.loop.schedule.phase(), ctx.obj, ctx.friction)
-
-    # --- gym API -------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         options = checked_reset_options(options, RESET_OPTIONS)
         context = self.context.draw(self.np_random, self._nominal_start, options)
-        problem = self.simulator.reset_to_settled(context.start_xy, context.start_yaw, self.env_config.trial.settle)
-        self.loop.begin(problem)
-        self.task.draw_goal(self.np_random, context.start_xy, context.start_yaw, options)
-        self._velocity = np.zeros(3)
-        pos, yaw = self._pose()
-        info = {**self.task.goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
-        return self._observation(), info
+        self.loop.begin(self.simulator.reset_to_settled(context.start_xy, context.start_yaw,
+                                                        self.env_config.trial.settle))
+        return self.episode.begin(context, self.np_random, options)
 
     def step(self, action):
-        a = check_normalized(action, ACTION_NAMES)
-        task, g = self.task, self.goal_config
-        pos_before, yaw_before = self._pose()
-        before = task.errors(pos_before, yaw_before)
-        plan, direction, rotation = task.plan(a, self.simulator.layout, pos_before[:2])
-        proposed = task.proposed_params(a)
-        n_ticks = self.loop.ticks_for(task.period(proposed))
-        command, fit = self.loop.fit_command(task.base_params, proposed, plan, n_ticks * self.loop.steps_per_tick)
-        self.loop.set_command(command)
-        record = self.loop.run(n_ticks, self._rendering.frame_callback(self.simulator.model), self.metadata["render_fps"],
-                               record_controls=self.record_trajectory)
-        pos, yaw = self._pose()
-        problem = record.problem
-        left = object_left_surface(self.simulator.config, record.pos) if problem is None else False
-        motion = PeriodMotion(record.start_pos[:2], yaw_of(record.start_quat), record.tick_pos[:, :2], record.tick_yaw,
-                              record.pos, record.quat, record.duration)
-        success = problem is None and not left and task.success(motion)
-        terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.loop.start_pos[2], success,
-                                  left or problem is not None, problem is not None)
-        self._velocity = motion.velocity()
-        terminated = bool(success or left or problem is not None)
-        truncated = bool(not terminated and self.loop.time >= g.max_time - 1e-9)
-        info = {**task.goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
-                "healthy": problem is None, "unhealthy_reason": problem, "health": record.health.figures(),
-                "time": self.loop.time, "period": record.duration,
-                "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
-                "inclination_scale": fit.inclination_scale, "clipped": fit.clipped, "fallback": fit.fallback,
-                "direction": direction, "rotation": rotation, "reward_terms": terms,
-                "mean_active_modules": float(record.active.sum(axis=1).mean()),
-                "context": context_info(self.context.current)}
-        if self.record_trajectory:
-            t0 = self.loop.time - record.duration
-            info["trajectory"] = {"t": t0 + self.loop.dt * np.arange(1, len(record.pos) + 1), "pos": record.pos,
-                                  "quat": record.quat, "controls": record.controls, "active": record.active}
-        return self._observation(), float(sum(terms.values())), terminated, truncated, info
+        return self.episode.step(action)

@@ -167,6 +167,18 @@ class ControlLoop:
             tick, start = self._due_tick(log, tick + 1, n_ticks)
         return log
 
+    def run_streamed(self, command: Command, n_ticks: int) -> tuple[TickLog, list[PoseSample]]:
+        """:meth:`run`, then the poses streamed from tick 0's deadline until the end of the last tick's
+        period (its command holds until then; waits for that end). ``PoseStreamError`` if none came."""
+        log = self.run(command, n_ticks)
+        end = log.t0 + n_ticks / self.rate
+        time.sleep(max(0.0, end - time.monotonic()))
+        self.poses.latest()  # still streaming at the end
+        samples = self.poses.between(log.t0, end)
+        if not samples:
+            raise PoseStreamError(f"no pose received from {self.poses.name} during the run of {n_ticks} ticks")
+        return log, samples
+
     @staticmethod
     def _due_tick(log: TickLog, tick: int, n_ticks: int) -> tuple[int, float]:
         """Sleep until ``tick`` is due; the tick to run and its start [s, monotonic clock].

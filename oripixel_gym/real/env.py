@@ -37,7 +37,6 @@ from ..core.trial import (
 from .bus import ServoBus
 from .calibration import Calibration, resolve_calibration
 from .control_loop import ControlLoop, TickLog, cpg_command, rest_command
-from .errors import PoseStreamError
 from .pose import DEFAULT_STALE_AFTER, PoseGate, PoseSample, PoseSource, make_pose_source
 
 logger = logging.getLogger(__name__)
@@ -65,7 +64,6 @@ class HardwareEnv(gym.Env):
                 raise ValueError(f"{name} = {value!r} s is outside its valid range [{lo}, {hi}]")
         self.pose_timeout, self.rest_time = float(pose_timeout), float(rest_time)
         self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
-        self._ready = False
         gate = PoseGate.for_surface(self.config.rows, self.config.cols, self.config.pitch, self.obj.height)
         if isinstance(pose_source, PoseSource):
             self.poses = pose_source
@@ -87,6 +85,10 @@ class HardwareEnv(gym.Env):
         self.loop = ControlLoop(self.bus, self.poses, self.calibration, control_rate)
         self._closed = False
 
+    def _end_episode(self) -> None:
+        """The running episode is over (an error, the env closed): the next step needs a reset."""
+        raise NotImplementedError
+
     # --- safety -----------------------------------------------------------------------------------
     def _safe_stop(self) -> None:
         """Rest pose for ``rest_time`` (sync writes only), then torque off; never raises."""
@@ -105,7 +107,7 @@ class HardwareEnv(gym.Env):
         try:
             yield
         except BaseException:
-            self._ready = False
+            self._end_episode()
             self._safe_stop()
             raise
 
@@ -135,7 +137,7 @@ class HardwareEnv(gym.Env):
         if getattr(self, "_closed", True):
             return
         self._closed = True
-        self._ready = False
+        self._end_episode()
         try:
             self._safe_stop()
         finally:
@@ -196,12 +198,16 @@ class OriPixelRealEnv(HardwareEnv):
         self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self._episode = 0
+        self._ready = False  # True: a reset measured the start and no step ran since
         self._open_hardware(port, pose_source, calibration, stale_after, pose_timeout, rest_time, bus_retries,
                             self.settings.control_rate)
 
     @property
     def task(self):
         return self.settings.task
+
+    def _end_episode(self) -> None:
+        self._ready = False
 
     def _observation(self) -> np.ndarray:
         return context_observation(self.obj, self.settings, self.config)
@@ -239,13 +245,8 @@ class OriPixelRealEnv(HardwareEnv):
             try:
                 with self._safety():
                     start = self.poses.latest()
-                    log = self.loop.run(cpg_command(controller, self.loop.rate, settings.duration), n_ticks)
-                    end = log.t0 + n_ticks / self.loop.rate  # the last tick's command holds until here
-                    time.sleep(max(0.0, end - time.monotonic()))
-                    self.poses.latest()  # still streaming at the end
-                    samples = self.poses.between(log.t0, end)
-                    if not samples:
-                        raise PoseStreamError(f"no pose received from {self.poses.name} during the episode")
+                    log, samples = self.loop.run_streamed(cpg_command(controller, self.loop.rate, settings.duration),
+                                                          n_ticks)
             finally:
                 self._episode += 1
                 if self.log_dir is not None and self.loop.log is not None:

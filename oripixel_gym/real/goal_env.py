@@ -1,14 +1,14 @@
 """``OriPixelRealGoal-v0``: ``OriPixelGoal-v0`` on the prototype (or the virtual Ori-Pixel).
 
-The goal task, the spaces, the reward terms, the success test and the CPG command logic are
-:mod:`oripixel_gym.core.goal`'s, the same code the simulated env runs; what differs is where the
-physics happens (servo commands through :class:`~.control_loop.ControlLoop` at 20 Hz) and how the
-object is seen (the pose stream).
+The goal task, the spaces, the reward terms, the success test, the CPG command logic and the step
+itself are :mod:`oripixel_gym.core.goal`'s (:class:`~oripixel_gym.core.goal.step.GoalEpisode`), the
+same code the simulated env runs. This env is the step's
+:class:`~oripixel_gym.core.goal.step.PeriodRunner`: where the physics happens (servo commands through
+:class:`~.control_loop.ControlLoop` at 20 Hz) and how the object is seen (the pose stream).
 """
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Any
 
@@ -17,15 +17,15 @@ import numpy as np
 from ..core import constants as C
 from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.controller import SurfaceLayout
-from ..core.env_api import check_normalized, checked_reset_options
+from ..core.env_api import checked_reset_options
 from ..core.geometry import yaw_of
 from ..core.goal.commands import CommandSchedule
-from ..core.goal.task import ACTION_NAMES, GOAL_OPTIONS, GoalOfTask, GoalTask, PeriodMotion, goal_arguments
-from ..core.trial import Context, context_info, object_left_surface
+from ..core.goal.step import GoalEpisode, PeriodResult
+from ..core.goal.task import GOAL_OPTIONS, GoalOfTask, GoalTask, goal_arguments
+from ..core.trial import Context
 from .calibration import Calibration
-from .control_loop import TickLog, period_command
+from .control_loop import period_command
 from .env import HARDWARE_INFO_KEY, HardwareEnv
-from .errors import PoseStreamError
 from .pose import DEFAULT_STALE_AFTER, PoseSample, PoseSource
 
 ENV_ID = "OriPixelRealGoal-v0"
@@ -107,91 +107,59 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         self.goal_config, kwargs = goal_arguments(kwargs, ENV_ID, TRIAL_PARTS, NOT_REAL_GOAL_ARGUMENTS)
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
         self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
-        self.record_trajectory = self.env_config.trial.record_trajectory
         self.task = GoalTask(self.goal_config, self.config)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
-        self.layout = SurfaceLayout.from_config(self.config)
-        self.schedule = CommandSchedule(self.layout, 1.0 / self.env_config.trial.control_rate,
+        self.schedule = CommandSchedule(SurfaceLayout.from_config(self.config), 1.0 / self.env_config.trial.control_rate,
                                         self.goal_config.transition)
+        self.episode = GoalEpisode(self.task, self)
+        self._pose: PoseSample | None = None  # the object's pose at the end of the last period (or at reset)
         self._open_hardware(port, pose_source, calibration, stale_after, pose_timeout, rest_time, bus_retries,
                             self.env_config.trial.control_rate)
-        self._pose: PoseSample | None = None  # the object's pose at the end of the last period (or at reset)
-        self._start = Context(self.obj, self.config.friction, (0.0, 0.0), 0.0)  # measured at reset
-        self._start_z = 0.0  # m, the object's height measured at reset
-        self._velocity = np.zeros(3)
-
-    def _observation(self) -> np.ndarray:
-        pose = self._pose
-        return self.task.observation(pose.pos, yaw_of(pose.quat), self._velocity, self.schedule.phase(), self.obj,
-                                     self.config.friction)
 
     # --- gym API ----------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         options = checked_reset_options(options, GOAL_OPTIONS)
-        pose = self._settle(self.env_config.trial.settle)
-        xy, yaw = (float(pose.pos[0]), float(pose.pos[1])), yaw_of(pose.quat)
-        self._start, self._start_z = Context(self.obj, self.config.friction, xy, yaw), float(pose.pos[2])
+        self._pose = self._settle(self.env_config.trial.settle)
+        start = Context(self.obj, self.config.friction, (float(self._pose.pos[0]), float(self._pose.pos[1])),
+                        yaw_of(self._pose.quat))
         self.schedule.begin(self.obj)
-        self.task.draw_goal(self.np_random, xy, yaw, options)
-        self._pose, self._velocity = pose, np.zeros(3)
-        self._ready = True
-        info = {**self.task.goal_info(pose.pos, yaw), "context": context_info(self._start), "time": 0.0}
-        return self._observation(), info
+        return self.episode.begin(start, self.np_random, options)
 
     def step(self, action):
-        a = check_normalized(action, ACTION_NAMES)
-        if not self._ready:
-            raise RuntimeError("call reset() before step(): each episode starts from a reset (the object is measured "
-                               "there), also after the last one ended")
-        task = self.task
-        with self._safety():
-            start = self._pose  # the pose the policy saw
-            start_yaw = yaw_of(start.quat)
-            before = task.errors(start.pos, start_yaw)
-            plan, direction, rotation = task.plan(a, self.layout, start.pos[:2])
-            proposed = task.proposed_params(a)
-            n_ticks = max(1, int(round(task.period(proposed) * self.loop.rate)))
-            command, fit = self.schedule.fit_command(task.base_params, proposed, plan, n_ticks)
-            self.schedule.set_command(command)
-            log, samples = self._run_period(n_ticks)
+        return self.episode.step(action)
+
+    def _end_episode(self) -> None:
+        self.episode.end()
+
+    # --- how a period runs on the hardware (the goal step's PeriodRunner) ------------------------
+    steps_per_tick = 1  # the schedule's clock is the control tick
+
+    def ticks_for(self, period: float) -> int:
+        """Whole control ticks closest to ``period`` [s] (at least one)."""
+        return max(1, int(round(period * self.loop.rate)))
+
+    def pose(self) -> tuple[np.ndarray, float]:
+        """The object's centre (3,) [m] and yaw [rad]: the last pose streamed in the last period (at reset: the
+        measured start)."""
+        return self._pose.pos, yaw_of(self._pose.quat)
+
+    def safety(self):
+        """:meth:`HardwareEnv._safety`: on any exception the rest pose and torque off, and the episode ends."""
+        return self._safety()
+
+    def run_period(self, n_ticks: int) -> PeriodResult:
+        """``n_ticks`` ticks of the scheduled commands, and the poses streamed until the period's end."""
+        log, samples = self.loop.run_streamed(period_command(self.schedule.period_targets(n_ticks), self.loop.rate,
+                                                             n_ticks), n_ticks)
         self.schedule.advance(n_ticks)
-        end = samples[-1]
-        yaw = yaw_of(end.quat)
+        self._pose = end = samples[-1]
         pos, quat = np.array([s.pos for s in samples]), np.array([s.quat for s in samples])
         tick_poses = [tick.pose for tick in log.ticks] + [end]
-        motion = PeriodMotion(start.pos[:2], start_yaw, np.array([p.pos[:2] for p in tick_poses]),
-                              np.array([yaw_of(p.quat) for p in tick_poses]), pos, quat, n_ticks / self.loop.rate)
-        left = object_left_surface(self.config, pos)
-        success = not left and task.success(motion)
-        terms = task.reward_terms(before, task.errors(end.pos, yaw), motion, self._start_z, success, left, False)
-        self._pose, self._velocity = end, motion.velocity()
-        terminated = bool(success or left)
-        truncated = bool(not terminated and self.schedule.time >= self.goal_config.max_time - 1e-9)
-        info = {**task.goal_info(end.pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
-                "healthy": True, "unhealthy_reason": None, "health": {},
-                "time": self.schedule.time, "period": motion.duration,
-                "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
-                "inclination_scale": fit.inclination_scale, "clipped": fit.clipped, "fallback": fit.fallback,
-                "direction": direction, "rotation": rotation, "reward_terms": terms,
-                "mean_active_modules": float(log.active.sum(axis=1).mean()),
-                "context": context_info(self._start), HARDWARE_INFO_KEY: self._bus_info(log)}
-        if self.record_trajectory:
-            info["trajectory"] = {"t": np.array([s.t - log.t0 for s in samples]), "pos": pos, "quat": quat,
-                                  "controls": np.array([tick.commanded_theta for tick in log.ticks]),
-                                  "active": log.active}
-        if terminated or truncated:
-            self._ready = False
-        return self._observation(), float(sum(terms.values())), terminated, truncated, info
-
-    def _run_period(self, n_ticks: int) -> tuple[TickLog, list[PoseSample]]:
-        """``n_ticks`` ticks of the scheduled command; the tick log and the poses streamed until the
-        period's end (the last tick's command holds until then)."""
-        log = self.loop.run(period_command(self.schedule.period_targets(n_ticks), self.loop.rate, n_ticks), n_ticks)
-        end = log.t0 + n_ticks / self.loop.rate
-        time.sleep(max(0.0, end - time.monotonic()))
-        self.poses.latest()  # still streaming at the end
-        samples = self.poses.between(log.t0, end)
-        if not samples:
-            raise PoseStreamError(f"no pose received from {self.poses.name} during the period")
-        return log, samples
+        trajectory = None
+        if self.env_config.trial.record_trajectory:
+            trajectory = {"t": np.array([s.t - log.t0 for s in samples]), "pos": pos, "quat": quat,
+                          "controls": np.array([tick.commanded_theta for tick in log.ticks]), "active": log.active}
+        return PeriodResult(np.array([p.pos[:2] for p in tick_poses]), np.array([yaw_of(p.quat) for p in tick_poses]),
+                            pos, quat, n_ticks / self.loop.rate, log.active, trajectory=trajectory,
+                            info={HARDWARE_INFO_KEY: self._bus_info(log)})

@@ -1,0 +1,137 @@
+"""One decision step of ``OriPixelGoal-v0`` and ``OriPixelRealGoal-v0``, written once (:class:`GoalEpisode`).
+
+A step checks the action; takes the goal errors before it and the plan the action asks for from
+the pose the policy saw; turns the proposed CPG parameters' period into whole control ticks; fits
+the command into the IK workspace over them and sets it on the schedule
+(:class:`~.commands.CommandSchedule`); runs the period; and from the object's motion
+(:class:`~.task.PeriodMotion`) finds whether it left the surface or succeeded, the reward terms,
+the velocity of the next observation, the episode's end and ``info``.
+
+The envs differ only in their :class:`PeriodRunner`: how a period runs (MuJoCo physics steps,
+:class:`~oripixel_gym.sim.closed_loop.ClosedLoopSurface`, or the hardware's control ticks,
+:class:`~oripixel_gym.real.goal_env.OriPixelRealGoalEnv`) and how the object is seen (the pose
+sensors, or the streamed poses).
+"""
+
+from __future__ import annotations
+
+from contextlib import AbstractContextManager
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from ..env_api import check_normalized
+from ..trial import Context, context_info, object_left_surface
+from .commands import CommandSchedule
+from .task import ACTION_NAMES, GoalTask, PeriodMotion
+
+
+@dataclass(frozen=True)
+class PeriodResult:
+    """What one decision period did, however it ran: the object's poses, the activation and the health."""
+
+    tick_xy: np.ndarray  # (n_ticks + 1, 2) m, the object's centre at every control tick and at the end
+    tick_yaw: np.ndarray  # (n_ticks + 1,) rad
+    pos: np.ndarray  # (n, 3) m, every pose sample of the period (physics steps, streamed poses), the last at its end
+    quat: np.ndarray  # (n, 4)
+    duration: float  # s
+    active: np.ndarray  # (n_ticks, M) bool, the modules the CPG drove at each tick
+    problem: str | None = None  # why the physics is not healthy (None: healthy, or nothing checks it)
+    health: dict[str, float] = field(default_factory=dict)  # the health check's figures (info["health"])
+    trajectory: dict[str, np.ndarray] | None = None  # info["trajectory"], when recorded
+    info: dict[str, Any] = field(default_factory=dict)  # info keys of the runner's own
+
+
+class PeriodRunner(Protocol):
+    """How an env runs a decision period and sees the object (what :meth:`GoalEpisode.step` asks of it)."""
+
+    schedule: CommandSchedule  # the CPG commands, on this runner's clock
+    steps_per_tick: int  # steps of the schedule's clock per control tick
+
+    def ticks_for(self, period: float) -> int:
+        """Whole control ticks closest to ``period`` [s] (at least one)."""
+
+    def pose(self) -> tuple[np.ndarray, float]:
+        """The object's centre (3,) [m] and yaw [rad] as the policy sees it now."""
+
+    def safety(self) -> AbstractContextManager:
+        """The context a period is decided and run in (on the hardware: any exception brings the rest
+        pose and torque off before it propagates)."""
+
+    def run_period(self, n_ticks: int) -> PeriodResult:
+        """Run ``n_ticks`` control ticks of the schedule's commands and advance the schedule by them."""
+
+
+class GoalEpisode:
+    """A goal env's episode on ``runner``: the task, and what one step hands the next (the context,
+    the start height, the object's velocity over the last period, whether the episode runs)."""
+
+    def __init__(self, task: GoalTask, runner: PeriodRunner):
+        self.task, self.runner = task, runner
+        self.context: Context | None = None
+        self.start_z = 0.0  # m, the object's height at the episode's start
+        self.velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
+        self.running = False
+
+    def begin(self, context: Context, rng: np.random.Generator, options: dict[str, Any]
+              ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Start an episode of ``context`` from the object's pose now (the runner's schedule begun):
+        the goal drawn around the context's start from ``rng`` or set by the reset ``options``
+        (:meth:`~.task.GoalTask.draw_goal`). Returns the observation and the reset's ``info``."""
+        self.running = False
+        self.task.draw_goal(rng, context.start_xy, context.start_yaw, options)
+        pos, yaw = self.runner.pose()
+        self.context, self.start_z, self.velocity, self.running = context, float(pos[2]), np.zeros(3), True
+        return self.observation(), {**self.task.goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
+
+    def end(self) -> None:
+        """Stop the episode (an error, the env closed): the next step needs a reset."""
+        self.running = False
+
+    def observation(self) -> np.ndarray:
+        """The observation of the object's pose now (:meth:`~.task.GoalTask.observation`)."""
+        pos, yaw = self.runner.pose()
+        return self.task.observation(pos, yaw, self.velocity, self.runner.schedule.phase(), self.context.obj,
+                                     self.context.friction)
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        """One decision period of the normalised ``action`` (:data:`~.task.ACTION_NAMES`): Gymnasium's
+        ``(observation, reward, terminated, truncated, info)``."""
+        a = check_normalized(action, ACTION_NAMES)
+        if not self.running:
+            raise RuntimeError("call reset() before step(): every episode starts from a reset, also after the last "
+                               "one ended (terminated, truncated or stopped by an error)")
+        task, runner, schedule = self.task, self.runner, self.runner.schedule
+        with runner.safety():
+            start_pos, start_yaw = runner.pose()
+            before = task.errors(start_pos, start_yaw)
+            plan, direction, rotation = task.plan(a, schedule.layout, start_pos[:2])
+            proposed = task.proposed_params(a)
+            n_ticks = runner.ticks_for(task.period(proposed))
+            command, fit = schedule.fit_command(task.base_params, proposed, plan, n_ticks * runner.steps_per_tick)
+            schedule.set_command(command)
+            period = runner.run_period(n_ticks)
+        pos, yaw = runner.pose()
+        motion = PeriodMotion(start_pos[:2], start_yaw, period.tick_xy, period.tick_yaw, period.pos, period.quat,
+                              period.duration)
+        problem = period.problem
+        left = problem is None and object_left_surface(task.surface, period.pos)
+        success = problem is None and not left and task.success(motion)
+        terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.start_z, success,
+                                  left or problem is not None, problem is not None)
+        self.velocity = motion.velocity()
+        terminated = bool(success or left or problem is not None)
+        truncated = bool(not terminated and schedule.time >= task.config.max_time - 1e-9)
+        self.running = not (terminated or truncated)
+        info = {**task.goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
+                "healthy": problem is None, "unhealthy_reason": problem, "health": period.health,
+                "time": schedule.time, "period": period.duration,
+                "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
+                "inclination_scale": fit.inclination_scale, "clipped": fit.clipped, "fallback": fit.fallback,
+                "direction": direction, "rotation": rotation, "reward_terms": terms,
+                "mean_active_modules": float(period.active.sum(axis=1).mean()),
+                "context": context_info(self.context), **period.info}
+        if period.trajectory is not None:
+            info["trajectory"] = period.trajectory
+        return self.observation(), float(sum(terms.values())), terminated, truncated, info
