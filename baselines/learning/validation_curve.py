@@ -30,6 +30,8 @@ def spread_checkpoints(folder: Path, n: int) -> list[tuple[int, Path]]:
     found = sorted((int(m.group(1)), p) for p in folder.glob("*_steps.zip") if (m := CHECKPOINT_RE.search(p.name)))
     if not found:
         raise FileNotFoundError(f"no checkpoint in {folder}")
+    if n == 1:
+        return [found[-1]]
     picks = np.unique(np.linspace(0, len(found) - 1, min(n, len(found))).round().astype(int))
     return [found[i] for i in picks]
 
@@ -43,6 +45,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS))
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     args = p.parse_args(argv)
+    if min(args.checkpoints, args.episodes, args.workers) < 1 or args.first_episode < 0:
+        p.error("--checkpoints, --episodes and --workers must be positive integers, --first-episode at least 0")
     run = Path(args.run)
     checkpoints = spread_checkpoints(run / "checkpoints", args.checkpoints)
     episodes = list(range(args.first_episode, args.first_episode + args.episodes))
