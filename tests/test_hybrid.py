@@ -172,6 +172,48 @@ def test_train_writes_checkpoints_and_resumes_after_an_interrupt(tmp_path, monke
     assert lines[0] == "decisions,success_rate,mean_return" and len(lines) >= 2  # episodes of 4 decisions ended
 
 
+def test_hyperparams_are_data_checked_stored_and_kept_on_resume(tmp_path):
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from baselines.learning.hybrid import make_agent
+    from baselines.learning.hyperparams import default_hyperparams, effective_hyperparams
+
+    todays_sac = dict(learning_rate=3e-4, buffer_size=200_000, learning_starts=1_000, batch_size=256, gamma=0.98,
+                      train_freq=1, gradient_steps=1, policy_kwargs=dict(net_arch=[128, 128]))
+    assert default_hyperparams("sac") == todays_sac
+    assert default_hyperparams("ppo") == dict(learning_rate=3e-4, n_steps=512, batch_size=128, n_epochs=5, gamma=0.98,
+                                              gae_lambda=0.95, policy_kwargs=dict(net_arch=[128, 128], log_std_init=-1.0))
+    venv = DummyVecEnv([lambda: make_hybrid_env(SMALL_GOAL_ENV, {"prior": "scripted"})])
+    shipped = make_agent("sac", venv, 3, default_hyperparams("sac")).get_parameters()
+    literal = SAC("MlpPolicy", venv, seed=3, device="cpu", **todays_sac).get_parameters()
+    for part in literal:
+        for name, tensor in literal[part].items():
+            if hasattr(tensor, "numpy"):
+                np.testing.assert_array_equal(shipped[part][name].numpy(), tensor.numpy())
+    venv.close()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("learning_rate: 1e-4\nbatch_sise: 64\n")
+    with pytest.raises(ValueError, match=r"--hyperparams .*bad.yaml: unknown hyperparameter 'batch_sise' for sac"):
+        effective_hyperparams("sac", bad)
+    with pytest.raises(ValueError, match=r"--set gamma: gamma = 1.5 must be a number in \(0, 1\]"):
+        effective_hyperparams("sac", sets=[("gamma", 1.5)])
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("learning_rate: 1e-4  # 3e-4 is read as a number too\nn_steps: 8\nbatch_size: 8\n")
+    out = tmp_path / "run"
+    args = ["--out", str(out), "--algo", "ppo", "--timesteps", "8", "--hyperparams", str(mine),
+            "--set", 'policy_kwargs={"net_arch": [16]}', *TRAIN_ARGS]
+    assert train.main(args) == 0
+    stored = json.loads((out / "train.json").read_text())["hyperparams"]
+    assert stored == {"learning_rate": 1e-4, "n_steps": 8, "batch_size": 8, "policy_kwargs": {"net_arch": [16]}}
+    model = PPO.load(out / "final.zip", device="cpu")
+    assert (model.learning_rate, model.n_steps, model.policy_kwargs["net_arch"]) == (1e-4, 8, [16])
+    with pytest.raises(SystemExit):
+        train.main(["--out", str(out), "--resume", "--set", "learning_rate=2e-4"])  # would change what is learned
+    assert train.main(["--out", str(out), "--resume", "--set", "learning_rate=1e-4", "--timesteps", "16"]) == 0
+    assert PPO.load(out / "final.zip", device="cpu").num_timesteps == 16
+
+
 def test_train_names_a_bad_env_argument():
     with pytest.raises(SystemExit):
         train.main(["--out", "/nonexistent/never-made", "--env", "friction_range=[0.7, 0.3]", "--no-progress"])

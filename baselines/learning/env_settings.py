@@ -1,4 +1,5 @@
-"""The goal env setting the hybrid agent is trained and evaluated on, and ``--env NAME=VALUE`` parsing."""
+"""The goal env setting the hybrid agent is trained and evaluated on, and ``NAME=VALUE`` parsing (``--env``,
+``--set``)."""
 
 from __future__ import annotations
 
@@ -16,12 +17,17 @@ TRAINING_ENV: dict[str, Any] = {
 }
 
 
-def parse_env_argument(text: str) -> tuple[str, Any]:
-    """``NAME=VALUE`` with VALUE as JSON (a bare word is a string)."""
+def parse_assignment(text: str, option: str) -> tuple[str, Any]:
+    """``NAME=VALUE`` with VALUE as JSON (a bare word is a string); errors name ``option``."""
     name, sep, value = text.partition("=")
     if not sep or not name:
-        raise argparse.ArgumentTypeError(f"--env takes NAME=VALUE, got {text!r}")
+        raise argparse.ArgumentTypeError(f"{option} takes NAME=VALUE, got {text!r}")
     try:
         return name, json.loads(value)
     except json.JSONDecodeError:
         return name, value
+
+
+def parse_env_argument(text: str) -> tuple[str, Any]:
+    """``--env NAME=VALUE`` (:func:`parse_assignment`)."""
+    return parse_assignment(text, "--env")

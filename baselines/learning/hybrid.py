@@ -11,7 +11,8 @@ learning half:
   policy's own. With ``prior="none"`` the policy drives the env's action directly.
 * :class:`ScaledObservation`: the observation divided by fixed scales (no running statistics, so a
   policy runs unchanged on the hardware twin, ``OriPixelRealGoal-v0``).
-* :func:`make_hybrid_env` builds one wrapped env; :func:`make_agent` the SAC or PPO learner.
+* :func:`make_hybrid_env` builds one wrapped env; :func:`make_agent` the SAC or PPO learner (its
+  hyperparameters are data: :mod:`baselines.learning.hyperparams`).
 
 The same wrappers are applied at evaluation (``oripixel-evaluate-goal``) and on the hardware, so
 a saved SB3 model plus its ``train.json`` (the prior, gains and env arguments) is the whole agent.
@@ -19,6 +20,7 @@ a saved SB3 model plus its ``train.json`` (the prior, gains and env arguments) i
 
 from __future__ import annotations
 
+import copy
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -144,29 +146,22 @@ def make_hybrid_env(env_kwargs: dict[str, Any], config: dict[str, Any] | HybridC
     return wrap_hybrid(gym.make(env_id, **env_kwargs), config)
 
 
-def make_agent(algo: str, venv, seed: int, tensorboard_log: str | None = None, **overrides):
-    """A fresh SAC or PPO learner on ``venv`` (CPU, MLP policy); ``overrides`` replace the defaults below."""
-    from stable_baselines3 import PPO, SAC
-
-    if algo == "sac":
-        kwargs = dict(learning_rate=3e-4, buffer_size=200_000, learning_starts=1_000, batch_size=256, gamma=0.98,
-                      train_freq=1, gradient_steps=1, policy_kwargs=dict(net_arch=[128, 128]))
-        cls = SAC
-    elif algo == "ppo":
-        # log_std_init -1: exploration std 0.37; the initial mean is about 0, so the untrained agent is the prior
-        kwargs = dict(learning_rate=3e-4, n_steps=512, batch_size=128, n_epochs=5, gamma=0.98, gae_lambda=0.95,
-                      policy_kwargs=dict(net_arch=[128, 128], log_std_init=-1.0))
-        cls = PPO
-    else:
-        raise ValueError(f"algo must be one of {ALGORITHMS}, got {algo!r}")
-    kwargs.update(overrides)
-    return cls("MlpPolicy", venv, seed=seed, device="cpu", verbose=0, tensorboard_log=tensorboard_log, **kwargs)
-
-
-def load_agent(path: str, algo: str, venv=None):
-    """A saved SAC / PPO model (``.zip``) on ``venv`` (None: for prediction only)."""
+def learner_class(algo: str):
+    """SB3's class of ``algo`` (``"sac"``: ``SAC``, ``"ppo"``: ``PPO``)."""
     from stable_baselines3 import PPO, SAC
 
     if algo not in ALGORITHMS:
         raise ValueError(f"algo must be one of {ALGORITHMS}, got {algo!r}")
-    return (SAC if algo == "sac" else PPO).load(path, env=venv, device="cpu")
+    return SAC if algo == "sac" else PPO
+
+
+def make_agent(algo: str, venv, seed: int, hyperparams: dict[str, Any], tensorboard_log: str | None = None):
+    """A fresh SAC or PPO learner on ``venv`` (CPU, MLP policy) with SB3 arguments ``hyperparams``
+    (:mod:`baselines.learning.hyperparams`: the shipped ``sac.yaml`` / ``ppo.yaml`` by default)."""
+    return learner_class(algo)("MlpPolicy", venv, seed=seed, device="cpu", verbose=0, tensorboard_log=tensorboard_log,
+                               **copy.deepcopy(hyperparams))  # SB3 adds its own entries to policy_kwargs
+
+
+def load_agent(path: str, algo: str, venv=None):
+    """A saved SAC / PPO model (``.zip``) on ``venv`` (None: for prediction only)."""
+    return learner_class(algo).load(path, env=venv, device="cpu")

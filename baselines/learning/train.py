@@ -1,9 +1,15 @@
 """``oripixel-train``: train the hybrid agent (SAC or PPO over the CPG of ``OriPixelGoal-v0``).
 
     oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--seed 0]
-                   [--prior scripted|none] [--env NAME=VALUE ...] [--checkpoint-every 5000] [--resume]
+                   [--prior scripted|none] [--env NAME=VALUE ...] [--hyperparams FILE] [--set NAME=VALUE ...]
+                   [--checkpoint-every 5000] [--resume]
 
-Writes into ``--out`` as it goes: ``train.json`` (everything the run was made with), ``monitor/``
+The learner's SB3 hyperparameters are data (:mod:`baselines.learning.hyperparams`): the shipped
+``sac.yaml`` / ``ppo.yaml``, or the YAML file ``--hyperparams`` names instead, with ``--set NAME=VALUE``
+(JSON values, repeatable) laid over them: ``--set learning_rate=1e-4 --set policy_kwargs='{"net_arch": [64, 64]}'``.
+
+Writes into ``--out`` as it goes: ``train.json`` (everything the run was made with, the hyperparameters
+included), ``monitor/``
 (one SB3 ``*.monitor.csv`` per env: every training episode's return, length and success),
 ``progress.csv`` (SB3's training figures; a resumed run keeps the earlier ones as
 ``progress.before_<decisions>.csv``), ``checkpoints/`` (the model every ``--checkpoint-every``
@@ -32,8 +38,9 @@ import numpy as np
 
 from oripixel_gym import jsonable
 
-from .env_settings import TRAINING_ENV, parse_env_argument
+from .env_settings import TRAINING_ENV, parse_assignment, parse_env_argument
 from .hybrid import ALGORITHMS, PRIORS, HybridConfig, load_agent, make_agent, make_hybrid_env
+from .hyperparams import default_hyperparams, default_path, effective_hyperparams
 
 CHECKPOINT_PREFIX = "hybrid"
 CHECKPOINT_RE = re.compile(rf"{CHECKPOINT_PREFIX}_(\d+)_steps\.zip$")
@@ -56,6 +63,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="rotation-command correction per unit of policy action (prior scripted)")
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
                    help="an OriPixelGoal-v0 argument over the training distribution (repeatable)")
+    p.add_argument("--hyperparams", metavar="FILE",
+                   help="YAML file of SB3 hyperparameters replacing the algorithm's shipped one "
+                        "(baselines/learning/hyperparams/<algo>.yaml; a key left out takes SB3's default)")
+    p.add_argument("--set", type=functools.partial(parse_assignment, option="--set"), action="append", default=[],
+                   metavar="NAME=VALUE", dest="sets", help="a hyperparameter over those (JSON value; repeatable)")
     p.add_argument("--checkpoint-every", type=int, default=5_000, help="decisions between checkpoints (default: 5000)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its newest checkpoint")
     p.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
@@ -73,14 +85,36 @@ def run_settings(args: argparse.Namespace) -> dict[str, Any]:
             "progress": args.progress}
 
 
-def resumed_settings(out: Path, given: dict[str, Any], explicit: set[str]) -> dict[str, Any]:
+def check_settings(settings: dict[str, Any], args: argparse.Namespace) -> None:
+    """Build one env and the learner on it: a bad env argument or a hyperparameter SB3 refuses fails
+    here, named (``ValueError``), before the run folder is made."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    env = make_hybrid_env(settings["env"], settings["hybrid"])
+    try:
+        make_agent(settings["algo"], DummyVecEnv([lambda: env]), settings["seed"], settings["hyperparams"])
+    except (ValueError, TypeError, AssertionError) as exc:
+        source = (f"--hyperparams {args.hyperparams}" if args.hyperparams else
+                  f"the hyperparameters of {default_path(args.algo)}")
+        sets = " with " + " ".join(f"--set {name}" for name, _ in args.sets) if args.sets else ""
+        raise ValueError(f"{source}{sets}: SB3's {settings['algo'].upper()} refuses them: {exc}") from None
+    finally:
+        env.close()
+
+
+def resumed_settings(out: Path, given: dict[str, Any], explicit: set[str], args: argparse.Namespace) -> dict[str, Any]:
     """The stored settings of the run in ``out``, with the execution options given on this command line.
     ``ValueError`` if a setting that shapes what is learned was given with another value."""
     path = out / "train.json"
     if not path.exists():
         raise FileNotFoundError(f"--resume: no run in {out} (no train.json)")
     stored = json.loads(path.read_text())
-    for name in ("algo", "seed", "hybrid", "env"):
+    stored.setdefault("hyperparams", default_hyperparams(stored["algo"]))  # a run from before they were stored
+    if explicit & {"hyperparams", "set"}:
+        explicit.add("hyperparams")
+        given["hyperparams"] = effective_hyperparams(stored["algo"], args.hyperparams, args.sets,
+                                                     base=stored["hyperparams"])
+    for name in ("algo", "seed", "hybrid", "env", "hyperparams"):
         if name in explicit and jsonable(given[name]) != stored[name]:
             raise ValueError(f"--resume: {name} was {stored[name]!r} in {out}, given {jsonable(given[name])!r}; "
                              f"start a new run to change it")
@@ -243,7 +277,7 @@ def train(settings: dict[str, Any], out: Path, resume: bool) -> Path:
         else:
             if resume:
                 print(f"no checkpoint in {checkpoints} yet: starting from scratch", flush=True)
-            model = make_agent(settings["algo"], venv, settings["seed"])
+            model = make_agent(settings["algo"], venv, settings["seed"], settings["hyperparams"])
         progress = out / "progress.csv"
         if found and progress.exists():  # SB3's CSV logger starts the file anew
             progress.rename(out / f"progress.before_{found[1]}.csv")
@@ -281,12 +315,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         given = run_settings(args)
         if args.resume:
-            settings = resumed_settings(out, given, explicit_options(argv))
+            settings = resumed_settings(out, given, explicit_options(argv), args)
         else:
             if (out / "train.json").exists():
                 raise FileExistsError(f"{out} already holds a run: pass --resume to continue it or pick another --out")
-            settings = given
-            make_hybrid_env(settings["env"], settings["hybrid"]).close()  # bad env arguments fail here, named
+            settings = {**given, "hyperparams": effective_hyperparams(args.algo, args.hyperparams, args.sets)}
+            check_settings(settings, args)
     except (ValueError, TypeError, FileExistsError, FileNotFoundError) as exc:
         parser.error(str(exc))
     out.mkdir(parents=True, exist_ok=True)
