@@ -51,6 +51,65 @@ PHYSICS_PRESETS = {
 }
 
 
+@dataclass(frozen=True)
+class ActuationPreset:
+    """A servo model: the values of the ``servo_*`` settings that are not given (``actuation``).
+
+    Each servo is a MuJoCo position actuator on its B joint: force ``kp (target - angle)`` clipped
+    to +-``force_limit`` (0: unclipped), plus the motor's back-EMF ``damping`` and its rotor's
+    reflected inertia ``armature`` on the joint, the target arriving ``delay`` s after it is set
+    (MuJoCo's native actuator delay, linear interpolation between physics steps). Saturated, the
+    torque is ``force_limit - damping * speed``: a DC motor's torque-speed line from the stall torque
+    ``force_limit`` down to zero at the no-load speed ``force_limit / damping``.
+    """
+
+    servo_kp: float  # N m/rad
+    servo_force_limit: float  # N m, 0: no limit
+    servo_damping: float  # N m s/rad
+    servo_armature: float  # kg m^2
+    servo_delay: float  # s
+    servo_delay_spread: float  # s
+    servo_kp_spread: float  # fraction of servo_kp
+
+
+# The Dynamixel XL-320 from its maker's sheet (protocol 2.0, 7.4 V).
+XL320_STALL_TORQUE = 0.39  # N m at 7.4 V
+XL320_NO_LOAD_SPEED = 114.0 * 2.0 * math.pi / 60.0  # rad/s: 114 rpm = 11.9 rad/s
+XL320_GEAR_RATIO = 238.0
+XL320_P_GAIN = 32  # the position loop's P gain in the control table (address 29), factory value
+# The rotor's inertia is not on the sheet: 1e-8 kg m^2 (0.1 g cm^2) is an estimate for a micro DC motor of
+# the XL-320's size (about 12 mm across). Reflected through the 238:1 gears it gives 5.7e-4 kg m^2, and a
+# mechanical time constant (armature x no-load speed / stall torque) of 17 ms, inside the 5-30 ms of
+# such motors; the links it drives have about 1e-4 kg m^2 about the B joint, so the rotor dominates.
+XL320_ROTOR_INERTIA = 1.0e-8  # kg m^2, estimate
+# A published mapping of a Dynamixel's firmware loop onto MuJoCo (Rhoban's BAM, identified on MX
+# servos) gives kp = stall torque x 0.158 x P; carried over to the XL-320 unchecked (its encoder is
+# coarser: 1024 steps over 300 deg against 4096 over 360), so the least certain number of the preset.
+BAM_KP_PER_P_GAIN = 0.158  # 1/rad
+# One sync write of 75 goal positions (protocol 2.0: 12 bytes of header, id, length, instruction, start
+# address and data length, 3 bytes per servo, 2 of CRC = 239 bytes) at 1 Mbps, 10 bits a byte: 2.39 ms
+# until the servos have their goals. Their own loop latency is not on the sheet (left to oripixel-calibrate).
+XL320_SYNC_WRITE_TIME = (12 + 3 * 75 + 2) * 10 / 1e6  # s
+
+ACTUATION_PRESETS = {
+    # Today's model: the authors' ideal position servo at 1 N m/rad, no limit, no delay.
+    "ideal": ActuationPreset(C.SERVO_KP, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    # The prototype's XL-320s (see the constants above).
+    "xl320": ActuationPreset(
+        servo_kp=round(XL320_STALL_TORQUE * BAM_KP_PER_P_GAIN * XL320_P_GAIN, 2),  # 1.97 N m/rad
+        servo_force_limit=XL320_STALL_TORQUE,
+        servo_damping=round(XL320_STALL_TORQUE / XL320_NO_LOAD_SPEED, 4),  # 0.0327 N m s/rad
+        servo_armature=round(XL320_ROTOR_INERTIA * XL320_GEAR_RATIO ** 2, 6),  # 5.66e-4 kg m^2
+        servo_delay=round(XL320_SYNC_WRITE_TIME, 5),  # 2.39 ms
+        servo_delay_spread=0.0,  # one broadcast packet: every servo gets its goal at once
+        servo_kp_spread=0.0),
+}
+# Servo settings an actuation preset gives (SurfaceConfig fields of kind "preset").
+PRESET_SETTINGS = tuple(f.name for f in fields(ActuationPreset))
+# The largest command latency a model holds a history for (servo_delay and servo_delay_spread at their maxima).
+MAX_SERVO_DELAY = 0.15  # s
+
+
 def setting(default: Any, doc: str, *, unit: str = "", kind: type | str = float, low: float | None = None,
             high: float | None = None, choices: Sequence[Any] | None = None, cli: bool = True):
     """A dataclass field that carries its unit, type, range and help text.
@@ -117,8 +176,32 @@ class SurfaceConfig:
     # Ranges: beyond them no trial stays healthy (measured with the published sets, README Simulation
     # health: servo_kp 100 diverges within 0.05 s and 1000 in the settle, joint_stiffness 100 in the
     # settle, joint_damping 0 throws the object at 1.7 m/s). Inside them each trial is checked.
-    servo_kp: float = setting(C.SERVO_KP, "servo position gain (the paper states 5)", unit="N m/rad",
-                              low=0.01, high=50.0)
+    actuation: str = setting("ideal", "servo model the servo_* settings default to: ideal (the authors' position "
+                                      "servo: 1 N m/rad, no limit, no delay) or xl320 (the prototype's Dynamixel "
+                                      "XL-320 from its datasheet)", kind=str, choices=tuple(ACTUATION_PRESETS))
+    servo_kp: float | None = setting(None, "servo position gain (default: the actuation's, ideal 1, xl320 1.97; "
+                                           "the paper states 5)", unit="N m/rad", kind="preset", low=0.01, high=50.0)
+    servo_force_limit: float | None = setting(
+        None, "servo torque limit, 0 for none (default: the actuation's, ideal 0, xl320 0.39: stall torque at 7.4 V)",
+        unit="N m", kind="preset", low=0.0, high=10.0)
+    servo_damping: float | None = setting(
+        None, "servo motor's back-EMF damping on the B joint; with the torque limit the DC motor's torque-speed line "
+        "(default: the actuation's, ideal 0, xl320 0.0327: stall torque / no-load speed, 0.39 / 11.9)",
+        unit="N m s/rad", kind="preset", low=0.0, high=10.0)
+    servo_armature: float | None = setting(
+        None, "servo rotor's inertia reflected through the gears onto the B joint (default: the actuation's, ideal 0, "
+        "xl320 5.66e-4: an estimated 1e-8 kg m^2 rotor x 238^2)", unit="kg m^2", kind="preset", low=0.0, high=0.1)
+    servo_delay: float | None = setting(
+        None, "command latency of every servo: a target acts this long after it is set (default: the actuation's, "
+        "ideal 0, xl320 0.00239: one sync write of 75 goals at 1 Mbps)", unit="s", kind="preset", low=0.0, high=0.1)
+    servo_delay_spread: float | None = setting(
+        None, "per-servo extra latency, uniform in [0, spread] per servo from servo_spread_seed (default: the "
+        "actuation's, 0)", unit="s", kind="preset", low=0.0, high=0.05)
+    servo_kp_spread: float | None = setting(
+        None, "per-servo gain spread: each gain is servo_kp x (1 + u), u uniform in [-spread, spread] per servo from "
+        "servo_spread_seed (default: the actuation's, 0)", kind="preset", low=0.0, high=0.9)
+    servo_spread_seed: int = setting(0, "seed of the per-servo latency and gain draws (one surface's servos)",
+                                     kind=int, low=0, high=2**31 - 1)
     joint_stiffness: float = setting(C.JOINT_STIFFNESS, "spring of every linkage hinge", unit="N m/rad",
                                      low=0.0, high=10.0)
     joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
@@ -134,6 +217,14 @@ class SurfaceConfig:
 
     def __post_init__(self):
         _check_fields(self)
+        actuation = ACTUATION_PRESETS[self.actuation]
+        for name in PRESET_SETTINGS:
+            value = getattr(self, name)
+            if value is None:
+                value = getattr(actuation, name)
+            else:
+                value = check_field(name, value, {**fields_by_name(SurfaceConfig)[name].metadata, "kind": float})
+            object.__setattr__(self, name, value)
         preset = self.preset
         if self.timestep is None:
             object.__setattr__(self, "timestep", preset.timestep)
@@ -149,6 +240,12 @@ class SurfaceConfig:
     @property
     def n_modules(self) -> int:
         return self.rows * self.cols
+
+    @property
+    def has_servo_delay(self) -> bool:
+        """True if the servos have a command latency (the model then holds a command history, so the
+        latency can be drawn per episode)."""
+        return self.servo_delay > 0.0 or self.servo_delay_spread > 0.0
 
     @property
     def extent(self) -> np.ndarray:
@@ -290,6 +387,20 @@ class ContextRanges:
     start_yaw_range: tuple[float, float] | None = setting(None, "object start yaw (replaces start_yaw)",
                                                           unit="rad", kind="range", low=-math.pi, high=math.pi,
                                                           cli=False)
+    servo_kp_scale_range: tuple[float, float] | None = setting(
+        None, "factor on every servo's position gain", kind="range", low=0.1, high=10.0, cli=False)
+    servo_force_limit_range: tuple[float, float] | None = setting(
+        None, "servo torque limit (replaces servo_force_limit)", unit="N m", kind="range", low=0.01, high=10.0,
+        cli=False)
+    servo_delay_range: tuple[float, float] | None = setting(
+        None, "command latency of every servo (replaces servo_delay; the surface needs a latency: servo_delay > 0)",
+        unit="s", kind="range", low=0.0, high=0.1, cli=False)
+    servo_delay_spread_range: tuple[float, float] | None = setting(
+        None, "per-servo latency spread, with a fresh per-servo draw each episode (the surface needs a latency)",
+        unit="s", kind="range", low=0.0, high=0.05, cli=False)
+    servo_kp_spread_range: tuple[float, float] | None = setting(
+        None, "per-servo gain spread, with a fresh per-servo draw each episode", kind="range", low=0.0, high=0.9,
+        cli=False)
 
     def __post_init__(self):
         _check_ranges(self)
@@ -298,6 +409,16 @@ class ContextRanges:
     def active(self) -> bool:
         """True if any range is set."""
         return any(getattr(self, f.name) is not None for f in fields(self))
+
+    @property
+    def servo_active(self) -> bool:
+        """True if any servo range is set."""
+        return any(getattr(self, name) is not None for name in SERVO_RANGES)
+
+
+# The ContextRanges of the servos, in the order of their draws.
+SERVO_RANGES = ("servo_kp_scale_range", "servo_force_limit_range", "servo_delay_range", "servo_delay_spread_range",
+                "servo_kp_spread_range")
 
 
 PARTS = {"trial": TrialConfig, "surface": SurfaceConfig, "options": EnvOptions, "context": ContextRanges}
@@ -324,6 +445,10 @@ class EnvConfig:
                              f"{self.surface.physics!r}")
         if self.trial.start_xy is not None:
             validate_start_xy(self.trial.start_xy, self.surface)
+        for name in ("servo_delay_range", "servo_delay_spread_range"):
+            if getattr(self.context, name) is not None and not self.surface.has_servo_delay:
+                raise ValueError(f"{name} needs servos with a command latency (their model then holds a command "
+                                 f"history): set servo_delay > 0 or actuation='xl320', got servo_delay = 0")
         max_rate = 1.0 / self.surface.timestep
         if self.trial.control_rate > max_rate:
             raise ValueError(f"control_rate = {self.trial.control_rate!r} is outside its valid range "
@@ -427,7 +552,7 @@ def add_arguments(parser: argparse.ArgumentParser | argparse._ArgumentGroup, nam
         help_text = _help(default, meta)
         if kind is bool:
             parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None, help=help_text)
-        elif kind in (int, float, "timestep"):
+        elif kind in (int, float, "timestep", "preset"):
             parser.add_argument(flag, type=int if kind is int else float, help=help_text, metavar=name.upper())
         elif kind == "weights":
             parser.add_argument(flag, type=float, nargs=4, metavar=("ALPHA", "BETA", "GAMMA", "VARSIGMA"),

@@ -49,23 +49,40 @@ class TrialSettings:
 
 
 @dataclass(frozen=True)
+class ServoContext:
+    """One episode's draw of the servo ranges (``ContextRanges.servo_*``); None: the surface's setting."""
+
+    kp_scale: float = 1.0  # factor on every servo's gain
+    force_limit: float | None = None  # N m
+    delay: float | None = None  # s
+    delay_spread: float | None = None  # s
+    kp_spread: float | None = None
+    pattern_seed: int | None = None  # seed of this episode's per-servo draws (None: servo_spread_seed's)
+
+
+@dataclass(frozen=True)
 class Context:
-    """One episode's object, friction and start pose."""
+    """One episode's object, friction, start pose and (if drawn) servos."""
 
     obj: SurfaceObject
     friction: float
     start_xy: tuple[float, float]  # m, object centre
     start_yaw: float  # rad
+    servos: ServoContext | None = None  # None: the servos as the surface settings build them
 
     def physics_key(self) -> tuple:
         """Everything of the context that changes the model (and so the settled state), as a hashable key."""
-        return (type(self.obj).__name__, *sorted(vars(self.obj).items()), float(self.friction))
+        key = (type(self.obj).__name__, *sorted(vars(self.obj).items()), float(self.friction))
+        return key if self.servos is None else (*key, self.servos)
 
 
 def context_info(context: Context) -> dict[str, Any]:
-    """The context as JSON-friendly ``info`` entries."""
-    return {"start_xy": (float(context.start_xy[0]), float(context.start_xy[1])), "start_yaw": float(context.start_yaw),
-            "object": context.obj.to_dict(), "friction": float(context.friction)}
+    """The context as JSON-friendly ``info`` entries (``servos`` only when drawn)."""
+    info = {"start_xy": (float(context.start_xy[0]), float(context.start_xy[1])),
+            "start_yaw": float(context.start_yaw), "object": context.obj.to_dict(), "friction": float(context.friction)}
+    if context.servos is not None:
+        info["servos"] = dict(vars(context.servos))
+    return info
 
 
 @dataclass

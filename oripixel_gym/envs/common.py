@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
@@ -40,8 +41,7 @@ class EpisodeContext:
         if self.ranges.active:
             context = sample_context(rng, self.ranges, context, extent)
         if "start_yaw" in options:
-            context = Context(context.obj, context.friction, context.start_xy,
-                              check_setting("start_yaw", options["start_yaw"]))
+            context = replace(context, start_yaw=check_setting("start_yaw", options["start_yaw"]))
         self.switch.apply(context)
         self.current = context
         return context

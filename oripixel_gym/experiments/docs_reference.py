@@ -114,6 +114,8 @@ def valid_values(name: str, default: Any, meta: dict[str, Any]) -> str:
         return bounds + (" or None" if kind == "period" else "")
     if kind == "range":
         return ("" if default is not None else "None or ") + f"(low, high), low <= high, within {bounds}"
+    if kind == "preset":
+        return f"None or {bounds}"
     if kind == "timestep":
         largest = ", ".join(f"{p} {number(preset.max_timestep)}" for p, preset in PHYSICS_PRESETS.items())
         return f"None or [{number(lo)}, the preset's largest faithful step: {largest}]"

@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from ..core import constants as C
-from ..core.config import SurfaceConfig
+from ..core.config import MAX_SERVO_DELAY, SurfaceConfig
 from ..core.geometry import B_JOINT_HEIGHT, REST_HEIGHT, module_grid
 from ..core.objects import OBJECTS, SurfaceObject
 from ..core.objects.base import NO_COLLISION, PLATE_BITS
@@ -84,6 +84,57 @@ def _link(body, start: np.ndarray, end: np.ndarray):
                   mass=C.LINK_MASS, rgba=[0.8, 0.8, 0.8, 1.0], **NO_COLLISION)
 
 
+def _servo_physics(servo, config: SurfaceConfig) -> None:
+    """The servo's torque limit, back-EMF damping, reflected inertia and command history (each only if set,
+    so the ideal servo is the plain position actuator)."""
+    if config.servo_force_limit > 0.0:
+        servo.forcelimited = _TRUE
+        servo.forcerange = [-config.servo_force_limit, config.servo_force_limit]
+    if config.servo_damping > 0.0:
+        servo.damping = [config.servo_damping, 0.0, 0.0]  # linear term, added to the B joint's damping
+    if config.servo_armature > 0.0:
+        servo.armature = config.servo_armature  # added to the B joint's inertia (gear 1)
+    if config.has_servo_delay:
+        servo.delay = config.servo_delay
+        servo.nsample = history_samples(config.timestep)
+        servo.interp = 1  # linear between the samples of the history
+
+
+def history_samples(timestep: float) -> int:
+    """Samples of command history that hold :data:`~oripixel_gym.core.config.MAX_SERVO_DELAY` at ``timestep`` [s]
+    (so a latency drawn per episode fits the compiled model)."""
+    return int(math.ceil(MAX_SERVO_DELAY / timestep)) + 2
+
+
+def hold_command_history(model: mujoco.MjModel, data: mujoco.MjData, target: float) -> None:
+    """Fill the command history of every servo that has one with ``target`` [rad], as if it had been
+    commanded for ever (after ``mj_resetData`` the history holds 0 rad). Nothing for servos without latency."""
+    for servo in np.flatnonzero(model.actuator_history[:, 0] > 0):
+        values = np.full((int(model.actuator_history[servo, 0]), 1), float(target))
+        mujoco.mj_initCtrlHistory(model, data, int(servo), None, values)
+
+
+def servo_gains_and_delays(n_servos: int, kp: float, kp_spread: float, delay: float, delay_spread: float,
+                           seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each servo's gain [N m/rad] and latency [s], (n_servos,) each: ``kp (1 + kp_spread (2 u - 1))`` and
+    ``delay + delay_spread u'`` with u, u' uniform in [0, 1) per servo, drawn from ``seed`` (latencies first)."""
+    u = np.random.default_rng(seed).random((2, n_servos))
+    return kp * (1.0 + kp_spread * (2.0 * u[1] - 1.0)), delay + delay_spread * u[0]
+
+
+def _spread_servos(spec: mujoco.MjSpec, config: SurfaceConfig) -> None:
+    """Per-servo gains and latencies of ``servo_kp_spread`` / ``servo_delay_spread`` (from ``servo_spread_seed``)."""
+    if config.servo_kp_spread == 0.0 and config.servo_delay_spread == 0.0:
+        return
+    servos = list(spec.actuators)
+    gains, delays = servo_gains_and_delays(len(servos), config.servo_kp, config.servo_kp_spread, config.servo_delay,
+                                           config.servo_delay_spread, config.servo_spread_seed)
+    for servo, kp, delay in zip(servos, gains, delays):
+        servo.set_to_position(kp=float(kp))
+        if config.has_servo_delay:
+            servo.delay = float(delay)
+
+
 def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     """One Canfield module as a spec, centred at the origin, ready to be attached."""
     spec = mujoco.MjSpec()
@@ -116,6 +167,7 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
         servo.set_to_position(kp=config.servo_kp)
         servo.ctrllimited = _TRUE
         servo.ctrlrange = C.SERVO_CTRL_RANGE
+        _servo_physics(servo, config)
     if config.plate_on_leg:
         leg0, g0 = short_links[0]
         plate = leg0.add_body(name="plate", pos=plate_pos - g0.r)
@@ -162,6 +214,7 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
     for (ix, iy), (x, y) in zip(index, centres):
         frame = world.add_frame(pos=[x, y, 0.0])
         spec.attach(module.copy(), frame=frame, prefix=f"m{ix}_{iy}_")
+    _spread_servos(spec, config)
     if obj is not None:
         obj.build(spec, config)
     return spec

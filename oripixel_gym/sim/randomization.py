@@ -11,6 +11,13 @@ constants derived from masses (``body_invweight0``, ``dof_invweight0``, ``stat``
 the one :func:`~oripixel_gym.sim.model.build_model` would compile for that context
 (``tests/test_env_context.py`` checks it field by field and by trajectory).
 
+The servo ranges (``servo_kp_scale_range``, ``servo_force_limit_range``, ``servo_delay_range`` and the
+per-servo spreads) draw a :class:`~oripixel_gym.core.trial.ServoContext` after the seven draws above,
+only when one of them is set (so they shift the reset generator's later draws, e.g. a goal's, only
+then); :func:`apply_servos` writes it into the actuators' gains, force ranges and delays in place. A
+drawn latency needs a model compiled with a command history (``servo_delay > 0``; the history holds
+up to ``MAX_SERVO_DELAY``).
+
 :class:`ContextSimulator` binds this to a :class:`~oripixel_gym.sim.simulation.SurfaceSimulator`:
 its settle cache is keyed by the context as well as the start pose (friction, object size and mass
 all change the settled state), and the simulator's ``obj`` and ``config`` follow the context so
@@ -26,12 +33,14 @@ import mujoco
 import numpy as np
 
 from ..core import constants as C
-from ..core.config import ContextRanges, SurfaceConfig
+from ..core.config import SERVO_RANGES, ContextRanges, SurfaceConfig
 from ..core.objects import SurfaceObject
-from ..core.trial import Context
+from ..core.trial import Context, ServoContext
+from .model import servo_gains_and_delays
 from .simulation import SettleCache, SettledState, SurfaceSimulator
 
 N_DRAWS = 7  # uniform draws per context, always in this order: scale x, scale y, mass, friction, offset x, offset y, yaw
+N_SERVO_DRAWS = len(SERVO_RANGES)  # then, only if a servo range is set, these and a seed
 
 
 def _uniform(u: float, bounds: tuple[float, float] | None, nominal: float) -> float:
@@ -60,7 +69,40 @@ def sample_context(rng: np.random.Generator, ranges: ContextRanges, nominal: Con
         offset = np.array([_uniform(u[4], ranges.start_offset_range, 0.0), _uniform(u[5], ranges.start_offset_range, 0.0)])
         start = np.clip(start + offset, 0.0, extent)
     yaw = _uniform(u[6], ranges.start_yaw_range, nominal.start_yaw)
-    return Context(obj, float(friction), (float(start[0]), float(start[1])), float(yaw))
+    servos = sample_servos(rng, ranges) if ranges.servo_active else None
+    return Context(obj, float(friction), (float(start[0]), float(start[1])), float(yaw), servos)
+
+
+def sample_servos(rng: np.random.Generator, ranges: ContextRanges) -> ServoContext:
+    """The servo ranges' draw: always :data:`N_SERVO_DRAWS` uniforms (in the order of ``SERVO_RANGES``)
+    and one integer, the seed of a fresh per-servo draw (used only if a spread range is set)."""
+    u = rng.random(N_SERVO_DRAWS)
+    seed = int(rng.integers(2**31))
+    drawn = [None if bounds is None else _uniform(ui, bounds, 0.0)
+             for ui, bounds in zip(u, (getattr(ranges, name) for name in SERVO_RANGES))]
+    spread = ranges.servo_delay_spread_range is not None or ranges.servo_kp_spread_range is not None
+    return ServoContext(1.0 if drawn[0] is None else float(drawn[0]), *drawn[1:], seed if spread else None)
+
+
+def apply_servos(model: mujoco.MjModel, config: SurfaceConfig, servos: ServoContext | None) -> None:
+    """Write the servos of ``config`` as ``servos`` draws them (None: as ``config`` builds them) into ``model``
+    in place: gains, torque limits and latencies. A latency needs the history of a model built with one."""
+    s = servos or ServoContext()
+    delay = config.servo_delay if s.delay is None else s.delay
+    delay_spread = config.servo_delay_spread if s.delay_spread is None else s.delay_spread
+    kp_spread = config.servo_kp_spread if s.kp_spread is None else s.kp_spread
+    seed = config.servo_spread_seed if s.pattern_seed is None else s.pattern_seed
+    gains, delays = servo_gains_and_delays(model.nu, config.servo_kp * s.kp_scale, kp_spread, delay, delay_spread,
+                                           seed)
+    model.actuator_gainprm[:, 0] = gains
+    model.actuator_biasprm[:, 1] = -gains
+    limit = config.servo_force_limit if s.force_limit is None else s.force_limit
+    model.actuator_forcelimited[:] = limit > 0.0
+    model.actuator_forcerange[:] = [-limit, limit] if limit > 0.0 else [0.0, 0.0]
+    if (delays > 0.0).any() and not (model.actuator_history[:, 0] > 0).all():
+        raise ValueError("a servo latency needs a model built with one (servo_delay > 0)")
+    if model.actuator_history[:, 0].any():
+        model.actuator_delay[:] = delays
 
 
 def colliding_geoms(model: mujoco.MjModel) -> np.ndarray:
@@ -118,6 +160,8 @@ class ContextSimulator:
     def apply(self, context: Context) -> None:
         if context.physics_key() != self.current.physics_key():
             apply_context(self.sim.model, self.sim.data, context.obj, context.friction)
+            if context.servos != self.current.servos:
+                apply_servos(self.sim.model, self.base_config, context.servos)
         self.sim.settle_cache.context_key = context.physics_key()
         self.sim.obj = context.obj
         if context.friction != self.sim.config.friction:

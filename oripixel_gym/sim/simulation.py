@@ -35,7 +35,7 @@ from .health import (
     warning_counts,
     warning_problem,
 )
-from .model import build_model
+from .model import build_model, hold_command_history
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
 
@@ -177,6 +177,7 @@ class SurfaceSimulator:
         warnings_before = warning_counts(d)
         self._place_object(start_xy, start_yaw)
         d.ctrl[:] = C.SETTLE_LEG_ANGLE
+        hold_command_history(m, d, C.SETTLE_LEG_ANGLE)
         n_steps = int(round(settle_duration / m.opt.timestep))
         if n_steps:
             mujoco.mj_step(m, d, nstep=n_steps)
