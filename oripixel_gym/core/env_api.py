@@ -1,10 +1,33 @@
-"""What every env checks at its API, simulated or on the hardware: normalised actions and reset options."""
+"""What every env shares at its API, simulated or on the hardware: its configuration from keyword
+arguments (:class:`Configured`), and the checks of normalised actions and reset options."""
 
 from __future__ import annotations
 
 from typing import Any
 
 import numpy as np
+
+from .config import EnvConfig, SurfaceConfig
+from .objects import SurfaceObject
+
+
+class Configured:
+    """Built from the envs' flat keyword arguments (the four envs and
+    :class:`~oripixel_gym.sim.evaluation.BatchEvaluator`): ``env_config``, checked by
+    :meth:`~oripixel_gym.core.config.EnvConfig.from_kwargs`, and the parts every one of them reads."""
+
+    env_config: EnvConfig
+
+    @property
+    def config(self) -> SurfaceConfig:
+        """The surface's settings (``env_config.surface``)."""
+        return self.env_config.surface
+
+    @property
+    def obj(self) -> SurfaceObject:
+        """The object (``env_config.trial.obj``; the nominal one where the context is randomised)."""
+        return self.env_config.trial.obj
+
 
 # A normalised action this far outside [-1, 1] (a float32 rounding, an affine rescaling) is clipped;
 # further out it raises, as a physical action outside Table I does.

@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from ..core.config import ContextRanges, SurfaceConfig, check_setting, validate_start_xy
+from ..core.env_api import Configured
 from ..core.objects import SurfaceObject
 from ..core.trial import Context
 from ..sim.randomization import ContextSimulator, sample_context
@@ -47,12 +48,18 @@ class EpisodeContext:
         return context
 
 
-class SimulatedEnv(gym.Env):
-    """What both simulated envs share around their ``simulator`` and ``_rendering``: the MuJoCo
-    handles, rendering and closing."""
+class SimulatedEnv(Configured, gym.Env):
+    """What both simulated envs share around their ``env_config``, ``simulator`` and ``_rendering``: the
+    MuJoCo handles, rendering and closing."""
 
     simulator: SurfaceSimulator
     _rendering: Rendering
+
+    def _start_rendering(self) -> None:
+        """``render_mode``, ``width`` and ``height`` of ``env_config``'s options, and their ``_rendering``."""
+        options = self.env_config.options
+        self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
+        self._rendering = Rendering(self.render_mode, self.width, self.height)
 
     @property
     def model(self) -> mujoco.MjModel:

@@ -13,7 +13,6 @@ from ..core.goal.step import GoalEpisode
 from ..core.goal.task import ACTION_NAMES, GOAL_OPTIONS, OBSERVATION_NAMES, GoalOfTask, GoalTask, goal_arguments
 from ..core.tasks import default_start_xy
 from ..sim.closed_loop import ClosedLoopSurface
-from ..sim.render import Rendering
 from ..sim.simulation import SurfaceSimulator
 from .common import EpisodeContext, SimulatedEnv
 
@@ -121,9 +120,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     def __init__(self, **kwargs):
         self.goal_config, kwargs = goal_arguments(kwargs, "OriPixelGoal-v0", tuple(PARTS), NOT_GOAL_ARGUMENTS)
         self.env_config = EnvConfig.from_kwargs(**kwargs)
-        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
-        trial, options = self.env_config.trial, self.env_config.options
-        self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
+        self._start_rendering()
+        trial = self.env_config.trial
         self.task = GoalTask(self.goal_config, self.config)
         if trial.start_xy is not None:
             self._nominal_start = trial.start_xy
@@ -134,8 +132,7 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
             self._nominal_start = tuple(float(v) for v in self.config.extent / 2.0)
         self.simulator = SurfaceSimulator(self.config, self.obj)
         self.context = EpisodeContext(self.simulator, self.obj, self.config, trial.start_yaw, self.env_config.context,
-                                      options.start_noise)
-        self._rendering = Rendering(self.render_mode, self.width, self.height)
+                                      self.env_config.options.start_noise)
         self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition, self._rendering,
                                       self.metadata["render_fps"], trial.record_trajectory)
         self.episode = GoalEpisode(self.task, self.loop)

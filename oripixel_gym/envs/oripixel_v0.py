@@ -9,19 +9,15 @@ import numpy as np
 from gymnasium import spaces
 
 from ..core.config import EnvConfig
-from ..core.cpg import PARAM_NAMES, cpg_feasible, validate_params
+from ..core.cpg import PARAM_NAMES, validate_params
 from ..core.env_api import check_normalized, checked_reset_options, to_physical
 from ..core.trial import (
-    TrialResult,
     TrialSettings,
     context_info,
     context_observation,
-    infeasible_result,
-    score_trial,
     trial_spaces,
 )
-from ..sim.evaluation import evaluate_trial
-from ..sim.render import Rendering
+from ..sim.evaluation import evaluate_checked
 from ..sim.simulation import SurfaceSimulator
 from .common import EpisodeContext, SimulatedEnv
 
@@ -137,16 +133,13 @@ class OriPixelEnv(SimulatedEnv):
 
     def __init__(self, **kwargs):
         self.env_config = EnvConfig.from_kwargs(**kwargs)
-        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
-        options = self.env_config.options
-        self.render_mode, self.width, self.height = options.render_mode, options.width, options.height
-        self.start_noise = options.start_noise
-        self.normalize_actions = options.normalize_actions
+        self._start_rendering()
+        self.start_noise = self.env_config.options.start_noise
+        self.normalize_actions = self.env_config.options.normalize_actions
         self.simulator = SurfaceSimulator(self.config, self.obj)
         self._set_task(self.env_config.trial.task)
         self.context = EpisodeContext(self.simulator, self.obj, self.config, self.env_config.trial.start_yaw,
                                       self.env_config.context, self.start_noise)
-        self._rendering = Rendering(self.render_mode, self.width, self.height)
         physical, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
         self.action_space = (spaces.Box(-1.0, 1.0, (len(PARAM_NAMES),), np.float32) if self.normalize_actions
                              else physical)
@@ -154,7 +147,6 @@ class OriPixelEnv(SimulatedEnv):
     def _set_task(self, task: str) -> None:
         self.env_config = self.env_config.replace(task=task)
         self.settings = TrialSettings.from_config(self.env_config)
-        self.mode = self.env_config.trial.resolved_weights()[1]
         self._nominal_start = self.settings.start_xy
 
     @property
@@ -184,19 +176,8 @@ class OriPixelEnv(SimulatedEnv):
         self.simulator.reset_to_settled(self.settings.start_xy, self.settings.start_yaw, self.settings.settle)
         return self._observation(), {**context_info(context), "task": self.settings.task.name}
 
-    def _evaluate(self, params: np.ndarray) -> TrialResult:
-        callback = self._rendering.frame_callback(self.simulator.model)
-        if callback is None:
-            return evaluate_trial(self.simulator, self.settings, params)
-        settings = self.settings
-        if not cpg_feasible(params, settings.task.plan.roles):
-            return infeasible_result(settings, params)
-        record = self.simulator.run_trial(params, settings, frame_callback=callback,
-                                          frame_rate=self.metadata["render_fps"])
-        return score_trial(settings, self.simulator.config, params, record.trajectory, record.start_pos,
-                           record.start_quat, record.active, record.problem, record.health.figures())
-
     def step(self, action):
-        result = self._evaluate(self.physical_action(action))
+        result = evaluate_checked(self.simulator, self.settings, self.physical_action(action),
+                                  self._rendering.frame_callback(self.simulator.model), self.metadata["render_fps"])
         info = {**result.info, "context": context_info(self.context.current)}
         return self._observation(), result.reward, True, False, info

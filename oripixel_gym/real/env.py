@@ -19,12 +19,12 @@ import gymnasium as gym
 import numpy as np
 
 from ..core import constants as C
-from ..core.config import TRIAL_PARTS, EnvConfig, SurfaceConfig
+from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.controller import CPGController, SurfaceLayout
 from ..core.cpg import cpg_feasible, validate_params
+from ..core.env_api import Configured
 from ..core.geometry import yaw_of
 from ..core.metrics import Trajectory
-from ..core.objects import SurfaceObject
 from ..core.trial import (
     Context,
     TrialSettings,
@@ -44,16 +44,13 @@ logger = logging.getLogger(__name__)
 HARDWARE_INFO_KEY = "hardware"  # the one info key the real env adds to OriPixel-v0's
 
 
-class HardwareEnv(gym.Env):
+class HardwareEnv(Configured, gym.Env):
     """What the hardware envs share: the servo bus, the pose stream, the control loop and the safety rules.
 
     On any exception inside :meth:`_safety` (``KeyboardInterrupt`` included) the surface goes to
     its rest pose and torque is turned off before the exception propagates; :meth:`close` does
     the same, then closes the port and the pose stream.
     """
-
-    config: SurfaceConfig
-    obj: SurfaceObject
 
     def _open_hardware(self, port: str, pose_source: str | PoseSource, calibration: str | Path | Calibration | None,
                        stale_after: float, pose_timeout: float, rest_time: float, bus_retries: int,
@@ -191,9 +188,7 @@ class OriPixelRealEnv(HardwareEnv):
                  pose_timeout: float = 10.0, rest_time: float = 0.5, bus_retries: int = 2,
                  log_dir: str | Path | None = None, control_rate: float = C.HARDWARE_CONTROL_RATE, **kwargs):
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
-        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         self.settings = TrialSettings.from_config(self.env_config)
-        self.mode = self.env_config.trial.resolved_weights()[1]
         self.layout = SurfaceLayout.from_config(self.config)
         self.action_space, self.observation_space = trial_spaces(self.config, self.settings.action_bounds)
         self.log_dir = Path(log_dir) if log_dir is not None else None

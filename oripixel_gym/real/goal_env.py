@@ -106,7 +106,6 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
                  control_rate: float = C.HARDWARE_CONTROL_RATE, **kwargs):
         self.goal_config, kwargs = goal_arguments(kwargs, ENV_ID, TRIAL_PARTS, NOT_REAL_GOAL_ARGUMENTS)
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
-        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         self.task = GoalTask(self.goal_config, self.config)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
         self.schedule = CommandSchedule(SurfaceLayout.from_config(self.config), 1.0 / self.env_config.trial.control_rate,

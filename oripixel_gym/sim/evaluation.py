@@ -1,9 +1,10 @@
 """Scoring CPG parameter sets in simulation: feasibility check, trial, and the cost J of Eq. 4.
 
-:func:`evaluate_trial` is what ``OriPixel-v0.step`` runs; :class:`BatchEvaluator` runs the same
-function over many parameter sets on threads (MuJoCo releases the GIL while it steps), each
-thread with its own ``MjData`` on one shared model, so a batch gives bit-for-bit the results of
-sequential episodes.
+:func:`evaluate_trial` checks a parameter set, then runs :func:`evaluate_checked` (what
+``OriPixel-v0.step`` runs on the parameters its action stands for); :class:`BatchEvaluator` checks
+many parameter sets, then runs the same function over them on threads (MuJoCo releases the GIL
+while it steps), each thread with its own ``MjData`` on one shared model, so a batch gives
+bit-for-bit the results of sequential episodes.
 """
 
 from __future__ import annotations
@@ -12,26 +13,37 @@ import multiprocessing
 import os
 import threading
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
-from typing import Any, Iterable, Sequence
+from typing import Any, Callable, Iterable, Sequence
 
+import mujoco
 import numpy as np
 
 from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.cpg import cpg_feasible, validate_params
+from ..core.env_api import Configured
 from ..core.trial import TrialResult, TrialSettings, infeasible_result, score_trial
 from .simulation import SurfaceSimulator
 
 
 def evaluate_trial(sim: SurfaceSimulator, settings: TrialSettings, action: np.ndarray) -> TrialResult:
-    """Validate ``action`` (the 8 CPG parameters), run the trial if feasible, and score it.
+    """Validate ``action`` (the 8 CPG parameters), then run the trial if feasible and score it
+    (:func:`evaluate_checked`).
 
     Raises:
         ValueError: a parameter is NaN, infinite or outside its range (the message names it).
     """
-    params = validate_params(action, *settings.action_bounds)
+    return evaluate_checked(sim, settings, validate_params(action, *settings.action_bounds))
+
+
+def evaluate_checked(sim: SurfaceSimulator, settings: TrialSettings, params: np.ndarray,
+                     frame_callback: Callable[[mujoco.MjData], None] | None = None,
+                     frame_rate: float = 30.0) -> TrialResult:
+    """Run the trial of ``params`` (checked: :func:`~oripixel_gym.core.cpg.validate_params`) if its CPG
+    stays inside the IK workspace, and score it; ``frame_callback(data)`` is called at ``frame_rate``
+    Hz if given (the human viewer)."""
     if not cpg_feasible(params, settings.task.plan.roles):
         return infeasible_result(settings, params)
-    record = sim.run_trial(params, settings)
+    record = sim.run_trial(params, settings, frame_callback=frame_callback, frame_rate=frame_rate)
     return score_trial(settings, sim.config, params, record.trajectory, record.start_pos, record.start_quat,
                        record.active, record.problem, record.health.figures())
 
@@ -48,12 +60,12 @@ def _start_worker(env_kwargs: dict[str, Any]) -> None:
     _WORKER = (SurfaceSimulator(config.surface, config.trial.obj), TrialSettings.from_config(config))
 
 
-def _evaluate_in_worker(action: np.ndarray) -> TrialResult:
+def _evaluate_in_worker(params: np.ndarray) -> TrialResult:
     sim, settings = _WORKER
-    return evaluate_trial(sim, settings, action)
+    return evaluate_checked(sim, settings, params)
 
 
-class BatchEvaluator:
+class BatchEvaluator(Configured):
     """Evaluate many parameter sets at once on ``workers`` threads or processes.
 
     Takes the trial and surface keyword arguments of ``OriPixel-v0`` (:mod:`oripixel_gym.core.config`:
@@ -75,9 +87,7 @@ class BatchEvaluator:
 
     def __init__(self, workers: int | None = None, parallel: str = "threads", **env_kwargs):
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
-        self.config, self.obj = self.env_config.surface, self.env_config.trial.obj
         self.settings = TrialSettings.from_config(self.env_config)
-        self.mode = self.env_config.trial.resolved_weights()[1]
         self.workers = os.cpu_count() or 1 if workers is None else workers
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1:
             raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
@@ -94,11 +104,11 @@ class BatchEvaluator:
             self._pool = ProcessPoolExecutor(self.workers, mp_context=context, initializer=_start_worker,
                                              initargs=(env_kwargs,))
 
-    def _run(self, action: np.ndarray) -> TrialResult:
+    def _run(self, params: np.ndarray) -> TrialResult:
         with self._lock:
             sim = self._free.pop()
         try:
-            return evaluate_trial(sim, self.settings, action)
+            return evaluate_checked(sim, self.settings, params)
         finally:
             with self._lock:
                 self._free.append(sim)
