@@ -318,15 +318,16 @@ def _float_pair(name: str, value: Any) -> tuple[float, float]:
     return float(arr[0]), float(arr[1])
 
 
-def validate_start_xy(start_xy: Any, surface: SurfaceConfig) -> tuple[float, float]:
-    """``start_xy`` as a float pair; ``ValueError`` unless it lies over the module centres' span."""
+def validate_start_xy(start_xy: Any, surface: SurfaceConfig, name: str = "start_xy") -> tuple[float, float]:
+    """``start_xy`` (the setting or option ``name``) as a float pair; ``ValueError`` naming it unless it
+    lies over the module centres' span."""
     limit = surface.extent
     try:
-        start = _float_pair("start_xy", start_xy)
+        start = _float_pair(name, start_xy)
     except ValueError:
         start = None
     if start is None or min(start) < 0.0 or start[0] > limit[0] or start[1] > limit[1]:
-        raise ValueError(f"start_xy must be a point over the surface, x in [0, {limit[0]:.3f}] m and "
+        raise ValueError(f"{name} must be a point over the surface, x in [0, {limit[0]:.3f}] m and "
                          f"y in [0, {limit[1]:.3f}] m, got {start_xy!r}")
     return start
 

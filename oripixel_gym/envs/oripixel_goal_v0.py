@@ -85,7 +85,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
     of its yaw at every control tick of a whole period, ``info["is_success"]``), the object
     leaving the surface, or unhealthy physics (``info["healthy"] = False`` and
-    ``info["unhealthy_reason"]``). Truncated: ``max_time`` seconds of CPG.
+    ``info["unhealthy_reason"]``). Truncated: ``max_time`` seconds of CPG. A step after the end
+    (or before the first ``reset``) raises ``RuntimeError``: every episode starts from a reset.
 
     ## Arguments
     Defaults in brackets. The goal env's own (:class:`oripixel_gym.core.config.GoalConfig`):
@@ -93,9 +94,10 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     default base set], ``max_time`` [30 s], ``base_params`` ["fast/Y+"; a published "mode/label",
     a ``best.json`` of ``oripixel-optimize`` or 8 numbers], ``residual_scale`` [0.1],
     ``fixed_task`` [None; x+ .. ccw], ``transition`` [0.1 s], ``goal_distance_range``
-    [(0.03, 0.10) m], ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m],
-    ``success_yaw`` [3 deg], ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad],
-    ``tilt_weight`` [0 /rad], ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10].
+    [(0.03, 0.10) m; its upper end at most the surface's diagonal, else ``ValueError``],
+    ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m], ``success_yaw`` [3 deg],
+    ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad], ``tilt_weight`` [0 /rad],
+    ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10].
     From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context

@@ -73,7 +73,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     Terminated: success (the streamed pose within ``success_distance`` and ``success_yaw`` of the
     goal at every control tick of a whole period and at its end) or the object leaving the
     surface. Truncated: ``max_time`` seconds of CPG. A stale pose stream, a bus or a servo error
-    raises (after the rest pose and torque off); ``reset`` starts again.
+    raises (after the rest pose and torque off); ``reset`` starts again. A step after the end (or
+    before the first ``reset``) raises ``RuntimeError``.
 
     ## Arguments
     The hardware's, as ``OriPixelReal-v0``: ``port``, ``pose_source``, ``calibration``,

@@ -95,6 +95,11 @@ class GoalTask:
                 raise ValueError(f"base_params has sigma = {self.base_params[5]:.4g} rad, outside the interval task "
                                  f"{self.fixed_task.name} drives with (oripixel_gym.PUBLISHED_TASK names the task of "
                                  f"each published set)")
+        reach = float(np.hypot(*surface.extent))
+        if goal_config.goal_distance_range[1] > reach:
+            raise ValueError(f"goal_distance_range = {goal_config.goal_distance_range!r} m reaches beyond the surface: "
+                             f"no two points over this {surface.rows} x {surface.cols} surface are more than "
+                             f"{reach:.3f} m apart (the largest distance that fits it)")
         self.action_space, self.observation_space = goal_spaces(surface)
         self.goal_xy = surface.extent / 2.0
         self.goal_yaw = 0.0
@@ -118,7 +123,7 @@ class GoalTask:
         self.goal_xy = np.clip(goal, 0.0, self.surface.extent)
         self.goal_yaw = wrap_angle(start_yaw + yaw_offset)
         if "goal_xy" in options:
-            self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.surface))
+            self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.surface, "goal_xy"))
         if "goal_yaw" in options:
             value = float(options["goal_yaw"])
             if not math.isfinite(value):
