@@ -62,8 +62,10 @@ def test_every_env_and_command_is_documented():
 
 
 def test_the_readme_maps_every_env_and_command():
+    script_modules = {value.split(":")[0] for value in docs_reference.console_scripts().values()}
+    tools = [module for module in docs_reference.tool_modules() if module not in script_modules]
     text = README.read_text()
-    missing = [name for name in [*env_ids(), *console_scripts()] if f"| `{name}` |" not in text]
+    missing = [name for name in [*env_ids(), *console_scripts(), *tools] if f"| `{name}` |" not in text]
     assert not missing, f"README.md's map of envs and commands lacks {missing}"
 
 
