@@ -69,7 +69,7 @@ class OriPixelEnv(SimulatedEnv):
     second for rotation tasks), omega [rad/s] the yaw change in the commanded sense per second
     (its magnitude for translation tasks), roll / pitch [rad] and dz [m] relative to the start,
     in these units with ``cost_units="si"``; ``"mm"`` takes v in mm/s and dz in mm, ``"mm-deg"`` also
-    omega in deg/s and the angles in deg (smooth mode's default; see the README's "Cost units").
+    omega in deg/s and the angles in deg (smooth mode's default; see docs/optimization.md, "Cost units").
     Weights: ``fast`` (-1, 0, 0, 0), ``smooth`` (-0.2, 0.3, 0.3, 0.3), ``rotation`` (1, -1, 0, 0), or
     ``weights=(alpha, beta, gamma, varsigma)``. ``info["reward_terms"]`` holds each term of -J.
 
