@@ -47,7 +47,7 @@ HARDWARE_INFO_KEY = "hardware"  # the one info key the real env adds to OriPixel
 class HardwareEnv(Configured, gym.Env):
     """What the hardware envs share: the servo bus, the pose stream, the control loop and the safety rules.
 
-    On any exception inside :meth:`_safety` (``KeyboardInterrupt`` included) the surface goes to
+    On any exception inside :meth:`safety` (``KeyboardInterrupt`` included) the surface goes to
     its rest pose and torque is turned off before the exception propagates; :meth:`close` does
     the same, then closes the port and the pose stream.
     """
@@ -100,7 +100,8 @@ class HardwareEnv(Configured, gym.Env):
                 logger.error("torque off failed: %s", exc)
 
     @contextmanager
-    def _safety(self):
+    def safety(self):
+        """The context the hardware runs in: on any exception the episode ends, the rest pose, torque off."""
         try:
             yield
         except BaseException:
@@ -113,7 +114,7 @@ class HardwareEnv(Configured, gym.Env):
         (within ``pose_timeout``); fails safe."""
         if self._closed:
             raise RuntimeError("the env is closed")
-        with self._safety():
+        with self.safety():
             self.bus.torque_on()
             self.loop.run(rest_command(self.config.n_modules), int(round(settle * self.loop.rate)), require_pose=False)
             return self.poses.wait_fresh(self.pose_timeout)
@@ -238,7 +239,7 @@ class OriPixelRealEnv(HardwareEnv):
             controller = CPGController(params, task, self.layout, self.obj)
             n_ticks = int(round(settings.duration * self.loop.rate))
             try:
-                with self._safety():
+                with self.safety():
                     start = self.poses.latest()
                     log, samples = self.loop.run_streamed(cpg_command(controller, self.loop.rate, settings.duration),
                                                           n_ticks)

@@ -109,8 +109,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
         self.task = GoalTask(self.goal_config, self.config)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
-        self.schedule = CommandSchedule(SurfaceLayout.from_config(self.config), 1.0 / self.env_config.trial.control_rate,
-                                        self.goal_config.transition)
+        tick = 1.0 / self.env_config.trial.control_rate  # s, the schedule's clock
+        self.schedule = CommandSchedule(SurfaceLayout.from_config(self.config), tick, self.goal_config.transition)
         self.episode = GoalEpisode(self.task, self)
         self._pose: PoseSample | None = None  # the object's pose at the end of the last period (or at reset)
         self._open_hardware(port, pose_source, calibration, stale_after, pose_timeout, rest_time, bus_retries,
@@ -132,7 +132,7 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     def _end_episode(self) -> None:
         self.episode.end()
 
-    # --- how a period runs on the hardware (the goal step's PeriodRunner) ------------------------
+    # --- how a period runs on the hardware (the goal step's PeriodRunner; safety is HardwareEnv's) --
     steps_per_tick = 1  # the schedule's clock is the control tick
 
     def ticks_for(self, period: float) -> int:
@@ -143,10 +143,6 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         """The object's centre (3,) [m] and yaw [rad]: the last pose streamed in the last period (at reset: the
         measured start)."""
         return self._pose.pos, yaw_of(self._pose.quat)
-
-    def safety(self):
-        """:meth:`HardwareEnv._safety`: on any exception the rest pose and torque off, and the episode ends."""
-        return self._safety()
 
     def run_period(self, n_ticks: int) -> PeriodResult:
         """``n_ticks`` ticks of the scheduled commands, and the poses streamed until the period's end."""
