@@ -581,8 +581,8 @@ DEFAULT_BASE_PARAMS = "fast/Y+"  # the published set that stays inside the IK wo
 
 def resolve_base_params(value: Any) -> tuple[float, ...]:
     """The 8 CPG parameters of ``base_params``: a published label ``"mode/label"`` (e.g. ``"fast/Y+"``),
-    the path of a JSON file with a ``params`` entry (an ``oripixel-optimize`` ``best.json``:
-    parameters by name), or 8 numbers. ``ValueError`` naming the problem otherwise."""
+    the path of an ``oripixel-optimize`` ``best.json`` (the parameters of its ``best`` evaluation, by name)
+    or of a JSON file with such a ``params`` entry, or 8 numbers. ``ValueError`` naming the problem otherwise."""
     value = DEFAULT_BASE_PARAMS if value is None else value
     labels = sorted(f"{mode}/{label}" for mode, label in PUBLISHED_PARAMS)
     if isinstance(value, str) and value in labels:
@@ -592,7 +592,12 @@ def resolve_base_params(value: Any) -> tuple[float, ...]:
         if not path.is_file():
             raise ValueError(f"base_params must be one of {labels}, the path of a best.json or 8 numbers, "
                              f"got {value!r}")
-        record = json.loads(path.read_text())
+        try:
+            record = json.loads(path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise ValueError(f"base_params file {path} is not valid JSON ({exc})") from None
+        if isinstance(record, dict) and "params" not in record and isinstance(record.get("best"), dict):
+            record = record["best"]  # an oripixel-optimize best.json: the best evaluation's record
         entry = record.get("params") if isinstance(record, dict) else None
         if isinstance(entry, dict):
             missing = [n for n in PARAM_NAMES if n not in entry]
@@ -600,7 +605,7 @@ def resolve_base_params(value: Any) -> tuple[float, ...]:
                 raise ValueError(f"base_params file {path} lacks parameter(s) {missing}")
             entry = [entry[n] for n in PARAM_NAMES]
         if entry is None:
-            raise ValueError(f"base_params file {path} has no 'params' entry")
+            raise ValueError(f"base_params file {path} has no 'params' entry (nor a 'best' evaluation with one)")
         params = entry
     else:
         params = value
