@@ -120,8 +120,9 @@ def test_hybrid_env_observation_is_the_goal_env_observation_scaled():
 
 # --- oripixel-train -------------------------------------------------------------------------------------
 def test_learning_curve_merges_envs_in_lockstep_order():
-    per_env = [[{"r": 1.0, "l": 10, "is_success": True}, {"r": 3.0, "l": 10, "is_success": False}],
-               [{"r": 2.0, "l": 15, "is_success": False}]]
+    per_env = [[{"r": 1.0, "l": 10, "is_success": True, "decisions": 20},
+                {"r": 3.0, "l": 10, "is_success": False, "decisions": 40}],
+               [{"r": 2.0, "l": 15, "is_success": False, "decisions": 30}]]
     curve = train.learning_curve(per_env, window=2)
     np.testing.assert_array_equal(curve["decisions"], [20, 30, 40])
     np.testing.assert_allclose(curve["success_rate"], [1.0, 0.5, 0.0])
@@ -134,10 +135,10 @@ TRAIN_ARGS = ["--n-envs", "1", "--no-progress", "--env", "max_time=1.0", "--env"
 
 def test_train_writes_checkpoints_and_resumes_after_an_interrupt(tmp_path, monkeypatch):
     out = tmp_path / "run"
-    make_callback = train.make_checkpoint_callback
+    make_recorder = train.make_recorder
 
-    def interrupt_at_12(folder, every):
-        callback = make_callback(folder, every)
+    def interrupt_at_12(*args):
+        callback = make_recorder(*args)
         original = callback._on_step
 
         def on_step():
@@ -148,13 +149,13 @@ def test_train_writes_checkpoints_and_resumes_after_an_interrupt(tmp_path, monke
         callback._on_step = on_step
         return callback
 
-    monkeypatch.setattr(train, "make_checkpoint_callback", interrupt_at_12)
+    monkeypatch.setattr(train, "make_recorder", interrupt_at_12)
     assert train.main(["--out", str(out), "--timesteps", "30", "--checkpoint-every", "5", *TRAIN_ARGS]) == 130
     steps = sorted(int(train.CHECKPOINT_RE.search(p.name).group(1)) for p in (out / "checkpoints").glob("*_steps.zip"))
     assert steps == [5, 10, 12]  # every 5 decisions, and the interrupted one
     assert len(list((out / "checkpoints").glob("*_replay_buffer.pkl"))) == 1
     assert (out / "learning_curve.csv").exists()  # the curve so far, written on the interrupt
-    monkeypatch.setattr(train, "make_checkpoint_callback", make_callback)
+    monkeypatch.setattr(train, "make_recorder", make_recorder)
     with pytest.raises(SystemExit):
         train.main(["--out", str(out), "--resume", "--algo", "ppo", *TRAIN_ARGS])  # would change what is learned
     with pytest.raises(SystemExit):
