@@ -4,6 +4,9 @@ Example::
 
     oripixel-optimize --task y+ --mode fast --budget 200 --batch 8 --out runs/y-fast
     oripixel-optimize --resume --out runs/y-fast          # after an interruption
+    oripixel-optimize --task x- --mode fast --time 30m --optimizer hebo-cmaes --out runs/x-minus \
+        --warm-start runs/x-plus                          # x+'s best sets, mirrored, evaluated first
+    oripixel-optimize --task x+ --mode fast --time 30m --optimizer hebo --initial 50 --out runs/x-hebo
 
 Every option is derived from a definition elsewhere: the env's settings from
 :mod:`oripixel_gym.core.config` (every command-line setting of a trial), the run's own from the
@@ -41,6 +44,7 @@ from .backends import BACKEND_NAMES, DEFAULT_BACKEND
 from .journal import BEST_FILE, CSV_FILE, JOURNAL_FILE, PLOT_FILE, JournalError
 from .run_config import ENV_ARGUMENTS, RUN_OPTIONS, RunConfig, run_option_fields, validate_execution
 from .runner import OptimizationResult, cap_message, create_run, load_run, resume
+from .warm_start import warm_start_sets
 
 EXECUTION_OPTIONS = ("workers", "backend", "address")
 
@@ -73,17 +77,22 @@ def add_run_options(group: argparse.ArgumentParser | argparse._ArgumentGroup,
         if meta["choices"] is not None:
             group.add_argument(option_name(name), choices=meta["choices"], help=help_text)
         else:
-            group.add_argument(option_name(name), type=int, metavar=meta["metavar"] or name.upper(), help=help_text)
+            group.add_argument(option_name(name), type=meta["parse"], nargs=meta["nargs"],
+                               metavar=meta["metavar"] or name.upper(), help=help_text)
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argument_parser(
         prog="oripixel-optimize",
         description="Optimise the 8 CPG parameters of Ori-Pixel for a task and mode (paper Sec. III-C) "
-                    "with HEBO, CMA-ES or random search, journaling every evaluation.",
+                    "with HEBO (the paper's, or kept inside the IK workspace and handing over to CMA-ES), CMA-ES "
+                    "or random search, journaling every evaluation.",
         epilog="Infeasible suggestions (CPG outside the IK workspace) are not simulated; by default they count "
-               "toward the budget (--infeasible free or project: the budget counts simulated trials). Without "
-               "--resume the output folder must be new or empty; with --resume, "
+               "toward the budget (--infeasible free or project: the budget counts simulated trials). A run "
+               "stops at --budget or --time, whichever comes first; its clock is in every journal line "
+               "('elapsed') and --resume continues the time left. The same seed gives the same journal: "
+               "hebo-feasible and hebo-cmaes compute their next batch while the last one runs, in a fixed "
+               "order. Without --resume the output folder must be new or empty; with --resume, "
                "options that define the run may be repeated but not changed.")
     run = p.add_argument_group("run")
     run.add_argument("--out", required=True, type=Path, help="run folder (journal, best.json, CSV, plot)")
@@ -134,8 +143,13 @@ def summary(result: OptimizationResult) -> str:
                 f"(cap {result.config.cap})")
         if result.config.infeasible == "project":
             head += f", {result.n_projected} projected into the IK workspace"
+    elif result.config.budget is None:
+        head = f"{len(result.records)} evaluations"
     else:
         head = f"{len(result.records)} of {result.config.budget} evaluations"
+    if result.config.time is not None:
+        head += (f" in {result.elapsed:.0f} s of {result.config.time:.0f} s"
+                 + (" (stopped at the time limit)" if result.timed_out else ""))
     lines = [head + (" (stopped early: no improvement over the window)" if result.stopped_early else ""),
              f"{result.n_infeasible} infeasible (CPG outside the IK workspace, not simulated), "
              f"{result.n_unhealthy} unhealthy (simulation failed its health check, scored as infeasible)"]
@@ -157,14 +171,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        validate_execution(args.workers, args.backend, args.address)
+        workers = validate_execution(args.workers, args.backend, args.address)
         if args.resume:
             config = load_run(args.out)
+            if args.warm_start is not None:
+                args.warm_start = warm_start_sets(args.warm_start, **config.env)
             conflicts = resume_conflicts(args, config)
             if conflicts:
                 parser.error(conflicts_message(args.out, conflicts))
         else:  # checks every argument, then the folder
-            create_run(args.out, RunConfig(env=given_arguments(args), **given_arguments(args, RUN_OPTIONS)))
+            if args.warm_start is not None:
+                args.warm_start = warm_start_sets(args.warm_start, **given_arguments(args))
+            create_run(args.out, RunConfig(env=given_arguments(args), **given_arguments(args, RUN_OPTIONS)), workers)
     except ValueError as exc:
         parser.error(cli_message(str(exc)))
     except JournalError as exc:

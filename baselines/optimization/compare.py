@@ -1,4 +1,4 @@
-"""HEBO against the classic alternatives on the same task, budget and seeds.
+"""HEBO against the classic alternatives on the same task, budget (or wall time) and seeds.
 
 Runs every optimiser for every seed as an ordinary run folder ``OUT/<optimizer>-seed<seed>``
 (so an interrupted comparison continues where it stopped: run the same command again), scores
@@ -10,6 +10,10 @@ Example (object i, task x+, fast mode, 5 s trials)::
 
     python -m baselines.optimization.compare --task x+ --mode fast --budget 200 --batch 8 --seeds 0 1 2 \\
         --optimizers hebo random cmaes --workers 2 --out runs/compare-x+
+
+With ``--time`` (e.g. ``--time 30m``) every run gets the same wall time, and the curves run over the
+simulated trials the longest run made. ``--initial`` goes to the HEBO optimisers only, ``--handover``
+to hebo-cmaes only.
 """
 
 from __future__ import annotations
@@ -30,11 +34,12 @@ from .cli import add_env_options, add_execution_options, add_run_options, cli_me
 from .journal import RUN_FILE, JournalError, best_so_far, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
-from .run_config import RunConfig, validate_execution
+from .run_config import RunConfig, options_for, same_run, validate_execution
 from .runner import OptimizationResult, create_run, load_run, resume
 
 # The run options one comparison shares across its runs (each run has its own optimizer and seed).
-SHARED_RUN_OPTIONS = ("budget", "batch", "early_stop", "infeasible", "max_suggestions")
+SHARED_RUN_OPTIONS = ("budget", "time", "batch", "early_stop", "infeasible", "max_suggestions", "initial", "handover")
+DEFAULT_OPTIMIZERS = ("hebo", "random", "cmaes")
 
 PUBLISHED_FILE = "published.json"
 
@@ -125,8 +130,8 @@ def build_compare_parser() -> argparse.ArgumentParser:
                                 description="Run several optimisers over several seeds on one task and "
                                             "compare them with the published parameter set.")
     p.add_argument("--out", required=True, type=Path, help="folder of the comparison (one run folder per run)")
-    p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=list(OPTIMIZER_NAMES),
-                   help=f"optimisers to compare (default: all, {' '.join(OPTIMIZER_NAMES)})")
+    p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=list(DEFAULT_OPTIMIZERS),
+                   help=f"optimisers to compare (default: {' '.join(DEFAULT_OPTIMIZERS)})")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
     add_run_options(p, SHARED_RUN_OPTIONS)
     add_execution_options(p)
@@ -140,16 +145,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     if len(set(args.seeds)) != len(args.seeds) or len(set(args.optimizers)) != len(args.optimizers):
         parser.error("--seeds and --optimizers must not repeat a value")
     env, shared = given_arguments(args), given_arguments(args, SHARED_RUN_OPTIONS)
-    configs = {(name, seed): RunConfig(env=env, optimizer=name, seed=seed, **shared)
+    configs = {(name, seed): RunConfig(env=env, optimizer=name, seed=seed, **options_for(name, shared))
                for name in args.optimizers for seed in args.seeds}
     try:
         workers = validate_execution(args.workers, args.backend, args.address)
-        configs = {key: config.validated() for key, config in configs.items()}
+        configs = {key: config.for_workers(workers).validated() for key, config in configs.items()}
         args.out.mkdir(parents=True, exist_ok=True)
         for (name, seed), config in configs.items():
             folder = args.out / f"{name}-seed{seed}"
             if (folder / RUN_FILE).exists():
-                if load_run(folder) != config:
+                if not same_run(load_run(folder), config, args.batch is not None):
                     raise ValueError(f"out {str(folder)!r} holds a run with other settings; use another --out")
             else:
                 create_run(folder, config)
@@ -176,6 +181,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\ninterrupted; run the same command again to continue", file=sys.stderr)
         return 130
+    if budget is None:  # a time limit only: the curves run as far as the longest run got
+        budget = max(1, *(sum(r.config.counted(x) for x in r.records) for rs in results.values() for r in rs))
     summary = summarize(results, budget, published)
     write_json_atomic(args.out / "summary.json", summary)
     plot_median_curves({n: np.array([curve(r, budget) for r in rs]) for n, rs in results.items()},

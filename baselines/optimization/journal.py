@@ -13,12 +13,17 @@ A run folder holds:
     journals lack them and read as healthy), ``object_left_surface``, every metric of the env's
     ``info`` (``v`` [m/s], ``speed`` [m/s], ``omega`` [rad/s], ``max_roll``, ``max_pitch`` [rad],
     ``max_z``, ``z_std`` [m], ``displacement_x``, ``displacement_y`` [m], ``yaw_change`` [rad],
-    ``mean_active_modules``), ``reward_terms``, ``seed``, ``wall_time`` [s] (the evaluation's own)
-    and ``timestamp`` (Unix s).
+    ``mean_active_modules``), ``reward_terms``, ``seed``, ``wall_time`` [s] (the evaluation's own),
+    ``elapsed`` [s] (the run's clock when the line was journaled: wall time since the run started,
+    summed over its sessions; older journals lack it) and ``timestamp`` (Unix s).
 ``pending_batch.json``
     the batch being evaluated (its coordinates and the optimiser state right after it was
     asked), replaced atomically before each batch, removed when the run completes; with the
     journal it lets a killed run finish that batch without asking again.
+``next_batch.json``
+    the batch an optimiser that asks ahead (``hebo-feasible``, ``hebo-cmaes``) computed while the
+    pending batch ran; it becomes the pending batch when that one is told (a copy left behind by a
+    kill in between is recognised by its batch number and ignored).
 ``best.json``, ``evaluations.csv``, ``convergence.png``
     the best evaluation, the journal as a table sorted by ``i``, and the best reward so far
     against evaluations; rewritten at the end of every batch and at the end of the run.
@@ -50,6 +55,7 @@ from oripixel_gym.run_folder.files import RunFolderError, atomic_write, read_jso
 RUN_FILE = "run.json"
 JOURNAL_FILE = "journal.jsonl"
 PENDING_FILE = "pending_batch.json"
+NEXT_FILE = "next_batch.json"
 BEST_FILE = "best.json"
 CSV_FILE = "evaluations.csv"
 PLOT_FILE = "convergence.png"
@@ -79,8 +85,8 @@ def _plain(value: Any) -> Any:
 
 
 def evaluation_record(i: int, batch: int, params: np.ndarray, coords: np.ndarray, result: TrialResult,
-                      seed: int, wall_time: float) -> dict[str, Any]:
-    """The journal line of evaluation ``i``."""
+                      seed: int, wall_time: float, elapsed: float) -> dict[str, Any]:
+    """The journal line of evaluation ``i`` (``wall_time`` [s]: its own; ``elapsed`` [s]: the run's clock)."""
     info = result.info
     record: dict[str, Any] = {
         "i": int(i), "batch": int(batch),
@@ -90,7 +96,7 @@ def evaluation_record(i: int, batch: int, params: np.ndarray, coords: np.ndarray
     }
     record.update({name: _plain(info.get(name, INFO_DEFAULTS.get(name, 0.0))) for name in INFO_FIELDS})
     record["reward_terms"] = _plain(info.get("reward_terms", {}))
-    record.update(seed=int(seed), wall_time=float(wall_time), timestamp=time.time())
+    record.update(seed=int(seed), wall_time=float(wall_time), elapsed=float(elapsed), timestamp=time.time())
     return record
 
 
@@ -113,7 +119,8 @@ def checked_evaluation(record: dict[str, Any]) -> dict[str, Any]:
 
     What an optimiser is told or a resume relies on must be there and finite: ``batch`` and
     ``seed`` (integers >= 0; ``i`` is checked on every line read), ``x``, every parameter,
-    ``reward`` and ``J``; ``feasible`` and ``healthy`` are booleans. Metrics may be NaN (an
+    ``reward`` and ``J``; ``feasible`` and ``healthy`` are booleans; ``elapsed``, where present, a
+    finite number of seconds >= 0 (a time limit counts with it). Metrics may be NaN (an
     unhealthy trial keeps them as measured).
     """
     for name in ("batch", "seed"):
@@ -130,6 +137,8 @@ def checked_evaluation(record: dict[str, Any]) -> dict[str, Any]:
             raise ValueError(f"{name} must be a finite number, got {record.get(name)!r}")
     if not isinstance(record.get("feasible"), bool):
         raise ValueError(f"feasible must be true or false, got {record.get('feasible')!r}")
+    if "elapsed" in record and not (_is_finite(record["elapsed"]) and record["elapsed"] >= 0.0):
+        raise ValueError(f"elapsed must be a finite number of seconds >= 0, got {record['elapsed']!r}")
     record = {**record, **{name: record.get(name, default) for name, default in INFO_DEFAULTS.items()}}
     if not isinstance(record["healthy"], bool):
         raise ValueError(f"healthy must be true or false, got {record['healthy']!r}")
@@ -180,12 +189,17 @@ def best_record(records: Iterable[dict[str, Any]]) -> dict[str, Any] | None:
     return best
 
 
+def run_clock(records: Iterable[dict[str, Any]]) -> float:
+    """The run's clock [s] at its last journaled evaluation (0 if none; older journals count as 0)."""
+    return max((float(r.get("elapsed", 0.0)) for r in records), default=0.0)
+
+
 def best_so_far(records: list[dict[str, Any]]) -> np.ndarray:
     """Best reward after each evaluation, records in index order."""
     return np.maximum.accumulate(np.array([r["reward"] for r in records], dtype=float))
 
 
-CSV_COLUMNS = ("i", "batch", *PARAM_NAMES, "reward", *INFO_FIELDS, "seed", "wall_time", "timestamp")
+CSV_COLUMNS = ("i", "batch", *PARAM_NAMES, "reward", *INFO_FIELDS, "seed", "wall_time", "elapsed", "timestamp")
 
 
 def write_csv(records: list[dict[str, Any]], path: Path) -> None:

@@ -1,26 +1,32 @@
 """CMA-ES, random search, and :func:`make_optimizer`, the factory of every optimiser.
 
 All share the ask/tell interface of :class:`baselines.optimization.optimizer_base.Optimizer`; HEBO lives in
-:mod:`baselines.optimization.hebo_agent` (imported on demand: it loads torch).
+:mod:`baselines.optimization.hebo_agent` (the paper's), :mod:`baselines.optimization.workspace_hebo`
+(HEBO inside the IK workspace, asking ahead) and :mod:`baselines.optimization.portfolio` (that HEBO,
+then CMA-ES from its best), each imported on demand (they load torch).
 
 Determinism: for a given seed, the proposals depend only on what was observed, never on the
 global random state of the process: HEBO reseeds numpy and torch for each batch from
 ``(seed, batch number)`` and puts the global state back afterwards, CMA-ES runs on its own
 :class:`PrivateNumpyStream`, and random search draws evaluation ``i`` from
-``numpy.random.default_rng([seed, i])``.
+``numpy.random.default_rng([seed, i])``. The HEBO optimisers that ask ahead are told and asked in
+an order fixed by the run's layout, not by which simulation finishes first, so the journal of a
+seed does not depend on timing either.
 """
 
 from __future__ import annotations
 
-from contextlib import contextmanager
-from typing import Iterator
-
 import numpy as np
 
-from .optimizer_base import Optimizer
+from .feasibility import Workspace
+from .optimizer_base import Optimizer, PrivateNumpyStream
 from .space import SearchSpace
 
-OPTIMIZER_NAMES = ("hebo", "cmaes", "random")
+OPTIMIZER_NAMES = ("hebo", "cmaes", "random", "hebo-feasible", "hebo-cmaes")
+HEBO_OPTIMIZERS = ("hebo", "hebo-feasible", "hebo-cmaes")  # those with an initial design (``initial``)
+WORKSPACE_OPTIMIZERS = ("hebo-feasible", "hebo-cmaes")  # those that keep their suggestions in the IK workspace
+DEFAULT_INITIAL = 50  # hebo-feasible, hebo-cmaes: the paper's 50 random initial samples
+DEFAULT_HANDOVER = 300  # hebo-cmaes: suggestions HEBO makes before CMA-ES takes over
 
 
 class RandomSearch(Optimizer):
@@ -48,28 +54,6 @@ class RandomSearch(Optimizer):
 
     def restore(self, told, asked, state) -> None:
         self._drawn = sum(len(c) for c, _ in told) + (0 if asked is None else len(asked))
-
-
-class PrivateNumpyStream:
-    """A random stream of its own for code that draws from the global ``numpy.random`` (as ``cma`` does).
-
-    Inside :meth:`active` the global state is this stream's; on leaving, the stream keeps where it
-    got to and the process's global state is put back as it was.
-    """
-
-    def __init__(self, seed: int):
-        self._state = np.random.RandomState(seed).get_state()
-
-    @contextmanager
-    def active(self) -> Iterator[None]:
-        """Run a block on this stream, leaving the process's global random state untouched."""
-        outside = np.random.get_state()
-        np.random.set_state(self._state)
-        try:
-            yield
-        finally:
-            self._state = np.random.get_state()
-            np.random.set_state(outside)
 
 
 class CMAES(Optimizer):
@@ -119,6 +103,14 @@ class CMAES(Optimizer):
         values = np.clip(np.asarray(values, float), self.space.low, self.space.high)
         return (values - self.space.low) / (self.space.high - self.space.low)
 
+    def warm(self, coords: np.ndarray, costs: np.ndarray) -> None:
+        """Start the search at the best of these points instead of the box's centre (before the first ask)."""
+        import cma
+
+        best = np.clip(np.asarray(coords, float)[int(np.argmin(costs))], 0.0, 1.0)
+        with self._stream.active():
+            self._es = cma.CMAEvolutionStrategy(best, self._es.sigma0, self._es.opts)
+
     def restore(self, told, asked, state) -> None:
         """Replay: ask each generation again (same stream, same population), tell the journaled costs."""
         for coords, costs in told:
@@ -128,12 +120,30 @@ class CMAES(Optimizer):
             self.ask(len(asked))
 
 
-def make_optimizer(name: str, space: SearchSpace, seed: int, batch: int) -> Optimizer:
-    """The optimiser called ``name`` (one of :data:`OPTIMIZER_NAMES`)."""
+def make_optimizer(name: str, space: SearchSpace, seed: int, batch: int, *, initial: int | None = None,
+                   handover: int | None = None, workspace: Workspace | None = None) -> Optimizer:
+    """The optimiser called ``name`` (one of :data:`OPTIMIZER_NAMES`).
+
+    ``initial``: the HEBO optimisers' initial design (default: hebo HEBO's own, the others
+    :data:`DEFAULT_INITIAL`); ``handover``: hebo-cmaes's HEBO suggestions (default
+    :data:`DEFAULT_HANDOVER`); ``workspace``: the task's IK workspace, which hebo-feasible and
+    hebo-cmaes need.
+    """
+    if name in WORKSPACE_OPTIMIZERS and workspace is None:
+        raise ValueError(f"optimizer {name} needs the task's IK workspace (workspace=...)")
     if name == "hebo":
         from .hebo_agent import HEBOAgent
 
-        return HEBOAgent(space, seed, batch)
+        return HEBOAgent(space, seed, batch, rand_sample=initial)
+    if name == "hebo-feasible":
+        from .workspace_hebo import WorkspaceHEBO
+
+        return WorkspaceHEBO(space, seed, batch, workspace, DEFAULT_INITIAL if initial is None else initial)
+    if name == "hebo-cmaes":
+        from .portfolio import HEBOThenCMAES
+
+        return HEBOThenCMAES(space, seed, batch, workspace, DEFAULT_INITIAL if initial is None else initial,
+                             DEFAULT_HANDOVER if handover is None else handover)
     if name == "cmaes":
         return CMAES(space, seed, batch)
     if name == "random":

@@ -12,7 +12,16 @@ smaller); the best set of every complete run is then re-scored with the paper ph
 exists (:data:`oripixel_gym.PUBLISHED_TASK`), else the prototype's figures from the paper (smooth:
 20 mm/s along Y, 17 along X; rotation: 0.079 rad/s cw, 0.063 ccw).
 
-Writes ``OUT/table.md`` and ``OUT/table.json`` (medians over seeds, references, paper-physics
+A second reference row, "mirrored published", is the published set of the opposite direction on
+the same axis mapped onto the case by the surface's symmetry (:mod:`oripixel_gym.core.symmetry`:
+exact for X, through the top plates' poses for Y), scored in the same env.
+
+``--time`` gives every run the same wall time (the budget then defaults to none): the way to
+compare optimisers at equal cost. ``--warm-start published`` evaluates, first in every run, the
+published sets of the case's mode for the other directions mapped onto the case (never the case's
+own; :func:`baselines.optimization.warm_start.published_warm_start`).
+
+Writes ``OUT/table.md`` and ``OUT/table.json`` (medians and worst seeds, references, paper-physics
 re-scores, wall times, the best sets with psi in degrees too) and ``OUT/<case>/convergence.png``
 (median and range over seeds of the best reward against simulated trials).
 
@@ -20,6 +29,8 @@ Example (all cores; ``--backend ray --address auto`` for a cluster)::
 
     python -m baselines.optimization.paper_cases --out runs/paper-cases --seeds 0 1 2 --optimizers hebo random \\
         --budget 200 --cases fast-x+ fast-y- --rescore-physics paper
+    python -m baselines.optimization.paper_cases --out runs/equal-time --time 30m --optimizers hebo-cmaes hebo \\
+        random --initial 50 --seeds 0 1 2
 """
 
 from __future__ import annotations
@@ -37,6 +48,7 @@ import numpy as np
 from oripixel_gym.core.config import TrialConfig
 from oripixel_gym.core.cpg import PARAM_NAMES
 from oripixel_gym.core.published import PUBLISHED_PARAMS
+from oripixel_gym.core.symmetry import task_map
 from oripixel_gym.run_folder.lock import RunLockedError
 from oripixel_gym.sim.evaluation import BatchEvaluator
 
@@ -45,8 +57,17 @@ from .compare import curve, published_label
 from .journal import RUN_FILE, JournalError, params_vector, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
 from .plots import plot_median_curves
-from .run_config import INFEASIBLE_MODES, RunConfig, validate_execution
+from .run_config import (
+    DEFAULT_BUDGET,
+    INFEASIBLE_MODES,
+    RunConfig,
+    options_for,
+    parse_duration,
+    same_run,
+    validate_execution,
+)
 from .runner import OptimizationResult, create_run, load_run, resume
+from .warm_start import published_warm_start
 
 CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search needs 8 on y-, 12 on x+)
 # Rotation: 4.4 % of Table I's box is feasible for cw / ccw (5000 uniform points), so random search
@@ -92,23 +113,28 @@ def case_env(case: Case, physics: str) -> dict[str, Any]:
     return {"task": case.task, "mode": case.mode, "physics": physics, "cost_units": units}
 
 
-def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace) -> RunConfig:
+def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace, workers: int) -> RunConfig:
+    """The run of ``optimizer`` and ``seed`` on ``case`` that the command line ``args`` ask for."""
+    budget = args.budget if args.budget is not None or args.time is not None else DEFAULT_BUDGET
     cap = args.max_suggestions
-    if cap is None and args.infeasible != "count":
-        cap = case.cap_factor * args.budget
-    return RunConfig(env=case_env(case, args.physics), optimizer=optimizer,
-                     budget=args.budget, batch=args.batch, seed=seed, infeasible=args.infeasible,
-                     max_suggestions=cap).validated()
+    if cap is None and args.infeasible != "count" and budget is not None:
+        cap = case.cap_factor * budget
+    env = case_env(case, args.physics)
+    warm = published_warm_start(**env) if args.warm_start == "published" else None
+    options = options_for(optimizer, {"initial": args.initial, "handover": args.handover})
+    return RunConfig(env=env, optimizer=optimizer, budget=budget, time=args.time, batch=args.batch, seed=seed,
+                     infeasible=args.infeasible, max_suggestions=cap, warm_start=warm or None,
+                     **options).for_workers(workers).validated()
 
 
 def run_folder(out: Path, case: Case, optimizer: str, seed: int) -> Path:
     return out / case.name / f"{optimizer}-seed{seed}"
 
 
-def prepare(folder: Path, config: RunConfig) -> None:
+def prepare(folder: Path, config: RunConfig, batch_given: bool) -> None:
     """Create the run folder, or check that the one there is this run (``ValueError`` if not)."""
     if (folder / RUN_FILE).exists():
-        if load_run(folder) != config:
+        if not same_run(load_run(folder), config, batch_given):
             raise ValueError(f"out {str(folder)!r} holds a run with other settings; use another --out")
     else:
         create_run(folder, config)
@@ -125,23 +151,50 @@ def score_sets(env: dict[str, Any], params: list[np.ndarray], workers: int) -> l
         return [figures(r.info, r.reward) for r in evaluator.evaluate(params)]
 
 
-def reference(out: Path, case: Case, physics: Sequence[str], workers: int) -> dict[str, Any]:
-    """The published set's figures in this env for each physics (cached), or the prototype's."""
-    label = published_label(case.task, case.mode)
-    entry: dict[str, Any] = {"label": label, "prototype": None if case.prototype is None else
-                             {"metric": case.prototype[0], "value": case.prototype[1]}, "published": {}}
+OPPOSITE = {"x+": "x-", "x-": "x+", "y+": "y-", "y-": "y+"}
+
+
+def mirrored_published(case: Case) -> dict[str, Any] | None:
+    """The published set of the opposite direction on the case's axis mapped onto the case
+    (:func:`oripixel_gym.core.symmetry.task_map`), or None if the paper published none."""
+    opposite = OPPOSITE.get(case.task)
+    label = None if opposite is None else published_label(opposite, case.mode)
     if label is None:
+        return None
+    found = task_map(opposite, case.task)
+    return {"label": f"{label} mirrored", "isometry": found.isometry, "exact": found.exact,
+            "params": found.apply(PUBLISHED_PARAMS[(case.mode, label)])}
+
+
+def reference(out: Path, case: Case, physics: Sequence[str], workers: int) -> dict[str, Any]:
+    """The published set's figures in this env for each physics (cached), the mirrored published
+    set's (:func:`mirrored_published`), and the prototype's."""
+    label = published_label(case.task, case.mode)
+    mirrored = mirrored_published(case)
+    entry: dict[str, Any] = {"label": label, "prototype": None if case.prototype is None else
+                             {"metric": case.prototype[0], "value": case.prototype[1]}, "published": {},
+                             "mirrored": None}
+    if label is None and mirrored is None:
         return entry
     path = out / case.name / REFERENCE_FILE
     cached = read_json(path) if path.exists() else {}
-    params = PUBLISHED_PARAMS[(case.mode, label)]
-    for name in physics:
-        env = case_env(case, name)
-        if cached.get(name, {}).get("params") != params.tolist() or cached[name].get("env") != env:
-            cached[name] = {"env": env, "params": params.tolist(), **score_sets(env, [params], 1)[0]}
+    sets = {}
+    if label is not None:
+        sets[""] = PUBLISHED_PARAMS[(case.mode, label)]
+    if mirrored is not None:
+        sets["mirrored/"] = mirrored["params"]
+    for prefix, params in sets.items():
+        for name in physics:
+            env, key = case_env(case, name), prefix + name
+            if cached.get(key, {}).get("params") != params.tolist() or cached[key].get("env") != env:
+                cached[key] = {"env": env, "params": params.tolist(), **score_sets(env, [params], 1)[0]}
     path.parent.mkdir(parents=True, exist_ok=True)
     write_json_atomic(path, cached)
-    entry["published"] = cached
+    entry["published"] = {k: v for k, v in cached.items() if not k.startswith("mirrored/") and label is not None}
+    if mirrored is not None:
+        entry["mirrored"] = {"label": mirrored["label"], "isometry": mirrored["isometry"],
+                             "exact": mirrored["exact"], "params": mirrored["params"].tolist(),
+                             "figures": {k.split("/", 1)[1]: v for k, v in cached.items() if k.startswith("mirrored/")}}
     return entry
 
 
@@ -168,7 +221,7 @@ def _median(values: list[float]) -> float | None:
     return float(np.median(values)) if values else None
 
 
-def summarize_case(case: Case, runs: dict[str, dict[int, OptimizationResult]], budget: int,
+def summarize_case(case: Case, runs: dict[str, dict[int, OptimizationResult]],
                    ref: dict[str, Any], rescored: dict[str, dict[str, Any]] | None,
                    timings: dict[str, float], physics: str) -> dict[str, Any]:
     """One case's row of the table: per optimiser the best of each complete run (search physics),
@@ -193,7 +246,9 @@ def summarize_case(case: Case, runs: dict[str, dict[int, OptimizationResult]], b
         row["optimizers"][name] = {
             "seeds": seeds, "incomplete": sorted(set(by_seed) - set(done)),
             "median_reward": _median([s["reward"] for s in seeds]),
+            "worst_reward": min((s["reward"] for s in seeds), default=None),
             "median_metric": _median([s[case.metric] for s in seeds]),
+            "worst_metric": min((s[case.metric] for s in seeds), default=None),
             "median_rescore_metric": _median([s["rescore"][case.metric] for s in seeds if s["rescore"]]),
             "median_rescore_reward": _median([s["rescore"]["reward"] for s in seeds if s["rescore"]]),
             "median_wall_s": _median([s["wall_s"] for s in seeds if s["wall_s"] is not None]),
@@ -209,38 +264,45 @@ def _metric_text(case_metric: str, value: float | None) -> str:
 
 
 def format_markdown(table: dict[str, Any]) -> str:
-    """The table as markdown: medians per case and optimiser next to the references, then the best sets."""
+    """The table as markdown: per case and optimiser the median and worst seed next to the references
+    (published, mirrored published, prototype), then the best sets."""
     opts = table["optimizers"]
     search, paper = table["physics"], table["rescore_physics"]
-    head = ["case", "reference", f"published ({search})", f"published ({paper})"]
+    head = ["case", "reference", f"published ({search})", f"published ({paper})", f"mirrored published ({search})"]
     for name in opts:
-        head += [f"{name} median ({search})", f"{name} median ({paper} re-score)", f"{name} seeds"]
-    head += ["hebo >= published, per seed" if "hebo" in opts else "", "wall s / run (median)"]
-    lines = [f"Budget {table['budget']} simulated trials, batch {table['batch']}, infeasible={table['infeasible']}, "
+        head += [f"{name} median / worst ({search})", f"{name} median ({paper} re-score)", f"{name} seeds",
+                 f"{name} >= published, per seed"]
+    head.append("wall s / run (median)")
+    limits = (f"budget {table['budget']} simulated trials" if table["budget"] is not None else "no budget") + (
+        f", time {table['time']:g} s per run" if table.get("time") is not None else "")
+    lines = [f"{limits[0].upper() + limits[1:]}, batch {table['batch'] or 'auto'}, infeasible={table['infeasible']}, "
              f"search physics {search}. Figures: v along the task [mm/s] (fast, smooth), omega [rad/s] "
-             f"(rotation), of each run's best-reward set; median over the complete seeds.", "",
-             "| " + " | ".join(h for h in head if h) + " |", "|" + "---|" * len([h for h in head if h])]
+             f"(rotation), of each run's best-reward set; median and worst over the complete seeds. Mirrored "
+             f"published: the opposite direction's published set mapped by the surface's symmetry.", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for row in table["cases"]:
         ref, m = row["reference"], row["metric"]
         proto = ref["prototype"]
         ref_text = " / ".join(([f"published {ref['label']}"] if ref["label"] else [])
                               + ([f"prototype {_metric_text(proto['metric'], proto['value'])}"] if proto else [])) or "-"
-        pub = ref["published"]
+        pub, mirrored = ref["published"], ref.get("mirrored")
         cells = [row["case"], ref_text, _metric_text(m, pub.get(search, {}).get(m)) if pub else "-",
-                 _metric_text(m, pub.get(paper, {}).get(m)) if pub and paper else "-"]
+                 _metric_text(m, pub.get(paper, {}).get(m)) if pub and paper else "-",
+                 f"{_metric_text(m, mirrored['figures'][search][m])} ({mirrored['label']})"
+                 if mirrored and search in mirrored["figures"] else "-"]
         walls = []
         for name in opts:
             o = row["optimizers"].get(name)
             if o is None:
-                cells += ["-", "-", "0"]
+                cells += ["-", "-", "0", "-"]
                 continue
-            cells += [_metric_text(m, o["median_metric"]), _metric_text(m, o["median_rescore_metric"]),
-                      f"{len(o['seeds'])}" + (f" (+{len(o['incomplete'])} incomplete)" if o["incomplete"] else "")]
+            beats = o["beats_published"]
+            cells += [f"{_metric_text(m, o['median_metric'])} / {_metric_text(m, o['worst_metric'])}",
+                      _metric_text(m, o["median_rescore_metric"]),
+                      f"{len(o['seeds'])}" + (f" (+{len(o['incomplete'])} incomplete)" if o["incomplete"] else ""),
+                      "-" if beats is None else " ".join("yes" if b else "NO" for b in beats)]
             if o["median_wall_s"] is not None:
                 walls.append(f"{name} {o['median_wall_s']:.0f}")
-        if "hebo" in opts:
-            beats = row["optimizers"].get("hebo", {}).get("beats_published")
-            cells.append("-" if beats is None else " ".join("yes" if b else "NO" for b in beats))
         cells.append(", ".join(walls) or "-")
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "Best sets (the best complete run of the first optimiser per case, search physics):", "",
@@ -274,8 +336,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--optimizers", nargs="+", choices=OPTIMIZER_NAMES, default=["hebo", "random"],
                    help="optimisers (default: hebo random)")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
-    p.add_argument("--budget", type=int, default=200, help="simulated trials per run (default: 200)")
-    p.add_argument("--batch", type=int, default=8, help="suggestions per optimiser step (default: 8)")
+    p.add_argument("--budget", type=int, help=f"simulated trials per run (default: {DEFAULT_BUDGET}, "
+                                              "none with --time)")
+    p.add_argument("--time", type=parse_duration, metavar="DURATION",
+                   help="wall time per run, e.g. 30m (every optimiser gets the same; default: none)")
+    p.add_argument("--batch", type=int, help="suggestions per optimiser step (default: 4 x workers, fixed when a run "
+                                             "is created)")
+    p.add_argument("--initial", type=int, metavar="N",
+                   help="HEBO optimisers' initial design (default: hebo HEBO's own, hebo-feasible / hebo-cmaes 50)")
+    p.add_argument("--handover", type=int, metavar="N", help="hebo-cmaes: suggestions HEBO makes before CMA-ES")
+    p.add_argument("--warm-start", choices=("none", "published"), default="none",
+                   help="published: every run evaluates first the published sets of the other directions mapped "
+                        "onto its case by the surface's symmetries (default: none)")
     p.add_argument("--infeasible", choices=INFEASIBLE_MODES, default="free",
                    help="what an infeasible suggestion costs (default: free, the budget counts simulated trials; "
                         "see oripixel-optimize --help)")
@@ -309,7 +381,9 @@ def load_result(folder: Path) -> OptimizationResult | None:
 def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
     rescore_physics = None if args.rescore_physics == "none" else args.rescore_physics
     physics = [args.physics] + ([rescore_physics] if rescore_physics and rescore_physics != args.physics else [])
-    table: dict[str, Any] = {"budget": args.budget, "batch": args.batch, "infeasible": args.infeasible,
+    budget = args.budget if args.budget is not None or args.time is not None else DEFAULT_BUDGET
+    table: dict[str, Any] = {"budget": budget, "time": args.time, "batch": args.batch, "infeasible": args.infeasible,
+                             "warm_start": args.warm_start,
                              "physics": args.physics, "rescore_physics": rescore_physics,
                              "optimizers": list(args.optimizers), "seeds": list(args.seeds), "cases": []}
     for name in args.cases:
@@ -319,7 +393,8 @@ def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
             for seed in args.seeds:
                 folder = run_folder(args.out, case, opt, seed)
                 result = load_result(folder)
-                if result is not None and result.config != run_config(case, opt, seed, args):
+                if result is not None and not same_run(result.config, run_config(case, opt, seed, args, workers),
+                                                       args.batch is not None):
                     print(f"paper_cases: {folder} holds a run with other settings (e.g. an older cost_units); "
                           f"left out of the table", file=sys.stderr)
                 elif result is not None:
@@ -331,9 +406,11 @@ def write_table(args: argparse.Namespace, workers: int) -> dict[str, Any]:
         rescored = rescore(args.out, case, flat, rescore_physics, workers) if rescore_physics else None
         timings_path = args.out / case.name / TIMINGS_FILE
         timings = read_json(timings_path) if timings_path.exists() else {}
-        row = summarize_case(case, runs, args.budget, ref, rescored, timings, args.physics)
+        row = summarize_case(case, runs, ref, rescored, timings, args.physics)
         table["cases"].append(row)
-        curves = {opt: np.array([curve(r, args.budget) for r in by_seed.values()])
+        length = budget or max(1, *(sum(r.config.counted(x) for x in r.records) for rs in runs.values()
+                                    for r in rs.values()))
+        curves = {opt: np.array([curve(r, length) for r in by_seed.values()])
                   for opt, by_seed in runs.items() if by_seed}
         pub = ref["published"].get(args.physics)
         plot_median_curves(curves, args.out / case.name / "convergence.png",
@@ -349,11 +426,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         workers = validate_execution(args.workers, args.backend, args.address)
-        configs = {(name, opt, seed): run_config(CASES[name], opt, seed, args)
+        configs = {(name, opt, seed): run_config(CASES[name], opt, seed, args, workers)
                    for seed in args.seeds for name in args.cases for opt in args.optimizers}
         if not args.table_only:
             for (name, opt, seed), config in configs.items():
-                prepare(run_folder(args.out, CASES[name], opt, seed), config)
+                prepare(run_folder(args.out, CASES[name], opt, seed), config, args.batch is not None)
     except (ValueError, OSError) as exc:
         parser.error(cli_message(str(exc)))
     except JournalError as exc:

@@ -1,8 +1,14 @@
 """What defines an optimisation run (:class:`RunConfig`) and how it is executed.
 
-The run's own options (optimizer, budget, batch, seed, early_stop) are defined once, as the
-fields of :class:`RunConfig` with their default, valid range and help text; the env's settings
+The run's own options (optimizer, budget, time, batch, seed, early_stop, ...) are defined once, as
+the fields of :class:`RunConfig` with their default, valid range and help text; the env's settings
 are those of :mod:`oripixel_gym.core.config`. The command-line tools derive their options from both.
+
+A run stops at whichever comes first of its ``budget`` (evaluations, or simulated trials) and its
+``time`` (wall-clock seconds, counted as :mod:`baselines.optimization.runner` says); without a time
+the budget defaults to :data:`DEFAULT_BUDGET`, with one to no limit. ``batch`` defaults to
+:data:`BATCH_PER_WORKER` suggestions per worker, fixed (and stored in ``run.json``) when the run
+is created, so a resumed run keeps its batches on any machine.
 """
 
 from __future__ import annotations
@@ -10,15 +16,19 @@ from __future__ import annotations
 import importlib.util
 import math
 import os
+import re
 from dataclasses import asdict, dataclass, field, fields, replace
-from typing import Any, ClassVar, Sequence
+from pathlib import Path
+from typing import Any, Callable, ClassVar, Sequence
 
 import numpy as np
 
 from oripixel_gym.core.config import TRIAL_PARTS, EnvConfig, iter_settings
+from oripixel_gym.core.cpg import PARAM_NAMES
 
 from .backends import BACKEND_NAMES
-from .optimizers import OPTIMIZER_NAMES
+from .optimizers import DEFAULT_HANDOVER, HEBO_OPTIMIZERS, OPTIMIZER_NAMES
+from .space import SearchSpace
 
 # What a suggestion whose CPG leaves the IK workspace costs the run (see baselines.optimization.runner):
 # "count": it is journaled, told and counts towards the budget (the budget bounds suggestions);
@@ -27,6 +37,39 @@ from .optimizers import OPTIMIZER_NAMES
 INFEASIBLE_MODES = ("count", "free", "project")
 # Default cap on the suggestions of a run that counts simulated trials only, as a multiple of the budget.
 DEFAULT_CAP_FACTOR = 20
+DEFAULT_BUDGET = 200  # evaluations of a run without a time limit (with one: no limit)
+BATCH_PER_WORKER = 4  # default suggestions per batch and worker: the paper's 100 on 24 cores, 8 on 2
+
+
+DURATION = re.compile(r"(?:(\d+(?:\.\d*)?)h)?(?:(\d+(?:\.\d*)?)m)?(?:(\d+(?:\.\d*)?)s?)?")
+
+
+def parse_duration(text: str | float) -> float:
+    """Seconds [s] of a duration written ``90``, ``90s``, ``2.5m``, ``30m``, ``1h`` or ``1h30m`` (or a number of
+    seconds); ``ValueError`` naming the parameter otherwise."""
+    if isinstance(text, (int, float, np.integer, np.floating)) and not isinstance(text, bool):
+        seconds = float(text)
+    else:
+        match = DURATION.fullmatch(str(text).strip())
+        if match is None or not any(match.groups()):
+            raise ValueError(f"time must be a duration such as 90, 90s, 30m, 1h or 1h30m, got {text!r}")
+        hours, minutes, secs = (float(g) if g else 0.0 for g in match.groups())
+        seconds = 3600.0 * hours + 60.0 * minutes + secs
+    if not math.isfinite(seconds) or seconds <= 0.0:
+        raise ValueError(f"time must be a positive duration in seconds, got {text!r}")
+    return seconds
+
+
+
+# Run options that only some optimisers use, with those optimisers.
+OPTIMIZER_OPTIONS: dict[str, tuple[str, ...]] = {"initial": HEBO_OPTIMIZERS, "handover": ("hebo-cmaes",)}
+
+
+def options_for(optimizer: str, options: dict[str, Any]) -> dict[str, Any]:
+    """``options`` (run options by name) without those ``optimizer`` does not use (:data:`OPTIMIZER_OPTIONS`),
+    for commands that run several optimisers with one set of options."""
+    return {k: v for k, v in options.items() if optimizer in OPTIMIZER_OPTIONS.get(k, (optimizer,))}
+
 
 # OriPixel-v0 arguments a run may set: a trial's settings (what BatchEvaluator takes) but the
 # recording of trajectories; objects by their Table II name.
@@ -34,10 +77,12 @@ ENV_ARGUMENTS = tuple(name for name, _, _ in iter_settings(TRIAL_PARTS) if name 
 
 
 def run_option(default: Any, doc: str, *, low: int | None = None, choices: Sequence[str] | None = None,
-               metavar: str | None = None):
+               metavar: str | None = None, parse: Callable[[str], Any] = int, nargs: str | None = None):
     """A :class:`RunConfig` field carrying its help text and valid range (``low``: smallest
-    integer allowed) or ``choices``; ``metavar`` names the value on the command line."""
-    return field(default=default, metadata={"doc": doc, "low": low, "choices": choices, "metavar": metavar})
+    integer allowed) or ``choices``; ``metavar`` names the value on the command line, ``parse``
+    reads it (default: an integer), ``nargs`` as argparse takes it."""
+    return field(default=default, metadata={"doc": doc, "low": low, "choices": choices, "metavar": metavar,
+                                            "parse": parse, "nargs": nargs})
 
 
 @dataclass(frozen=True)
@@ -50,11 +95,20 @@ class RunConfig:
     """
 
     env: dict[str, Any]
-    optimizer: str = run_option("hebo", "black-box optimiser", choices=OPTIMIZER_NAMES)
-    budget: int = run_option(200, "number of evaluations, infeasible suggestions included (with --infeasible "
-                                  "free or project: of simulated trials)", low=1)
-    batch: int = run_option(8, "suggestions evaluated in parallel per optimiser step (cmaes: its population, "
-                               ">= 2)", low=1)
+    optimizer: str = run_option("hebo", "black-box optimiser: hebo (the paper's), hebo-feasible (HEBO inside the "
+                                        "IK workspace, its next batch computed while the last one runs), "
+                                        "hebo-cmaes (hebo-feasible, then CMA-ES from its best), cmaes, random",
+                                choices=OPTIMIZER_NAMES)
+    budget: int | None = run_option(None, "number of evaluations, infeasible suggestions included (with "
+                                          "--infeasible free or project: of simulated trials) (default: "
+                                          f"{DEFAULT_BUDGET}, no limit with --time)", low=1)
+    time: float | None = run_option(None, "wall-time limit of the run, e.g. 90, 90s, 30m, 1h; the run stops at the "
+                                          "first evaluation journaled past it, or at --budget if that comes first; "
+                                          "--resume continues the time left (default: none)",
+                                    parse=parse_duration, metavar="DURATION")
+    batch: int | None = run_option(None, "suggestions evaluated in parallel per optimiser step (cmaes: its "
+                                         f"population, >= 2) (default: {BATCH_PER_WORKER} x workers, fixed when "
+                                         "the run is created)", low=1)
     seed: int = run_option(0, "optimiser seed", low=0)
     early_stop: int | None = run_option(None, "stop when the best of the last WINDOW evaluations is no better "
                                               "than the best before them (default: never)", low=1, metavar="WINDOW")
@@ -64,9 +118,20 @@ class RunConfig:
     max_suggestions: int | None = run_option(None, "with --infeasible free/project: stop after this many "
                                                    f"suggestions even if the budget is not spent (default: "
                                                    f"{DEFAULT_CAP_FACTOR} x budget)", low=1, metavar="N")
+    initial: int | None = run_option(None, "HEBO optimisers: suggestions of the initial design (scrambled Sobol) "
+                                           "before the model (default: hebo 1 + free parameters, HEBO's own; "
+                                           "hebo-feasible, hebo-cmaes 50 inside the IK workspace, the paper's)",
+                                     low=2, metavar="N")
+    handover: int | None = run_option(None, "hebo-cmaes: suggestions HEBO makes before CMA-ES takes over from the "
+                                            f"best so far (default: {DEFAULT_HANDOVER})", low=1, metavar="N")
+    warm_start: list[dict[str, Any]] | None = run_option(
+        None, "run folders whose best sets, mapped onto this run's task by the surface's symmetries "
+              "(oripixel_gym.core.symmetry), are evaluated first (run.json keeps the sets)",
+        parse=Path, nargs="+", metavar="RUN_DIR")
 
     # Fields a run.json written before them may lack (read with their default).
-    OPTIONAL_FIELDS: ClassVar[tuple[str, ...]] = ("infeasible", "max_suggestions")
+    OPTIONAL_FIELDS: ClassVar[tuple[str, ...]] = ("infeasible", "max_suggestions", "time", "initial", "handover",
+                                                  "warm_start")
     # Env settings a run.json written before them may lack, with the value those runs used.
     OPTIONAL_ENV: ClassVar[dict[str, Any]] = {"cost_units": "si"}
 
@@ -91,11 +156,15 @@ class RunConfig:
         env["cost_units"] = trial.resolved_cost_units()
         if self.optimizer not in OPTIMIZER_NAMES:
             raise ValueError(f"optimizer must be one of {OPTIMIZER_NAMES}, got {self.optimizer!r}")
-        _check_option("budget", self.budget)
-        if self.optimizer == "cmaes":
-            _check_int("batch", self.batch, 2, "cmaes: the batch is its population size")
-        else:
-            _check_option("batch", self.batch)
+        time_limit = None if self.time is None else parse_duration(self.time)
+        budget = self.budget if self.budget is not None or time_limit is not None else DEFAULT_BUDGET
+        if budget is not None:
+            _check_option("budget", budget)
+        if self.batch is not None:
+            if self.optimizer in ("cmaes", "hebo-cmaes"):
+                _check_int("batch", self.batch, 2, f"{self.optimizer}: the batch is CMA-ES's population size")
+            else:
+                _check_option("batch", self.batch)
         _check_option("seed", self.seed)
         if self.early_stop is not None:
             _check_option("early_stop", self.early_stop)
@@ -103,19 +172,32 @@ class RunConfig:
             raise ValueError(f"infeasible must be one of {INFEASIBLE_MODES}, got {self.infeasible!r}")
         if self.max_suggestions is not None:
             _check_option("max_suggestions", self.max_suggestions)
-            if self.max_suggestions < self.budget:
-                raise ValueError(f"max_suggestions must be >= budget ({self.budget}), got {self.max_suggestions}")
-        return replace(self, env=env, budget=int(self.budget), batch=int(self.batch), seed=int(self.seed),
+            if budget is not None and self.max_suggestions < budget:
+                raise ValueError(f"max_suggestions must be >= budget ({budget}), got {self.max_suggestions}")
+        for name, users in OPTIMIZER_OPTIONS.items():
+            if getattr(self, name) is not None:
+                if self.optimizer not in users:
+                    raise ValueError(f"{name} is only used by optimizer {' or '.join(users)}, not {self.optimizer}")
+                _check_option(name, getattr(self, name))
+        warm = None if self.warm_start is None else checked_warm_start(self.warm_start, SearchSpace.for_env(**env))
+        return replace(self, env=env, budget=None if budget is None else int(budget), time=time_limit,
+                       batch=None if self.batch is None else int(self.batch), seed=int(self.seed),
                        early_stop=None if self.early_stop is None else int(self.early_stop),
-                       max_suggestions=None if self.max_suggestions is None else int(self.max_suggestions))
+                       max_suggestions=None if self.max_suggestions is None else int(self.max_suggestions),
+                       initial=None if self.initial is None else int(self.initial),
+                       handover=None if self.handover is None else int(self.handover), warm_start=warm)
 
-    def batch_size(self, k: int) -> int:
-        """Number of evaluations in batch ``k`` (the last one is cut by the budget)."""
-        return min(self.batch, self.budget - k * self.batch)
+    def for_workers(self, workers: int) -> "RunConfig":
+        """This config with its default batch fixed for ``workers`` parallel evaluations
+        (:data:`BATCH_PER_WORKER` each; at least 2, CMA-ES's smallest population)."""
+        if self.batch is not None:
+            return self
+        return replace(self, batch=max(2, BATCH_PER_WORKER * int(workers)))
 
     @property
-    def n_batches(self) -> int:
-        return math.ceil(self.budget / self.batch)
+    def n_warm(self) -> int:
+        """Number of warm-start sets, evaluated as batch 0 before the optimiser's first suggestion."""
+        return len(self.warm_start or ())
 
     @property
     def counts_simulated(self) -> bool:
@@ -123,12 +205,20 @@ class RunConfig:
         return self.infeasible != "count"
 
     @property
-    def cap(self) -> int:
+    def cap(self) -> int | None:
         """The most suggestions the run makes: the budget, or ``max_suggestions`` when only
-        simulated trials count."""
+        simulated trials count (None: no limit but the time)."""
         if not self.counts_simulated:
             return self.budget
-        return self.max_suggestions if self.max_suggestions is not None else DEFAULT_CAP_FACTOR * self.budget
+        if self.max_suggestions is not None:
+            return self.max_suggestions
+        return None if self.budget is None else DEFAULT_CAP_FACTOR * self.budget
+
+    @property
+    def fixed_layout(self) -> bool:
+        """True if every batch's size is known before any result: the budget counts every suggestion, or
+        there is none. Only then may an optimiser ask for a batch before the one before it is told."""
+        return not self.counts_simulated or (self.budget is None and self.max_suggestions is None)
 
     def counted(self, record: dict[str, Any]) -> int:
         """How much of the budget one journal record used: 1, or (counting simulated trials) 1 if
@@ -137,8 +227,14 @@ class RunConfig:
 
     def next_batch_size(self, start: int, used: int) -> int:
         """Size of the batch starting at evaluation ``start`` after ``used`` of the budget went:
-        the batch, cut so that the budget and the cap cannot be overrun (0: the run is over)."""
-        return max(0, min(self.batch, self.budget - used, self.cap - start))
+        the warm-start sets first (batch 0), then the batch, cut so that the budget and the cap
+        cannot be overrun (0: the run is over)."""
+        size = self.n_warm if start == 0 and self.n_warm else self.batch
+        if self.budget is not None:
+            size = min(size, self.budget - used)
+        if self.cap is not None:
+            size = min(size, self.cap - start)
+        return max(0, size)
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -152,6 +248,38 @@ class RunConfig:
         values = {f.name: data[f.name] for f in fields(cls) if f.name in data or f.name not in cls.OPTIONAL_FIELDS}
         values["env"] = {**cls.OPTIONAL_ENV, **data["env"]}
         return cls(**values)
+
+
+def checked_warm_start(sets: Sequence[Any], space: SearchSpace) -> list[dict[str, Any]]:
+    """Warm-start sets as run.json keeps them: ``{"params": {name: value}, "source": text or None}`` each,
+    from such dicts, a mapping of the 8 parameters or 8 numbers (``PARAM_NAMES`` order). ``ValueError``
+    naming the set and the parameter unless each lies in the search space (its fixed parameters
+    included, e.g. phi = pi in fast mode)."""
+    out = []
+    for k, entry in enumerate(sets):
+        source = entry.get("source") if isinstance(entry, dict) and "params" in entry else None
+        params = entry["params"] if isinstance(entry, dict) and "params" in entry else entry
+        try:
+            vector = np.array([params[n] for n in PARAM_NAMES] if isinstance(params, dict) else params, dtype=float)
+            if vector.shape != (len(PARAM_NAMES),) or not np.all(np.isfinite(vector)):
+                raise ValueError(f"not {len(PARAM_NAMES)} finite numbers")
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ValueError(f"warm_start set {k} must give the parameters {list(PARAM_NAMES)}: {exc}") from exc
+        inside = space.to_params(space.from_params(vector))
+        for i, name in enumerate(PARAM_NAMES):
+            if not math.isclose(inside[i], vector[i], rel_tol=1e-9, abs_tol=1e-12):
+                where = (f"fixed at {space.fixed[name]:.6g}" if name in space.fixed else
+                         f"in [{space.low[space.names.index(name)]:.6g}, {space.high[space.names.index(name)]:.6g}]")
+                raise ValueError(f"warm_start set {k} has {name} = {vector[i]:.6g}, the search space has it {where}")
+        out.append({"params": dict(zip(PARAM_NAMES, inside.tolist())),
+                    "source": None if source is None else str(source)})
+    return out
+
+
+def same_run(stored: RunConfig, wanted: RunConfig, batch_given: bool) -> bool:
+    """True if the stored run is the one ``wanted`` describes; without a batch given, the batch the
+    stored run fixed when it was created is its own (it may have been made with other workers)."""
+    return stored == (wanted if batch_given else replace(wanted, batch=stored.batch))
 
 
 def run_option_fields() -> dict[str, Any]:

@@ -115,7 +115,7 @@ def hebo_fingerprint() -> dict[str, Any]:
         lines = [json.loads(line) for line in (out / "journal.jsonl").read_text().splitlines()]
     lines.sort(key=lambda line: (line.get("i", -1), json.dumps(line, sort_keys=True)))  # workers finish in any order
     for line in lines:
-        for key in ("wall_time", "timestamp"):
+        for key in ("wall_time", "elapsed", "timestamp"):
             line.pop(key, None)
     return {"journal": digest(lines), "n": len(lines), "rewards_hex": [float(r["reward"]).hex() for r in lines
                                                                         if "reward" in r]}
