@@ -79,7 +79,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     ## Arguments
     The hardware's, as ``OriPixelReal-v0``: ``port``, ``pose_source``, ``calibration``,
     ``stale_after`` [s], ``pose_timeout`` [s], ``rest_time`` [s], ``bus_retries``,
-    ``control_rate`` [Hz, default 20]. The goal env's own (``GoalConfig``) with
+    ``control_rate`` [Hz, default 20], ``log_dir`` (one ``.npz`` per episode: its periods' tick logs and
+    streamed poses on one clock, as ``OriPixelReal-v0`` writes them). The goal env's own (``GoalConfig``) with
     ``OriPixelGoal-v0``'s meaning and defaults: ``decision_period``, ``max_time``, ``base_params``,
     ``residual_scale``, ``fixed_task``, ``transition``, ``goal_distance_range``,
     ``goal_yaw_range``, ``success_distance``, ``success_yaw`` and the reward weights. From
@@ -104,7 +105,7 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     def __init__(self, port: str, pose_source: str | PoseSource = "udp://0.0.0.0:51001",
                  calibration: str | Path | Calibration | None = None, stale_after: float = DEFAULT_STALE_AFTER,
                  pose_timeout: float = 10.0, rest_time: float = 0.5, bus_retries: int = 2,
-                 control_rate: float = C.HARDWARE_CONTROL_RATE, **kwargs):
+                 control_rate: float = C.HARDWARE_CONTROL_RATE, log_dir: str | Path | None = None, **kwargs):
         self.goal_config, kwargs = goal_arguments(kwargs, ENV_ID, TRIAL_PARTS, NOT_REAL_GOAL_ARGUMENTS)
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
         self.task = GoalTask(self.goal_config, self.config)
@@ -113,6 +114,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         self.schedule = CommandSchedule(SurfaceLayout.from_config(self.config), tick, self.goal_config.transition)
         self.episode = GoalEpisode(self.task, self)
         self._pose: PoseSample | None = None  # the object's pose at the end of the last period (or at reset)
+        self.log_dir = Path(log_dir) if log_dir is not None else None
+        self._episode, self._period_logs = 0, []  # the episodes logged, the tick logs of this one's periods
         self._open_hardware(port, pose_source, calibration, stale_after, pose_timeout, rest_time, bus_retries,
                             self.env_config.trial.control_rate)
 
@@ -120,6 +123,7 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         options = checked_reset_options(options, GOAL_OPTIONS)
+        self._save_log()  # an episode left unfinished
         self._pose = self._settle(self.env_config.trial.settle)
         start = Context(self.obj, self.config.friction, (float(self._pose.pos[0]), float(self._pose.pos[1])),
                         yaw_of(self._pose.quat))
@@ -127,10 +131,35 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         return self.episode.begin(start, self.np_random, options)
 
     def step(self, action):
-        return self.episode.step(action)
+        observation, reward, terminated, truncated, info = self.episode.step(action)
+        if terminated or truncated:
+            self._save_log()
+        return observation, reward, terminated, truncated, info
 
     def _end_episode(self) -> None:
         self.episode.end()
+        self._save_log()
+
+    def _save_log(self) -> None:
+        """With ``log_dir``: the episode's periods as one ``episode_NNNN.npz``, as ``OriPixelReal-v0`` writes
+        it (the tick logs one after the other, times from the first period's tick 0 deadline)."""
+        if self.log_dir is None or not self._period_logs:
+            return
+        logs, self._period_logs = self._period_logs, []
+        t0 = logs[0].t0
+        arrays = [log.as_arrays(self.calibration) for log in logs]
+        merged = {key: np.concatenate([a[key] for a in arrays]) for key in arrays[0] if key != "servo_ids"}
+        for key in ("scheduled", "start", "end"):
+            merged[key] = np.concatenate([a[key] + (log.t0 - t0) for a, log in zip(arrays, logs)])
+        merged["tick"] = np.arange(len(merged["tick"]))
+        samples = self.poses.between(t0, logs[-1].t0 + len(logs[-1].ticks) * logs[-1].period)
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        np.savez_compressed(self.log_dir / f"episode_{self._episode:04d}.npz", period=logs[0].period,
+                            servo_ids=arrays[0]["servo_ids"], **merged,
+                            stream_t=np.array([s.t - t0 for s in samples]),
+                            stream_pos=np.array([s.pos for s in samples]).reshape(-1, 3),
+                            stream_quat=np.array([s.quat for s in samples]).reshape(-1, 4))
+        self._episode += 1
 
     # --- how a period runs on the hardware (the goal step's PeriodRunner; safety is HardwareEnv's) --
     steps_per_tick = 1  # the schedule's clock is the control tick
@@ -148,6 +177,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
         """``n_ticks`` ticks of the scheduled commands, and the poses streamed until the period's end."""
         log, samples = self.loop.run_streamed(period_command(self.schedule.period_targets(n_ticks), self.loop.rate,
                                                              n_ticks), n_ticks)
+        if self.log_dir is not None:
+            self._period_logs.append(log)
         self.schedule.advance(n_ticks)
         self._pose = end = samples[-1]
         pos, quat = np.array([s.pos for s in samples]), np.array([s.quat for s in samples])
