@@ -54,3 +54,23 @@ def test_bad_arguments_exit_2_before_anything(tmp_path, capsys):
         code = exc.code
     assert code == 2 and "--budget must be an integer >= 1" in capsys.readouterr().err
     assert not paper_cases.run_folder(out, CASES["fast-x+"], "random", 0).exists()
+
+
+def test_equal_time_runs_warm_started_from_the_mirrored_published_sets(tmp_path):
+    """fast-x-, 1 s of random search per seed: the run first evaluates the published X+ set mirrored onto
+    x- (the exact symmetry), which runs as fast as X+ on x+; the table shows it as the mirrored reference."""
+    out = tmp_path / "cases"
+    args = ["--out", str(out), "--cases", "fast-x-", "--seeds", "0", "--optimizers", "random", "--time", "1s",
+            "--warm-start", "published", "--rescore-physics", "none", "--workers", "2", "--no-progress"]
+    assert main(args) == 0
+    row = json.loads((out / "table.json").read_text())["cases"][0]
+    mirrored = row["reference"]["mirrored"]
+    assert mirrored["label"] == "X+ mirrored" and mirrored["exact"] and mirrored["isometry"] == "mirror x -> -x"
+    run = paper_cases.run_folder(out, CASES["fast-x-"], "random", 0)
+    warm = json.loads((run / "run.json").read_text())["config"]["warm_start"]
+    assert warm[0]["source"] == "published fast X+ (x+, mirror x -> -x)"
+    lines = [json.loads(line) for line in (run / "journal.jsonl").read_text().splitlines()]
+    first = next(line for line in lines if line["i"] == 0)
+    assert first["batch"] == 0
+    assert mirrored["figures"]["fast"]["v"] == first["v"] > 0.02  # the mirrored set, scored twice the same
+    assert "mirrored published (fast)" in (out / "table.md").read_text()

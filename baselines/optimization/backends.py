@@ -1,7 +1,9 @@
 """Where a batch of parameter sets is evaluated: this machine's threads, or a Ray cluster.
 
 A backend's :meth:`evaluate` yields ``(position, TrialResult, wall_time [s])`` as each
-evaluation finishes, so the run can journal it at once. Both backends run
+evaluation finishes, so the run can journal it at once; :meth:`cancel` drops the evaluations of the
+batch that have not started (a run at its time limit), and :meth:`evaluate` then ends once the
+running ones are yielded. Both backends run
 :class:`oripixel_gym.sim.evaluation.BatchEvaluator`, whose results equal sequential
 ``OriPixel-v0.step`` calls bit for bit; infeasible parameter sets come back without simulation.
 """
@@ -26,6 +28,9 @@ class Backend(Protocol):
     def evaluate(self, params: Sequence[np.ndarray]) -> Iterator[tuple[int, TrialResult, float]]:
         """Evaluate every parameter set; yield (position in ``params``, result, wall time [s]) as each finishes."""
 
+    def cancel(self) -> None:
+        """Drop the evaluations of the current :meth:`evaluate` that have not started."""
+
     def close(self) -> None:
         """Release threads, processes or the cluster connection."""
 
@@ -40,6 +45,7 @@ class LocalBackend:
     def __init__(self, env_kwargs: dict[str, Any], workers: int):
         self.evaluator = BatchEvaluator(workers=workers, **env_kwargs)
         self._feeders = ThreadPoolExecutor(max_workers=self.evaluator.workers, thread_name_prefix="oripixel-feed")
+        self._futures: list = []
 
     def _one(self, params: np.ndarray) -> tuple[TrialResult, float]:
         start = time.perf_counter()
@@ -48,16 +54,22 @@ class LocalBackend:
 
     def evaluate(self, params: Sequence[np.ndarray]) -> Iterator[tuple[int, TrialResult, float]]:
         futures = {self._feeders.submit(self._one, p): j for j, p in enumerate(params)}
+        self._futures = list(futures)
         pending = set(futures)
         try:
             while pending:
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in sorted(done, key=futures.get):
-                    result, wall = future.result()
-                    yield futures[future], result, wall
+                    if not future.cancelled():
+                        result, wall = future.result()
+                        yield futures[future], result, wall
         finally:
             for future in pending:
                 future.cancel()
+
+    def cancel(self) -> None:
+        for future in self._futures:
+            future.cancel()  # only those not started
 
     def close(self) -> None:
         self._feeders.shutdown(wait=True, cancel_futures=True)
@@ -102,19 +114,26 @@ class RayBackend:
                 ray.init(address=address, configure_logging=False)
         self._task = ray.remote(num_cpus=1)(evaluate_on_worker)
         self._env = ray.put(env_kwargs)
+        self._pending: list = []
 
     def evaluate(self, params: Sequence[np.ndarray]) -> Iterator[tuple[int, TrialResult, float]]:
         refs = {self._task.remote(self._env, np.asarray(p, float)): j for j, p in enumerate(params)}
-        pending = list(refs)
+        self._pending = list(refs)
         try:
-            while pending:
-                done, pending = self._ray.wait(pending, num_returns=1)
+            while self._pending:
+                done, self._pending = self._ray.wait(self._pending, num_returns=1)
                 for ref in done:
                     result, wall = self._ray.get(ref)
                     yield refs[ref], result, wall
         finally:
-            for ref in pending:
+            for ref in self._pending:
                 self._ray.cancel(ref)
+
+    def cancel(self) -> None:
+        """Drop every evaluation not finished yet (Ray cannot tell those that started)."""
+        for ref in self._pending:
+            self._ray.cancel(ref)
+        self._pending = []
 
     def close(self) -> None:
         if self._owns_connection and self._ray.is_initialized():

@@ -66,6 +66,20 @@ def add_env_options(p: argparse.ArgumentParser) -> None:
     add_arguments(p.add_argument_group("environment (OriPixel-v0 arguments)"), cli_setting_names())
 
 
+def argument_type(parse):
+    """``parse`` as an argparse type: its ``ValueError`` message becomes the option's error."""
+    if parse is int:
+        return int
+
+    def convert(text: str):
+        try:
+            return parse(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from exc
+
+    return convert
+
+
 def add_run_options(group: argparse.ArgumentParser | argparse._ArgumentGroup,
                     names: Sequence[str] = RUN_OPTIONS) -> None:
     """One option per :class:`RunConfig` field in ``names``, with its help text and default; each
@@ -77,7 +91,7 @@ def add_run_options(group: argparse.ArgumentParser | argparse._ArgumentGroup,
         if meta["choices"] is not None:
             group.add_argument(option_name(name), choices=meta["choices"], help=help_text)
         else:
-            group.add_argument(option_name(name), type=meta["parse"], nargs=meta["nargs"],
+            group.add_argument(option_name(name), type=argument_type(meta["parse"]), nargs=meta["nargs"],
                                metavar=meta["metavar"] or name.upper(), help=help_text)
 
 

@@ -52,7 +52,7 @@ from oripixel_gym.core.symmetry import task_map
 from oripixel_gym.run_folder.lock import RunLockedError
 from oripixel_gym.sim.evaluation import BatchEvaluator
 
-from .cli import add_execution_options, cli_message
+from .cli import add_execution_options, argument_type, cli_message
 from .compare import curve, published_label
 from .journal import RUN_FILE, JournalError, params_vector, read_json, write_json_atomic
 from .optimizers import OPTIMIZER_NAMES
@@ -338,7 +338,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="optimiser seeds (default: 0 1 2)")
     p.add_argument("--budget", type=int, help=f"simulated trials per run (default: {DEFAULT_BUDGET}, "
                                               "none with --time)")
-    p.add_argument("--time", type=parse_duration, metavar="DURATION",
+    p.add_argument("--time", type=argument_type(parse_duration), metavar="DURATION",
                    help="wall time per run, e.g. 30m (every optimiser gets the same; default: none)")
     p.add_argument("--batch", type=int, help="suggestions per optimiser step (default: 4 x workers, fixed when a run "
                                              "is created)")

@@ -20,10 +20,11 @@ projected point (``projected`` True in its line).
 Time (``RunConfig.time``): the run's clock is the wall time of its sessions, summed: each journal
 line carries it (``elapsed``), and a resumed run's clock starts at the last line's, so the time
 between that line and an interruption is not charged (its work is redone). The run is complete
-once an evaluation is journaled at or after the limit; that is the run's last evaluation, the
-batch's evaluations still running are abandoned (never journaled) and the run's outputs say
-``complete``. A run thus overruns its limit by less than one trial plus the suggestion step under
-way, and a resumed run continues exactly the time left.
+once an evaluation is journaled at or after the limit: the batch's evaluations that have not
+started are dropped (never evaluated), those running are journaled as they finish, nothing more
+is asked, and the run's outputs say ``complete`` and ``timed_out``. A run thus overruns its limit
+by less than one trial plus the suggestion step under way, and a resumed run continues exactly
+the time left.
 
 Overlap: an optimiser that asks ahead (``hebo-feasible``, ``hebo-cmaes`` while HEBO suggests; see
 :meth:`~baselines.optimization.optimizer_base.Optimizer.asks_ahead`) is asked for batch k + 1 on a thread
@@ -668,7 +669,7 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
                     for j, result, wall in results:
                         bar.add(loop.record(batch, j, result, wall))
                         if loop.timed_out:
-                            break
+                            backend.cancel()  # the running evaluations still come and are journaled
             finally:
                 if ahead is not None:
                     ahead.result()  # the optimiser is told only once its step is done (also when interrupted)

@@ -78,11 +78,13 @@ def warm_start_sets(run_dirs: Sequence[str | os.PathLike], top: int = WARM_TOP, 
 
 def published_warm_start(**env_kwargs: Any) -> list[dict[str, Any]]:
     """The published sets of the same mode for the other directions, mapped onto the task of
-    ``env_kwargs`` (never the task's own published set)."""
+    ``env_kwargs`` (never the task's own published set), those of the task's axis first (mirror
+    images: exact for X)."""
     config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
     mode, task = config.trial.resolved_weights()[1], config.trial.task
     sets = []
-    for (set_mode, label), params in PUBLISHED_PARAMS.items():
+    published = sorted(PUBLISHED_PARAMS.items(), key=lambda item: PUBLISHED_TASK[item[0][1]][0] != task[0])
+    for (set_mode, label), params in published:
         if set_mode == mode and PUBLISHED_TASK[label] != task:
             entry = mapped_set(params, PUBLISHED_TASK[label], f"published {mode} {label}", **env_kwargs)
             if entry is not None:
