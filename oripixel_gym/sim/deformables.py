@@ -84,8 +84,11 @@ class ClothSimulator(SurfaceSimulator):
     def object_pose(self):
         return cloth_pose(self._rest_centred, self.vertices())
 
-    def _stepped_pose(self):
-        return self.object_pose()
+    records_qpos = True
+
+    def _stepped_poses(self, sensordata, qpos):
+        poses = [cloth_pose(self._rest_centred, self._rest + q[self._vq].reshape(-1, 3)) for q in qpos]
+        return np.array([p for p, _ in poses]).reshape(-1, 3), np.array([r for _, r in poses]).reshape(-1, 4)
 
     def contact_ratio(self) -> np.ndarray:
         lay = self.layout

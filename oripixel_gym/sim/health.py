@@ -39,7 +39,7 @@ SPEED_WINDOW = 0.01  # s, object speed is measured over windows this long (conta
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:
     """MuJoCo's warning counters (one per ``mjtWarning``)."""
-    return np.array([w.number for w in data.warning], dtype=np.int64)
+    return data.warning.number.astype(np.int64)
 
 
 def warning_problem(before: np.ndarray, after: np.ndarray) -> str | None:

@@ -4,9 +4,11 @@ The CPG is open loop in time, so every servo target of a trial is computed up fr
 vectorised IK pass over all roles and instants. Module activation is closed loop: at each control
 tick (``control_rate`` Hz) the object's pose gives every module's contact ratio, and the chunk of
 physics steps up to the next tick is driven with the precomputed targets of the active modules.
-The settled state of an object start pose is computed once per simulator and reused. Every
-trial is checked for simulation health (:mod:`oripixel_gym.sim.health`); a trial that went
-non-physical carries the reason in :attr:`TrialRecord.problem`.
+A chunk's targets are known when it starts, so its physics steps run in C (``mujoco.rollout``,
+which records the sensors after every step) with no Python per step. The settled state of an
+object start pose is computed once per simulator and reused. Every trial is checked for
+simulation health (:mod:`oripixel_gym.sim.health`); a trial that went non-physical carries the
+reason in :attr:`TrialRecord.problem`.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 import mujoco
+import mujoco.rollout
 import numpy as np
 
 from ..core import constants as C
@@ -38,6 +41,9 @@ from .health import (
 from .model import build_model, hold_command_history
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
+ROLLOUT_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS  # what mujoco.rollout starts from (and records)
+ROLLOUT_CONTROL = int(mujoco.mjtState.mjSTATE_CTRL)
+_THREAD = threading.local()  # .rollout: each thread's mujoco.rollout.Rollout (no pool: it runs on that thread)
 
 # The servo targets (last - first, nu) [rad] of a control tick's physics steps first .. last - 1, for the
 # object at centre (3,) [m] / quat (4,) at the tick: tick_controls(tick, first, last, centre, quat).
@@ -155,9 +161,12 @@ class SurfaceSimulator:
         """Object centre (3,) [m] and orientation quaternion (4,) from the pose sensors."""
         return self.data.sensordata[:3].copy(), self.data.sensordata[3:7].copy()
 
-    def _stepped_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """The pose recorded after each physics step (views; the caller copies them)."""
-        return self.data.sensordata[:3], self.data.sensordata[3:7]
+    records_qpos = False  # whether :meth:`_stepped_poses` needs every step's qpos (else the sensors suffice)
+
+    def _stepped_poses(self, sensordata: np.ndarray, qpos: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """The object's centre (n, 3) [m] and quaternion (n, 4) from the sensor values (n, nsensordata)
+        and, with :attr:`records_qpos`, the qpos (n, nq) recorded after each of n physics steps."""
+        return np.ascontiguousarray(sensordata[:, :3]), np.ascontiguousarray(sensordata[:, 3:7])
 
     def _place_object(self, start_xy: tuple[float, float], start_yaw: float) -> None:
         """Release the object above the rest-pose plates at ``start_xy`` [m], turned by ``start_yaw`` [rad]."""
@@ -210,28 +219,63 @@ class SurfaceSimulator:
 
         At every tick: the object's pose (:meth:`object_pose`), the constraints observed (only while
         the object is over the surface, a fall off it being physics, unless ``watch_off_surface``),
-        and ``tick_controls`` gives the servo targets of the tick's steps; then per physics step: the
-        targets, ``mj_step``, the object's pose (:meth:`_stepped_pose`) and, every ``1 / frame_rate``
-        s of the episode (``steps_before``: its physics steps before these), ``frame_callback(data)``.
+        and ``tick_controls`` gives the servo targets of the tick's steps; then the steps
+        (:meth:`_step_controls`) and, every ``1 / frame_rate`` s of the episode (``steps_before``: its
+        physics steps before these), ``frame_callback(data)`` after the step that ends a frame.
         Returns the object's centre (n_steps, 3) [m] and quaternion (n_steps, 4) after every step.
         """
         m, d = self.model, self.data
         steps_per_frame = max(1, int(round(1.0 / (frame_rate * m.opt.timestep))))
-        pos = np.empty((n_steps, 3))
-        quat = np.empty((n_steps, 4))
+        sensordata = np.empty((n_steps, m.nsensordata))
+        states = np.empty((n_steps, mujoco.mj_stateSize(m, ROLLOUT_STATE))) if self.records_qpos else None
         for tick, first in enumerate(range(0, n_steps, per_tick)):
             last = min(first + per_tick, n_steps)
             centre, q = self.object_pose()
             if watch_off_surface or over_surface(self.config, centre):
                 constraints.observe(d)
             controls = tick_controls(tick, first, last, centre, q)
-            for i, k in enumerate(range(first, last)):
+            start = first
+            while start < last:
+                end = last
+                if frame_callback is not None:  # up to the step that ends the next frame
+                    end = min(last, start + (-(steps_before + start)) % steps_per_frame + 1)
+                self._step_controls(controls[start - first:end - first], sensordata[start:end],
+                                    None if states is None else states[start:end])
+                if frame_callback is not None and (steps_before + end - 1) % steps_per_frame == 0:
+                    frame_callback(d)
+                start = end
+        return self._stepped_poses(sensordata, None if states is None else states[:, 1:1 + m.nq])
+
+    def _step_controls(self, controls: np.ndarray, sensordata: np.ndarray, states: np.ndarray | None) -> None:
+        """``len(controls)`` physics steps, servo targets ``controls[i]`` at step i, in one ``mujoco.rollout``
+        on this thread (the GIL released); writes the sensor values (and, given ``states``, the
+        ``mjSTATE_FULLPHYSICS`` state) after every step into ``sensordata`` (``states``).
+
+        The rollout clears MuJoCo's warning counters and stops stepping at a warning: the counters
+        are put back, and steps that raised one are stepped again from where they began, one
+        ``mj_step`` at a time, as the physics did it (an automatic reset included).
+        """
+        m, d = self.model, self.data
+        state = np.empty((1, mujoco.mj_stateSize(m, ROLLOUT_STATE)))
+        mujoco.mj_getState(m, d, state[0], ROLLOUT_STATE)
+        warmstart = d.qacc_warmstart.copy()
+        warnings = d.warning.number.copy()
+        n = len(controls)
+        if not hasattr(_THREAD, "rollout"):
+            _THREAD.rollout = mujoco.rollout.Rollout(nthread=0)
+        _THREAD.rollout.rollout([m], [d], state, controls, control_spec=ROLLOUT_CONTROL, skip_checks=True, nstep=n,
+                                initial_warmstart=warmstart, state=states, sensordata=sensordata)
+        raised = np.count_nonzero(d.warning.number)
+        d.warning.number[:] = warnings
+        if raised:
+            mujoco.mj_setState(m, d, state[0], ROLLOUT_STATE)
+            d.qacc_warmstart[:] = warmstart
+            for i in range(n):
                 d.ctrl[:] = controls[i]
                 mujoco.mj_step(m, d)
-                pos[k], quat[k] = self._stepped_pose()
-                if frame_callback is not None and (steps_before + k) % steps_per_frame == 0:
-                    frame_callback(d)
-        return pos, quat
+                sensordata[i] = d.sensordata
+                if states is not None:
+                    mujoco.mj_getState(m, d, states[i], ROLLOUT_STATE)
 
     # --- one trial -------------------------------------------------------------------------------
     def run_trial(

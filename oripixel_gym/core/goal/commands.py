@@ -83,18 +83,24 @@ class Segment:
         roles = command.plan.roles
         self._group_phase = group_phases(command.params, roles) + self.anchor_phase
         self._azimuth = np.array([r.azimuth for r in roles])
+        self._last_targets: tuple[int, int, np.ndarray] | None = None  # the workspace check's, for the period
 
     def phase(self, k: int) -> float:
         """Group-0 phase [rad] (not wrapped) at step ``k``."""
         return self.anchor_phase + TWO_PI * self.f * (k - self.anchor_step) * self.dt
 
     def role_targets(self, k0: int, k1: int) -> np.ndarray:
-        """Leg angles (k1 - k0, n_roles, 3) [rad] of every role at steps k0 .. k1 - 1 (NaN outside the workspace)."""
+        """Leg angles (k1 - k0, n_roles, 3) [rad] of every role at steps k0 .. k1 - 1 (NaN outside the
+        workspace; the same array for the same steps asked twice in a row: do not modify)."""
+        if self._last_targets is not None and self._last_targets[:2] == (k0, k1):
+            return self._last_targets[2]
         if self.command.rest:
-            return np.full((k1 - k0, len(self._azimuth), 3), C.SETTLE_LEG_ANGLE)
-        t = np.arange(k0 - self.anchor_step, k1 - self.anchor_step) * self.dt
-        height, inclination = cpg_height_inclination(self.command.params, t, self._group_phase)
-        theta, _ = canfield_ik(height, inclination, self._azimuth)
+            theta = np.full((k1 - k0, len(self._azimuth), 3), C.SETTLE_LEG_ANGLE)
+        else:
+            t = np.arange(k0 - self.anchor_step, k1 - self.anchor_step) * self.dt
+            height, inclination = cpg_height_inclination(self.command.params, t, self._group_phase)
+            theta, _ = canfield_ik(height, inclination, self._azimuth)
+        self._last_targets = (k0, k1, theta)
         return theta
 
     def module_targets(self, targets: np.ndarray, centre_xy: np.ndarray, yaw: float) -> tuple[np.ndarray, np.ndarray]:
@@ -174,8 +180,13 @@ class CommandSchedule:
         self.obj = obj
         self.k, self.segment, self.previous = 0, None, None
         self.blend_start = self.blend_end = 0
+        self._feasible: tuple[Segment | None, Segment] | None = None  # (running then, segment) last found feasible
 
     def _segment(self, command: CPGCommand) -> Segment:
+        if self._feasible is not None:  # the segment the workspace check built for this command, now
+            running, segment = self._feasible
+            if running is self.segment and segment.anchor_step == self.k and command.same_as(segment.command):
+                return segment
         task = Task("closed-loop", command.plan, None, 0)
         controller = CPGController(command.params, task, self.layout, self.obj)
         phase = 0.0 if self.segment is None else self.segment.phase(self.k) % TWO_PI
@@ -185,7 +196,10 @@ class CommandSchedule:
         """True if every role's targets stay inside the IK workspace over the next ``n_steps`` steps."""
         running = self.segment is not None and command.same_as(self.segment.command)
         segment = self.segment if running else self._segment(command)
-        return bool(np.isfinite(segment.role_targets(self.k, self.k + n_steps)).all())
+        ok = bool(np.isfinite(segment.role_targets(self.k, self.k + n_steps)).all())
+        if ok and not running:
+            self._feasible = (self.segment, segment)
+        return ok
 
     def fit_command(self, base: np.ndarray, proposed: np.ndarray, plan: MotionPlan, n_steps: int) -> tuple[CPGCommand, CommandFit]:
         """The command closest to ``proposed`` on the segment from ``base`` that stays inside the

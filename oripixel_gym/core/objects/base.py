@@ -78,7 +78,11 @@ class SurfaceObject(ABC):
 
     @abstractmethod
     def covered_area(self, centre_xy: np.ndarray, yaw: float, box_min: np.ndarray, box_max: np.ndarray) -> np.ndarray:
-        """Area [m^2] of the footprint at ``centre_xy`` [m] turned by ``yaw`` [rad] inside each box (..., 2)."""
+        """Area [m^2] of the footprint at ``centre_xy`` [m] turned by ``yaw`` [rad] inside each box (..., 2).
+
+        The footprint is convex and lies within the ``footprint_xy`` rectangle about ``centre_xy``, and it
+        turns rigidly about the centre with ``yaw`` (the activation relies on it:
+        :class:`~oripixel_gym.core.controller.ContactActivation`)."""
 
     @abstractmethod
     def scaled(self, scale_x: float, scale_y: float) -> SurfaceObject:
