@@ -168,17 +168,17 @@ def test_settled_state_is_reused_by_later_episodes():
     assert len(cache) == 1 and r1 == r2
 
 
-# README, "Directions and the published parameters": mm/s, object i, 5 x 5, defaults, 5 s trials
-README_SPEEDS = {0.5: {"X+": 24.35, "X-": 17.07, "Y+": 20.85, "Y-": 17.20},
-                 0.4: {"X+": 24.3, "X-": 17.1, "Y+": 20.8, "Y-": 17.2}}
+# docs/reproduction.md, "The published sets": mm/s, object i, 5 x 5, defaults, 5 s trials
+PUBLISHED_SPEEDS = {0.5: {"X+": 24.35, "X-": 17.07, "Y+": 20.85, "Y-": 17.20},
+                    0.4: {"X+": 24.3, "X-": 17.1, "Y+": 20.8, "Y-": 17.2}}
 
 
 @pytest.mark.parametrize("friction", [0.5, 0.4])
-def test_published_fast_sets_move_object_i_at_the_readme_speeds(friction):
-    """Full 5 x 5 surface, object i, 5 s trials: the README's speed within 2 % along the set's world
+def test_published_fast_sets_move_object_i_at_the_documented_speeds(friction):
+    """Full 5 x 5 surface, object i, 5 s trials: the documented speed within 2 % along the set's world
     axis, little across it, progress in both halves of the trial. The four sets (four tasks, one
     evaluator each) run on two threads."""
-    labels = tuple(README_SPEEDS[friction])
+    labels = tuple(PUBLISHED_SPEEDS[friction])
     batches = {label: oripixel_gym.BatchEvaluator(workers=1, task=PUBLISHED_TASK[label], mode="fast",
                                                   friction=friction, record_trajectory=True) for label in labels}
     try:
@@ -189,7 +189,7 @@ def test_published_fast_sets_move_object_i_at_the_readme_speeds(friction):
         for batch in batches.values():
             batch.close()
     speeds = {label: info["v"] * 1e3 for label, info in infos.items()}
-    assert speeds == pytest.approx(README_SPEEDS[friction], rel=0.02), speeds
+    assert speeds == pytest.approx(PUBLISHED_SPEEDS[friction], rel=0.02), speeds
     for label, info in infos.items():
         task = PUBLISHED_TASK[label]
         axis, sign = "xy".index(task[0]), (1 if task[1] == "+" else -1)

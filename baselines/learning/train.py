@@ -27,7 +27,7 @@ generators continue from where the checkpoint saved them. Ctrl-C or SIGTERM stop
 saves a checkpoint and the learning curve so far and exits with status 130 (the env workers ignore
 both signals). Envs run in ``SubprocVecEnv`` workers, one per CPU by default. ``--env`` passes any
 ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``);
-they are laid over :data:`TRAINING_ENV`, the training distribution of the README.
+they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md, The training distribution).
 """
 
 from __future__ import annotations
