@@ -1,4 +1,6 @@
-"""Optimisation baselines for OriPixel-v0: the paper's HEBO agent, CMA-ES and random search.
+"""The baselines: CPG parameter search for OriPixel-v0 (:mod:`.optimization`: the paper's HEBO agent,
+CMA-ES, random search and two HEBO variants that keep to the IK workspace) and the goal controllers of
+OriPixelGoal-v0 (:mod:`.learning`: the SB3 hybrid agent and its scripted and open-loop references).
 
 Python API (the ``oripixel-optimize`` command runs the same)::
 

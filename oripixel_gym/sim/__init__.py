@@ -1,2 +1,3 @@
-"""The simulated surface in MuJoCo: the model, one trial (:mod:`.simulation`), the closed loop,
-context randomisation, simulation health, batch evaluation and rendering."""
+"""The simulated surface in MuJoCo: the model, one trial (:mod:`.simulation`), the closed loop, the
+cloth's simulator (:mod:`.deformables`), context randomisation, simulation health, batch evaluation and
+rendering."""
