@@ -115,6 +115,14 @@ def test_hebo_cmaes_hands_over_to_a_local_cmaes_and_restores_across_it():
     np.testing.assert_array_equal(restored.ask(4), asked[4])
 
 
+def test_hebo_observes_warm_start_points():
+    space, workspace = workspace_of("x+", "fast")
+    points = space.low + np.random.default_rng(0).random((3, space.dim)) * (space.high - space.low)
+    agent = make_optimizer("hebo", space, 0, 4, initial=6)
+    agent.warm(points, bowl(space, points))
+    assert len(agent.hebo.y) == 3 and agent.hebo.rand_sample == 6
+
+
 def test_local_cmaes_converges_on_a_stall_and_cmaes_starts_at_a_warm_point():
     space, workspace = workspace_of("x+", "fast")
     x0 = np.full(space.dim, 0.3)

@@ -100,8 +100,8 @@ def test_warm_start_sets_are_evaluated_first_and_kept_in_run_json(tmp_path):
                  **TINY)
 
 
-def test_cli_warm_start_maps_another_runs_best_and_hebo_is_shown_it(tmp_path, capsys):
-    """An x+ run's best sets, mirrored onto x-, open an x- run of the paper's HEBO, which observes them."""
+def test_cli_warm_start_maps_another_runs_best_sets(tmp_path, capsys):
+    """An x+ run's best sets, mirrored onto x-, open an x- run of the paper's HEBO."""
     common = [*cli_arguments(SMALL_SURFACE), "--duration", "0.3", "--settle", "0.1", "--workers", "2",
               "--no-progress"]
     source = tmp_path / "x-plus"

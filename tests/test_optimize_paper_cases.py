@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 import baselines.optimization.runner as runner
 from baselines.optimization import paper_cases
 from baselines.optimization.paper_cases import CASES, PUBLISHED_CASES, main
@@ -74,3 +76,17 @@ def test_equal_time_runs_warm_started_from_the_mirrored_published_sets(tmp_path)
     assert first["batch"] == 0
     assert mirrored["figures"]["fast"]["v"] == first["v"] > 0.02  # the mirrored set, scored twice the same
     assert "mirrored published (fast)" in (out / "table.md").read_text()
+
+
+def test_a_second_stage_starts_from_the_first_stages_other_directions(tmp_path):
+    first = tmp_path / "first"
+    common = ["--seeds", "0", "--optimizers", "random", "--rescore-physics", "none", "--workers", "2", "--no-progress",
+              "--budget", "2", "--batch", "2"]
+    assert main(["--out", str(first), "--cases", "fast-x+", *common]) == 0
+    second = tmp_path / "second"
+    assert main(["--out", str(second), "--cases", "fast-x-", "--warm-start", str(first), *common]) == 0
+    run = paper_cases.run_folder(second, CASES["fast-x-"], "random", 0)
+    warm = json.loads((run / "run.json").read_text())["config"]["warm_start"]
+    assert warm and all(w["source"].startswith(str(first / "fast-x+" / "random-seed0")) for w in warm)
+    with pytest.raises(SystemExit):
+        main(["--out", str(tmp_path / "third"), "--cases", "fast-x-", "--warm-start", str(tmp_path / "none"), *common])

@@ -36,14 +36,17 @@ class Backend(Protocol):
 
 
 class LocalBackend:
-    """``workers`` threads on this machine, each evaluation one ``BatchEvaluator.evaluate`` call.
+    """``workers`` threads (or processes) on this machine, each evaluation one ``BatchEvaluator.evaluate`` call.
 
     The evaluator holds ``workers`` simulators; one feeder thread per simulator hands it a
     parameter set at a time, so results arrive as they finish while the whole batch runs in parallel.
+    ``parallel="processes"`` runs the simulators in worker processes (the same results): the
+    per-tick Python of the simulations then leaves this process's interpreter lock to an optimiser
+    computing its next batch on a thread meanwhile.
     """
 
-    def __init__(self, env_kwargs: dict[str, Any], workers: int):
-        self.evaluator = BatchEvaluator(workers=workers, **env_kwargs)
+    def __init__(self, env_kwargs: dict[str, Any], workers: int, parallel: str = "threads"):
+        self.evaluator = BatchEvaluator(workers=workers, parallel=parallel, **env_kwargs)
         self._feeders = ThreadPoolExecutor(max_workers=self.evaluator.workers, thread_name_prefix="oripixel-feed")
         self._futures: list = []
 
@@ -140,12 +143,14 @@ class RayBackend:
             self._ray.shutdown()
 
 
-def make_backend(name: str, env_kwargs: dict[str, Any], workers: int, address: str | None = None) -> Backend:
-    """The backend called ``name`` (one of :data:`BACKEND_NAMES`)."""
+def make_backend(name: str, env_kwargs: dict[str, Any], workers: int, address: str | None = None,
+                 parallel: str = "threads") -> Backend:
+    """The backend called ``name`` (one of :data:`BACKEND_NAMES`); ``parallel``: the local backend's
+    threads or processes."""
     if name == "local":
         if address is not None:
             raise ValueError("address is only used by the ray backend")
-        return LocalBackend(env_kwargs, workers)
+        return LocalBackend(env_kwargs, workers, parallel)
     if name == "ray":
         return RayBackend(env_kwargs, workers, address)
     raise ValueError(f"backend must be one of {BACKEND_NAMES}, got {name!r}")

@@ -58,6 +58,9 @@ def add_execution_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--address", help="Ray cluster address for --backend ray ('auto', 'host:6379', "
                                      "'ray://host:10001', or 'local' for a private local instance)")
     g.add_argument("--no-progress", action="store_true", help="no progress bar")
+    g.add_argument("--no-overlap", action="store_true",
+                   help="hebo-feasible, hebo-cmaes: compute each next batch before its simulations instead of "
+                        "beside the last batch's (the same journal; to measure what the overlap gains)")
 
 
 def add_env_options(p: argparse.ArgumentParser) -> None:
@@ -204,7 +207,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     try:
         result = resume(args.out, workers=args.workers, backend=args.backend, address=args.address,
-                        progress=not args.no_progress)
+                        progress=not args.no_progress, overlap=not args.no_overlap)
     except RunLockedError as exc:
         error(str(exc))
         return 2

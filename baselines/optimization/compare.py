@@ -170,7 +170,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         for seed in args.seeds:
             for name in args.optimizers:
                 results[name].append(resume(args.out / f"{name}-seed{seed}", workers=workers, backend=args.backend,
-                                            address=args.address, progress=not args.no_progress))
+                                            address=args.address, progress=not args.no_progress,
+                                            overlap=not args.no_overlap))
         published = published_reward(env_resolved, args.out)
     except RunLockedError as exc:
         print(f"compare: error: {exc}", file=sys.stderr)

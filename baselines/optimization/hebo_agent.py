@@ -75,9 +75,9 @@ def design_space(space: SearchSpace) -> DesignSpace:
 class HEBOAgent(Optimizer):
     """HEBO over ``space``; coordinates are the free parameters in the env's units.
 
-    The first ``rand_sample`` points (default: HEBO's own, 1 + number of free parameters) come
-    from HEBO's scrambled Sobol sequence (``scramble_seed = seed``), the rest from the GP model
-    and the MACE acquisition.
+    The first ``rand_sample`` points (default: HEBO's own, 1 + number of free parameters; the paper:
+    50, ``--initial 50``) come from HEBO's scrambled Sobol sequence (``scramble_seed = seed``), the
+    rest from the GP model and the MACE acquisition.
     """
 
     name = "hebo"
@@ -97,6 +97,10 @@ class HEBOAgent(Optimizer):
         frame = pd.DataFrame(np.asarray(coords, float).reshape(-1, self.space.dim), columns=list(self.space.names))
         with quiet_hebo():
             self.hebo.observe(frame, np.asarray(costs, float).reshape(-1, 1))
+
+    def warm(self, coords: np.ndarray, costs: np.ndarray) -> None:
+        """Observe the warm-start points like suggested ones (they count towards the initial design)."""
+        self.tell(coords, costs)
 
     def state(self) -> dict[str, Any]:
         return {"asks": self._asks, "sobol_drawn": int(self.hebo.sobol.num_generated)}

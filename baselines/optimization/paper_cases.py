@@ -19,7 +19,10 @@ exact for X, through the top plates' poses for Y), scored in the same env.
 ``--time`` gives every run the same wall time (the budget then defaults to none): the way to
 compare optimisers at equal cost. ``--warm-start published`` evaluates, first in every run, the
 published sets of the case's mode for the other directions mapped onto the case (never the case's
-own; :func:`baselines.optimization.warm_start.published_warm_start`).
+own; :func:`baselines.optimization.warm_start.published_warm_start`); ``--warm-start DIR`` (a finished
+table of this command) the best sets of DIR's runs of the same seed on the other translation cases
+of the mode, mapped onto the case (:func:`baselines.optimization.warm_start.warm_start_sets`): a
+second stage that starts each direction from what the first found for the others.
 
 Writes ``OUT/table.md`` and ``OUT/table.json`` (medians and worst seeds, references, paper-physics
 re-scores, wall times, the best sets with psi in degrees too) and ``OUT/<case>/convergence.png``
@@ -67,7 +70,7 @@ from .run_config import (
     validate_execution,
 )
 from .runner import OptimizationResult, create_run, load_run, resume
-from .warm_start import published_warm_start
+from .warm_start import published_warm_start, warm_start_sets
 
 CAP_FACTOR = 40  # default cap on suggestions, times the budget (random search needs 8 on y-, 12 on x+)
 # Rotation: 4.4 % of Table I's box is feasible for cw / ccw (5000 uniform points), so random search
@@ -113,6 +116,22 @@ def case_env(case: Case, physics: str) -> dict[str, Any]:
     return {"task": case.task, "mode": case.mode, "physics": physics, "cost_units": units}
 
 
+def warm_start(case: Case, seed: int, source: str, env: dict[str, Any]) -> list[dict[str, Any]] | None:
+    """The warm-start sets of ``case`` for ``--warm-start source``: none, the mirrored published sets, or
+    the best sets of the runs of ``seed`` on the mode's other translation cases in the table folder
+    ``source``."""
+    if source == "none":
+        return None
+    if source == "published":
+        return published_warm_start(**env) or None
+    if not Path(source).is_dir():
+        raise ValueError(f"warm_start must be none, published or the folder of a table, got {source!r}")
+    others = [c for c in CASES.values() if c.mode == case.mode and c.name != case.name and c.task in OPPOSITE]
+    runs = sorted(folder for c in others for folder in (Path(source) / c.name).glob(f"*-seed{seed}")
+                  if (folder / RUN_FILE).is_file())
+    return warm_start_sets(runs, **env) or None
+
+
 def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace, workers: int) -> RunConfig:
     """The run of ``optimizer`` and ``seed`` on ``case`` that the command line ``args`` ask for."""
     budget = args.budget if args.budget is not None or args.time is not None else DEFAULT_BUDGET
@@ -120,7 +139,7 @@ def run_config(case: Case, optimizer: str, seed: int, args: argparse.Namespace, 
     if cap is None and args.infeasible != "count" and budget is not None:
         cap = case.cap_factor * budget
     env = case_env(case, args.physics)
-    warm = published_warm_start(**env) if args.warm_start == "published" else None
+    warm = warm_start(case, seed, args.warm_start, env)
     options = options_for(optimizer, {"initial": args.initial, "handover": args.handover})
     return RunConfig(env=env, optimizer=optimizer, budget=budget, time=args.time, batch=args.batch, seed=seed,
                      infeasible=args.infeasible, max_suggestions=cap, warm_start=warm or None,
@@ -345,9 +364,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--initial", type=int, metavar="N",
                    help="HEBO optimisers' initial design (default: hebo HEBO's own, hebo-feasible / hebo-cmaes 50)")
     p.add_argument("--handover", type=int, metavar="N", help="hebo-cmaes: suggestions HEBO makes before CMA-ES")
-    p.add_argument("--warm-start", choices=("none", "published"), default="none",
-                   help="published: every run evaluates first the published sets of the other directions mapped "
-                        "onto its case by the surface's symmetries (default: none)")
+    p.add_argument("--warm-start", default="none", metavar="none|published|DIR",
+                   help="sets every run evaluates first, mapped onto its case by the surface's symmetries: the "
+                        "published sets of the other directions, or the best sets of the same seed's runs on the "
+                        "mode's other translation cases in the finished table folder DIR (default: none)")
     p.add_argument("--infeasible", choices=INFEASIBLE_MODES, default="free",
                    help="what an infeasible suggestion costs (default: free, the budget counts simulated trials; "
                         "see oripixel-optimize --help)")
@@ -445,7 +465,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                     continue
                 start = time.perf_counter()
                 result = resume(folder, workers=workers, backend=args.backend, address=args.address,
-                                progress=not args.no_progress)
+                                progress=not args.no_progress, overlap=not args.no_overlap)
                 timings_path = args.out / name / TIMINGS_FILE
                 timings = read_json(timings_path) if timings_path.exists() else {}
                 key = f"{opt}-seed{seed}"

@@ -31,7 +31,9 @@ Overlap: an optimiser that asks ahead (``hebo-feasible``, ``hebo-cmaes`` while H
 while batch k is simulated, given batch k as pending; batch k is told once both are done. The
 optimiser's calls come in one order (ask k + 1, tell k, ask k + 2, ...) whichever finishes first,
 and a trial's result depends on its parameters only, so a seed gives the same journal with or
-without the overlap (``resume(..., overlap=False)`` computes each step in turn). Only runs whose
+without the overlap (``resume(..., overlap=False)`` computes each step in turn). Their simulations
+run in worker processes on the local backend (the same results as threads), so that the
+suggestion step has this process's interpreter to itself. Only runs whose
 batch sizes are fixed before any result ask ahead (:attr:`RunConfig.fixed_layout`: the budget counts
 every suggestion, or there is none). Warm-start sets (``RunConfig.warm_start``) are batch 0, shown to
 the optimiser with :meth:`~baselines.optimization.optimizer_base.Optimizer.warm`.
@@ -655,7 +657,10 @@ def _run_batches(run_dir: Path, loop: RunLoop, workers: int, backend_name: str, 
     asker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="oripixel-ask") if overlap else None
     try:
         if not loop.complete:
-            backend = make_backend(backend_name, config.env, workers, address)
+            # An optimiser that asks ahead computes on a thread of this process: the simulations then run in
+            # worker processes, so that their per-tick Python does not hold its interpreter lock.
+            parallel = "processes" if config.optimizer in WORKSPACE_OPTIMIZERS else "threads"
+            backend = make_backend(backend_name, config.env, workers, address, parallel=parallel)
         while not loop.complete:
             batch = loop.ask()
             ahead: Future | None = None
