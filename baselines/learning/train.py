@@ -1,6 +1,6 @@
 """``oripixel-train``: train the hybrid agent (SAC or PPO over the CPG of ``OriPixelGoal-v0``).
 
-    oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--seed 0]
+    oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--vec native|subproc] [--seed 0]
                    [--prior scripted|none] [--env NAME=VALUE ...] [--hyperparams FILE] [--set NAME=VALUE ...]
                    [--checkpoint-every 5000] [--resume]
 
@@ -18,14 +18,17 @@ every ``--checkpoint-every`` decisions, the SAC replay buffer with the newest on
 fsync'd, and one process at a time writes a run folder (``run.lock``: a second one exits with status 2).
 
 ``--resume`` continues from the newest checkpoint that loads, with the stored settings: an option may be
-repeated but not changed, except ``--timesteps``, ``--n-envs``, ``--checkpoint-every`` and ``--no-progress``.
+repeated but not changed, except ``--timesteps``, ``--n-envs``, ``--vec``, ``--checkpoint-every`` and
+``--no-progress``.
 A damaged checkpoint (or, with SAC, one whose replay buffer is damaged or missing) is set aside as
 ``<name>.damaged`` and the one before it used, said on stderr. The run keeps only what the model kept:
 episodes that ended after that checkpoint leave ``monitor/`` and ``progress.csv``. The resumed envs are
 seeded from ``--seed`` and the decisions done, so they replay no episode, and the learner's random
 generators continue from where the checkpoint saved them. Ctrl-C or SIGTERM stops at the next decision,
 saves a checkpoint and the learning curve so far and exits with status 130 (the env workers ignore
-both signals). Envs run in ``SubprocVecEnv`` workers, one per CPU by default. ``--env`` passes any
+both signals). The envs, one per CPU by default, run on threads of the learner's process
+(``--vec native``, :class:`~baselines.learning.vec_env.NativeVecEnv`: MuJoCo steps without the GIL) or in
+``SubprocVecEnv`` workers (``--vec subproc``); both give the same envs the same calls. ``--env`` passes any
 ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``);
 they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md, The training distribution).
 """
@@ -62,7 +65,7 @@ CHECKPOINT_PREFIX = "hybrid"
 CHECKPOINT_RE = re.compile(rf"{CHECKPOINT_PREFIX}_(\d+)_steps\.zip$")
 HYBRID_OPTIONS = ("prior", "direction_gain", "rotation_gain")
 # Settings that may differ on --resume (how, not what, is run).
-EXECUTION_OPTIONS = ("timesteps", "n_envs", "checkpoint_every", "progress")
+EXECUTION_OPTIONS = ("timesteps", "n_envs", "vec", "checkpoint_every", "progress")
 MONITOR_FIELDS = ("r", "l", "t", "is_success", "decisions")
 SEED_LIMIT = 2**32  # NumPy's global seed is below it
 
@@ -73,6 +76,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--algo", choices=ALGORITHMS, default="sac", help="learner (default: sac)")
     p.add_argument("--timesteps", type=int, default=100_000, help="total decisions over all envs (default: 100000)")
     p.add_argument("--n-envs", type=int, default=os.cpu_count() or 1, help="parallel envs (default: all CPUs)")
+    p.add_argument("--vec", choices=("native", "subproc"), default="native",
+                   help="native: the envs on threads of this process (default); subproc: one worker process each")
     p.add_argument("--seed", type=int, default=0, help=f"seed of the learner in [0, {SEED_LIMIT}); env i is seeded "
                                                        "seed + i (default: 0)")
     p.add_argument("--prior", choices=PRIORS, default="scripted",
@@ -455,14 +460,18 @@ def make_worker_env(env_kwargs: dict[str, Any], hybrid: dict[str, Any]):
 
 
 def make_training_venv(settings: dict[str, Any]):
-    """The run's vector env (envs seeded ``seed + i``; SB3's ``Monitor`` on each, writing no file)."""
+    """The run's vector env (envs seeded ``seed + i``; SB3's ``Monitor`` on each, writing no file): a
+    :class:`~baselines.learning.vec_env.NativeVecEnv`, or ``SubprocVecEnv`` workers with ``vec`` "subproc"."""
     from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    from .vec_env import NativeVecEnv
 
     n_envs = settings["n_envs"]
-    env_fn = functools.partial(make_worker_env if n_envs > 1 else make_hybrid_env, settings["env"], settings["hybrid"])
+    subproc = n_envs > 1 and settings.get("vec", "native") == "subproc"  # a train.json from before --vec: native
+    env_fn = functools.partial(make_worker_env if subproc else make_hybrid_env, settings["env"], settings["hybrid"])
     return make_vec_env(env_fn, n_envs=n_envs, seed=settings["seed"],
-                        vec_env_cls=SubprocVecEnv if n_envs > 1 else DummyVecEnv,
+                        vec_env_cls=SubprocVecEnv if subproc else NativeVecEnv,
                         monitor_kwargs={"info_keywords": ("is_success",)})
 
 

@@ -118,9 +118,10 @@ class OriPixelEnv(SimulatedEnv):
     episodes, e.g. to train one policy on several directions).
 
     ## Vectorising
-    ``gym.make_vec("OriPixel-v0", num_envs=N)`` builds a ``SyncVectorEnv`` with
-    ``autoreset_mode=SAME_STEP`` (``asynchronous=True``: ``AsyncVectorEnv``), so every call runs N
-    trials; with an explicit ``vectorization_mode`` pass
+    ``gym.make_vec("OriPixel-v0", num_envs=N)`` builds a ``NativeVectorEnv``
+    (:mod:`oripixel_gym.envs.vector`: the N envs in this process, stepped on ``threads`` threads,
+    bit-identical to N single envs) with ``autoreset_mode=SAME_STEP`` (``asynchronous=True``:
+    ``AsyncVectorEnv``), so every call runs N trials; with ``vectorization_mode="sync"`` pass
     ``vector_kwargs={"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}`` (Gymnasium's default
     NEXT_STEP spends every other call on resets of this one-step env).
 
