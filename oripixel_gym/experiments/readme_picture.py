@@ -13,14 +13,13 @@ import argparse
 from pathlib import Path
 
 import gymnasium as gym
-from PIL import Image
 
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..sim.render import record_episode_video
 
 
 def make_picture(out: Path, label: str, width: int, height: int, fps: int, duration: float) -> Path:
-    """Write the GIF of the published fast set ``label`` to ``out``; returns the path."""
+    """Write the GIF of the published set ``label`` (``mode/set``, e.g. ``fast/X+``) to ``out``; returns the path."""
     mode, set_label = label.split("/")
     env = gym.make("OriPixel-v0", task=PUBLISHED_TASK[set_label], mode=mode, physics="fast", duration=duration,
                    render_mode="rgb_array", width=width, height=height)
@@ -30,20 +29,7 @@ def make_picture(out: Path, label: str, width: int, height: int, fps: int, durat
         record_episode_video(env, PUBLISHED_PARAMS[mode, set_label], out, fps=fps)
     finally:
         env.close()
-    loop_gif(out, fps)
     return out
-
-
-def loop_gif(path: Path, fps: int) -> None:
-    """Rewrite the GIF at ``path`` to play in a loop at ``fps`` frames per second (the renderer's GIF
-    carries neither a loop count nor a frame time that browsers honour)."""
-    with Image.open(path) as gif:
-        frames = []
-        for index in range(gif.n_frames):
-            gif.seek(index)
-            frames.append(gif.convert("RGB"))
-    frames[0].save(path, save_all=True, append_images=frames[1:], duration=round(1000 / fps), loop=0,
-                   optimize=True)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -3,6 +3,7 @@ trial (offscreen: set ``MUJOCO_GL=egl`` on a headless machine)."""
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 import time
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import imageio.v2 as imageio
+import imageio.v3 as iio
 import mujoco
 import numpy as np
 
@@ -19,10 +21,12 @@ from ..core.cpg import cpg_feasible, validate_params
 
 def record_episode_video(env: gym.Env, action: np.ndarray, path: str | Path, fps: int = 30,
                          camera: str = "overview") -> Path:
-    """Run one trial of ``action`` on ``env`` (an ``OriPixel-v0``) and write it as a video.
+    """Run one trial of ``action`` on ``env`` (an ``OriPixel-v0``) and write it as a video of ``fps``
+    frames per second of trial time, played back in real time.
 
-    The format follows the suffix: ``.mp4`` (ffmpeg) or ``.gif``. Frames are streamed to the file.
-    Returns the path written.
+    The format follows the suffix: ``.mp4`` (ffmpeg; frames are streamed to the file) or ``.gif``
+    (Pillow; written when the trial ends, looping forever, each frame shown 1 / ``fps`` s rounded down
+    to GIF's 10 ms steps). Returns the path written.
     """
     base = env.unwrapped
     settings = base.settings
@@ -30,13 +34,22 @@ def record_episode_video(env: gym.Env, action: np.ndarray, path: str | Path, fps
     if not cpg_feasible(params, settings.task.plan.roles):
         raise ValueError("this parameter set leaves the IK workspace; there is no motion to record")
     path = Path(path)
+    if path.suffix not in (".mp4", ".gif"):
+        raise ValueError(f"path {str(path)!r} must end in .mp4 or .gif")
+    if not fps > 0:
+        raise ValueError(f"fps must be > 0 frames per second, got {fps!r}")
     renderer = mujoco.Renderer(base.simulator.model, height=base.height, width=base.width)
-    options = {"fps": fps, "macro_block_size": 8} if path.suffix == ".mp4" else {"duration": 1.0 / fps}
     try:
-        with imageio.get_writer(path, **options) as writer:
+        if path.suffix == ".mp4":
+            writer = imageio.get_writer(path, fps=fps, macro_block_size=8)
+            write = writer.append_data
+        else:  # Pillow's frame time is in ms (imageio's own GIF writers took seconds or ms, by version)
+            writer = iio.imopen(path, "w", plugin="pillow")
+            write = functools.partial(writer.write, is_batch=False, duration=1000 / fps, loop=0)
+        with writer:
             def grab(data: mujoco.MjData) -> None:
                 renderer.update_scene(data, camera=camera)
-                writer.append_data(renderer.render())
+                write(renderer.render())
 
             base.simulator.run_trial(params, settings, frame_callback=grab, frame_rate=fps)
     finally:
