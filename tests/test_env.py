@@ -168,7 +168,7 @@ def test_settled_state_is_reused_by_later_episodes():
     assert len(cache) == 1 and r1 == r2
 
 
-# docs/reproduction.md, "The published sets": mm/s, object i, 5 x 5, defaults, 5 s trials
+# docs/reproduction.md#the-published-sets: mm/s, object i, 5 x 5, defaults, 5 s trials
 PUBLISHED_SPEEDS = {0.5: {"X+": 24.35, "X-": 17.07, "Y+": 20.85, "Y-": 17.20},
                     0.4: {"X+": 24.3, "X-": 17.1, "Y+": 20.8, "Y-": 17.2}}
 

@@ -1,5 +1,5 @@
 """A small subset of the fidelity gate (python -m oripixel_gym.experiments.fidelity runs the whole one:
-15 published cases and 30 random sets, 5 s trials, docs/reproduction.md, Fidelity gate)."""
+15 published cases and 30 random sets, 5 s trials, docs/reproduction.md#fidelity-gate-the-physics-presets)."""
 
 import numpy as np
 

@@ -88,7 +88,7 @@ def test_twist_plan_rotation_pushes_tangentially_in_diagonal_pairs():
 
 def test_direction_sweep_moves_the_object_within_10_deg_of_the_command():
     """3 x 3 surface, object ii, fast physics, 2 s per direction from the centre (the table in
-    docs/reproduction.md, The closed loop, is the full 5 x 5 surface with object i:
+    docs/reproduction.md#the-closed-loop is the full 5 x 5 surface with object i:
     python -m oripixel_gym.experiments.direction_sweep)."""
     surface = SurfaceConfig(rows=3, cols=3, physics="fast")
     sim = SurfaceSimulator(surface, OBJECTS["ii"])

@@ -4,10 +4,10 @@
                            [--objects i ii iv] [--episodes 20] [--env NAME=VALUE ...] [--video] [--workers N]
 
 The held-out set (:mod:`baselines.learning.rollouts`): Table II objects i, ii and iv (sizes and
-masses outside what ``oripixel-train`` draws, see docs/learning.md, The training distribution),
-``--episodes`` per object, each episode reset with seed ``HELD_OUT_SEED + 1000 * k + episode`` for the k-th Table II object (i: 0,
-ii: 1, iv: 3) (friction, start offset and yaw, goal drawn from it as ``HELD_OUT_ENV`` says), so
-every controller meets the same episodes. A controller succeeds when the env reports success
+masses outside what ``oripixel-train`` draws, see docs/learning.md#the-training-distribution),
+``--episodes`` per object, each episode reset with seed ``HELD_OUT_SEED + 1000 * k + episode`` for the
+k-th Table II object (i: 0, ii: 1, iv: 3) (friction, start offset and yaw, goal drawn from it as
+``HELD_OUT_ENV`` says), so every controller meets the same episodes. A controller succeeds when the env reports success
 (within ``success_distance`` and ``success_yaw`` of the goal over a whole decision period) or, for
 the open-loop controller, which stops at its expected time, when its final pose is within both
 tolerances.

@@ -30,7 +30,7 @@ both signals). The envs, one per CPU by default, run on threads of the learner's
 (``--vec native``, :class:`~baselines.learning.vec_env.NativeVecEnv`: MuJoCo steps without the GIL) or in
 ``SubprocVecEnv`` workers (``--vec subproc``); both give the same envs the same calls. ``--env`` passes any
 ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``);
-they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md, The training distribution).
+they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md#the-training-distribution).
 """
 
 from __future__ import annotations

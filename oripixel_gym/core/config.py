@@ -44,8 +44,8 @@ class PhysicsPreset:
     max_timestep: float  # s, largest step within the fidelity measured by `python -m oripixel_gym.experiments.fidelity`
 
 
-# "paper": Sec. II-B of the paper, the reference. "fast": chosen by the fidelity gate (docs/reproduction.md,
-# Fidelity gate).
+# "paper": Sec. II-B of the paper, the reference. "fast": chosen by the fidelity gate
+# (docs/reproduction.md#fidelity-gate-the-physics-presets).
 PHYSICS_PRESETS = {
     "paper": PhysicsPreset("euler", C.TIMESTEP, C.TIMESTEP),
     "fast": PhysicsPreset("discrete", 5e-3, 1e-2),
@@ -174,9 +174,10 @@ class SurfaceConfig:
     rows: int = setting(C.GRID_ROWS, "modules along y", kind=int, low=1, high=50)
     cols: int = setting(C.GRID_COLS, "modules along x", kind=int, low=1, high=50)
     pitch: float = setting(C.GRID_PITCH, "module centre spacing", unit="m", low=C.TOP_PLATE_SIZE[0], high=1.0)
-    # Ranges: beyond them no trial stays healthy (measured with the published sets, docs/reproduction.md,
-    # Simulation health limits: servo_kp 100 diverges within 0.05 s and 1000 in the settle, joint_stiffness 100 in the
-    # settle, joint_damping 0 throws the object at 1.7 m/s). Inside them each trial is checked.
+    # Ranges: beyond them no trial stays healthy (measured with the published sets,
+    # docs/reproduction.md#simulation-health-limits: servo_kp 100 diverges within 0.05 s and 1000 in the
+    # settle, joint_stiffness 100 in the settle, joint_damping 0 throws the object at 1.7 m/s). Inside them
+    # each trial is checked.
     actuation: str = setting("ideal", "servo model the servo_* settings default to: ideal (the authors' position "
                                       "servo: 1 N m/rad, no limit, no delay) or xl320 (the prototype's Dynamixel "
                                       "XL-320 from its datasheet)", kind=str, choices=tuple(ACTUATION_PRESETS))

@@ -87,7 +87,7 @@ MODE_WEIGHTS = {
 COST_UNIT_SCALES = {"si": (1.0, 1.0), "mm": (1000.0, 1.0), "mm-deg": (1000.0, 180.0 / math.pi)}
 COST_UNITS = tuple(COST_UNIT_SCALES)
 # Default units per mode (explicit weights: si), measured on fast physics (tests/test_cost_units.py,
-# docs/reproduction.md "Cost units"). Smooth mode in si optimises to standing still: tilt [rad] makes most of J's
+# docs/reproduction.md#cost-units). Smooth mode in si optimises to standing still: tilt [rad] makes most of J's
 # spread and 0.01 rad weighs as much as 15 mm/s. In mm a moving set wins but tilt and yaw no
 # longer count (their spread is at most 1/150 of the others'); in mm-deg a moving set wins and v,
 # max z and tilt all count, as the paper's "minimizing rotation, tilting, and shaking" asks. Fast mode's J is -v,

@@ -6,8 +6,8 @@ into the plates, the violation of the welds that close every linkage, and a sett
 settle where the object was put. The bounds sit about twice above what the published sets and
 random feasible sets reach under the paper preset (measured over the published sets and 18
 random sets, 5 s trials: peak object speed 0.35 m/s, rise 20.5 mm, penetration 0.8 mm, weld
-error 0.052; docs/reproduction.md, Simulation health limits), and far below what an exploding simulation does
-(metres per second, tens of centimetres).
+error 0.052; docs/reproduction.md#simulation-health-limits), and far below what an exploding
+simulation does (metres per second, tens of centimetres).
 """
 
 from __future__ import annotations
