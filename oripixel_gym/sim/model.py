@@ -6,6 +6,14 @@ active hinge B (servo), a lower link, a ball joint M (three hinges), an upper li
 a short link welded to the free-floating top plate. Only top plates, the object and the floor
 collide.
 
+Each B hinge is driven by a position servo (the ``actuation`` settings,
+:class:`~oripixel_gym.core.config.ActuationPreset`): gain ``servo_kp``, and only when set MuJoCo's
+native actuator ``forcerange`` (``servo_force_limit``), ``damping`` (``servo_damping``, the motor's
+back-EMF), ``armature`` (``servo_armature``, the rotor through the gears) and ``delay`` with a
+command history of ``MAX_SERVO_DELAY`` (``servo_delay``, linear interpolation), per servo when spread
+(``servo_kp_spread``, ``servo_delay_spread`` from ``servo_spread_seed``). The ideal preset is the plain
+position actuator.
+
 The linkage is laid out in its assembled rest pose (every leg angle 45 deg, plate level), with
 each hinge's ``ref`` set so that joint values read as geometric angles: the B and R hinges give the
 leg angle theta of :mod:`oripixel_gym.core.kinematics`, the M fold hinge the angle between the links.
