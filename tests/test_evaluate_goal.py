@@ -2,7 +2,9 @@
 with a named error, and every bad input is refused before any worker starts."""
 
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -187,7 +189,7 @@ def no_workers(*args, **kwargs):
     ("--model missing", "--model: no file"),
 ])
 def test_bad_inputs_are_refused_by_name_before_any_worker_starts(case, named, models, tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(rollouts, "ProcessPoolExecutor", no_workers)
+    monkeypatch.setattr(rollouts, "WorkerPool", no_workers)
     option, value = case.split(" ")
     if option == "--model":
         extra = ["--controllers", "hybrid", "--model", str(models.get(value, tmp_path / "missing.zip"))]
@@ -209,3 +211,40 @@ def test_a_model_that_fits_runs_its_episodes(models, tmp_path):
                                "--objects", "ii", "--episodes", "1", "--workers", "1", *SMALL]) == 0
     (record,) = rollouts.load_records(out / "episodes.jsonl")
     assert record["controller"] == "hybrid" and record["seed"] == rollouts.episode_seed("ii", 0)
+
+
+def spawned_workers_of(pid: int) -> int:
+    """How many spawned worker processes ``pid`` has (their parent is ``pid``)."""
+    count = 0
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            if int(stat.read_text().rpartition(")")[2].split()[1]) == pid and b"spawn_main" in (
+                    stat.parent / "cmdline").read_bytes():
+                count += 1
+        except (OSError, ValueError, IndexError):
+            continue  # gone meanwhile
+    return count
+
+
+def test_ctrl_c_while_the_workers_start_exits_130_without_a_traceback_and_reruns_to_the_clean_table(tmp_path):
+    args = ["--controllers", "scripted", "--objects", "ii", "--episodes", "6", "--workers", "2", *SMALL]
+    assert evaluate_goal.main(["--out", str(tmp_path / "clean"), *args]) == 0
+    out = tmp_path / "interrupted"
+    run = subprocess.Popen([sys.executable, "-m", "baselines.learning.evaluate_goal", "--out", str(out), *args],
+                           cwd=Path(__file__).parents[1], start_new_session=True, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while spawned_workers_of(run.pid) < 2 and run.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.01)
+        time.sleep(1.0)  # the workers import the evaluation's modules (torch among them: seconds)
+        os.killpg(run.pid, signal.SIGINT)  # a terminal's Ctrl-C reaches the workers too
+        _, err = run.communicate(timeout=120)
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert run.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    assert "interrupted; every finished episode is in" in err and not (out / "run.lock").exists()
+    assert evaluate_goal.main(["--out", str(out), *args]) == 0
+    assert (out / "table.md").read_text() == (tmp_path / "clean" / "table.md").read_text()

@@ -6,8 +6,11 @@ from __future__ import annotations
 
 import json
 import logging
+import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -163,3 +166,123 @@ def test_given_options_are_parsed_values_and_abbreviations_are_refused(capsys):
     assert conflicts_message("runs/a", conflicts) == ("--resume: options conflict with the run in runs/a: --algo ppo "
                                                       "(the run has sac). Drop them, or start a new run in another "
                                                       "folder.")
+
+
+# --- worker processes (run_folder.workers) -------------------------------------------------------------
+# A run on a WorkerPool of 2: jobs of 60 s, 0 s and 60 s (each marks a file when it ends), in order or as
+# completed (argv[2]); prints each result it gets, "interrupted" on a Ctrl-C (exit 130). A worker takes 2 s
+# to start (it imports this script), and marks a file when it begins to.
+POOL_RUN = """
+import os, sys, time
+from pathlib import Path
+from oripixel_gym.run_folder.workers import WorkerPool, results_of
+
+if __name__ == "__mp_main__":
+    (Path(sys.argv[1]) / f"starting-{os.getpid()}").write_text("")
+    time.sleep(2.0)
+
+def job(seconds, marker):
+    time.sleep(seconds)
+    Path(marker).write_text("done")
+    return seconds
+
+if __name__ == "__main__":
+    folder, in_order = Path(sys.argv[1]), sys.argv[2] == "in-order"
+    try:
+        with WorkerPool(2) as pool:
+            futures = [pool.submit(job, s, folder / f"job{k}") for k, s in enumerate((60.0, 0.0, 60.0))]
+            for result in results_of(futures, in_order=in_order):
+                print(result, flush=True)
+    except KeyboardInterrupt:
+        print("interrupted", flush=True)
+        sys.exit(130)
+"""
+
+
+def start_pool_run(tmp_path: Path, order: str) -> subprocess.Popen:
+    script = tmp_path / "pool_run.py"
+    script.write_text(POOL_RUN)
+    return subprocess.Popen([sys.executable, str(script), str(tmp_path), order], cwd=REPO, start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def wait_until(condition, what: str, seconds: float = 60.0) -> None:
+    deadline = time.monotonic() + seconds
+    while not condition():
+        assert time.monotonic() < deadline, f"no {what} within {seconds} s"
+        time.sleep(0.01)
+
+
+def test_ctrl_c_while_the_workers_start_reaches_only_the_run_which_ends_its_jobs_at_once(tmp_path):
+    run = start_pool_run(tmp_path, "as-completed")
+    try:
+        wait_until(lambda: list(tmp_path.glob("starting-*")), "starting worker")
+        os.killpg(run.pid, signal.SIGINT)  # as a terminal's Ctrl-C, while a worker is still starting
+        out, err = run.communicate(timeout=60)  # the 60 s jobs are ended, not waited for
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert run.returncode == 130 and out.splitlines()[-1] == "interrupted"
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    assert not (tmp_path / "job0").exists() and not (tmp_path / "job2").exists()
+
+
+def test_on_ctrl_c_the_results_already_complete_come_first(tmp_path):
+    run = start_pool_run(tmp_path, "in-order")  # job 1 (0 s) ends first but comes after job 0 (60 s)
+    try:
+        wait_until(lambda: (tmp_path / "job1").exists(), "finished job")
+        time.sleep(0.5)  # its result reaches the run
+        os.killpg(run.pid, signal.SIGINT)
+        out, err = run.communicate(timeout=60)
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert run.returncode == 130 and out.splitlines() == ["0.0", "interrupted"]
+    assert "Traceback" not in err, err
+
+
+def test_workers_end_without_a_word_when_their_run_is_killed(tmp_path):
+    run = start_pool_run(tmp_path, "as-completed")
+    try:
+        wait_until(lambda: (tmp_path / "job1").exists(), "finished job")
+        os.kill(run.pid, signal.SIGKILL)  # the run only: its workers are left running their 60 s jobs
+        _, err = run.communicate(timeout=30)  # until the last worker has closed stderr: they are gone
+    finally:
+        if run.poll() is None:
+            run.kill()
+    assert "Traceback" not in err, err
+
+
+# A worker in the manner of SB3's SubprocVecEnv: it answers on a pipe and stops on EOFError only; the parent
+# is killed while the worker's answer is unread, so the worker's next recv fails with ConnectionResetError.
+ORPHANED_PIPE_WORKER = """
+import multiprocessing, os, signal, sys, time
+from oripixel_gym.run_folder.workers import end_with_parent
+
+def worker(remote, parent_remote):
+    parent_remote.close()
+    end_with_parent()
+    while True:
+        try:
+            remote.send(remote.recv())
+        except EOFError:
+            break
+
+if __name__ == "__main__":
+    context = multiprocessing.get_context("forkserver")
+    remote, work_remote = context.Pipe()
+    process = context.Process(target=worker, args=(work_remote, remote), daemon=True)
+    process.start()
+    work_remote.close()
+    remote.send("ping")
+    remote.poll(60)  # the answer is waiting, unread
+    os.kill(os.getpid(), signal.SIGKILL)
+"""
+
+
+def test_a_pipe_worker_whose_parent_is_killed_ends_without_a_traceback(tmp_path):
+    script = tmp_path / "pipe_worker.py"
+    script.write_text(ORPHANED_PIPE_WORKER)
+    run = subprocess.run([sys.executable, str(script)], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert run.returncode == -9
+    assert "Traceback" not in run.stderr and "ConnectionResetError" not in run.stderr, run.stderr

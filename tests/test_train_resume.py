@@ -183,3 +183,24 @@ def test_a_best_json_of_oripixel_optimize_is_a_base_parameter_set_and_a_bad_file
         train.main(["--out", str(tmp_path / "run"), "--env", f"base_params={json.dumps(str(tmp_path / 'empty.json'))}",
                     *TRAIN_ARGS])
     assert not (tmp_path / "run").exists()
+
+
+def test_the_env_workers_of_a_killed_run_end_without_a_traceback(tmp_path):
+    out = tmp_path / "run"
+    command = [sys.executable, "-m", "baselines.learning.train", "--out", str(out), "--timesteps", "100000",
+               "--checkpoint-every", "8", *TINY_PPO, *TRAIN_ARGS]
+    command[command.index("--n-envs") + 1] = "2"  # SubprocVecEnv workers
+    run = subprocess.Popen(command, cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not steps_of(out / "checkpoints") and run.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert steps_of(out / "checkpoints"), "no checkpoint within 60 s"
+        os.kill(run.pid, signal.SIGKILL)  # the learner only, as kill -9 or the OOM killer would
+        _, err = run.communicate(timeout=60)  # until the last worker has closed stderr
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert "Traceback" not in err, err  # before: ConnectionResetError from each worker
+    assert train.main(["--out", str(out), "--resume", "--timesteps", str(steps_of(out / "checkpoints")[-1] + 8)]) == 0

@@ -20,11 +20,6 @@ from __future__ import annotations
 import functools
 import json
 import math
-import multiprocessing
-import os
-import threading
-import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -37,6 +32,7 @@ from oripixel_gym.core.goal.rollout import run_goal_episode
 from oripixel_gym.core.objects import OBJECTS
 from oripixel_gym.run_folder.files import read_json
 from oripixel_gym.run_folder.journal import Journal, JournalError, read_journal
+from oripixel_gym.run_folder.workers import WorkerPool, results_of
 
 from .controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
 from .env_settings import TRAINING_ENV
@@ -173,34 +169,22 @@ def episode_jobs(controllers: list[str], objects: list[str], episodes: range,
     return jobs
 
 
-def stop_with_parent(parent: int) -> None:
-    """A worker's initializer: end the worker once ``parent``, the evaluation that started it, is gone (killed)."""
-    def watch() -> None:
-        while os.getppid() == parent:
-            time.sleep(0.5)
-        os._exit(1)
-
-    threading.Thread(target=watch, name="stop-with-parent", daemon=True).start()
-
-
 def run_jobs(jobs: list[Job], env_overrides: dict[str, Any], model_path: str | None,
              calibrations: dict[str, dict[str, float]], workers: int) -> Iterator[dict[str, Any]]:
-    """The records of ``jobs`` run on ``workers`` processes, in the order of the jobs (with a progress bar)."""
+    """The records of ``jobs`` run on ``workers`` processes (a :class:`~oripixel_gym.run_folder.workers.WorkerPool`:
+    spawned, so that a worker holds no copy of the run folder's lock nor of the torch the checks loaded), in
+    the order of the jobs, with a progress bar. On a Ctrl-C the records of the jobs already done come
+    first, then the ``KeyboardInterrupt``; the running jobs are ended at once."""
     from tqdm import tqdm
 
-    # Spawned, not forked: a worker holds no copy of the run folder's lock (nor of the torch the checks loaded).
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=stop_with_parent, initargs=(os.getpid(),))
-    try:
+    with WorkerPool(workers) as pool:
         futures = [pool.submit(evaluate_object, c, obj, eps, env_overrides, model_path if c == "hybrid" else None,
                                calibrations.get(obj)) for c, obj, eps in jobs]
         with tqdm(total=sum(len(eps) for _, _, eps in jobs), desc="held-out episodes", unit="ep") as bar:
-            for future in futures:
-                for record in future.result():
+            for records in results_of(futures, in_order=True):
+                for record in records:
                     yield record
                     bar.update(1)
-    finally:
-        pool.shutdown(cancel_futures=True)  # on an error or interrupt, the jobs not yet started are dropped
 
 
 def episode_key(record: dict[str, Any]) -> EpisodeKey:

@@ -56,6 +56,7 @@ from oripixel_gym import jsonable
 from oripixel_gym.run_folder.files import RunFolderError, atomic_write, read_json, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.lock import RunLock, RunLockedError
 from oripixel_gym.run_folder.options import argument_parser, conflicts_message, given_options, option_conflicts
+from oripixel_gym.run_folder.workers import end_with_parent
 
 from .env_settings import TRAINING_ENV, parse_assignment, parse_env_argument
 from .hybrid import ALGORITHMS, PRIORS, HybridConfig, load_agent, make_agent, make_hybrid_env
@@ -453,9 +454,11 @@ def make_recorder(monitor: TrainingMonitor, checkpoints: Path, every: int, stop:
 
 def make_worker_env(env_kwargs: dict[str, Any], hybrid: dict[str, Any]):
     """A hybrid env in a ``SubprocVecEnv`` worker, deaf to SIGINT and SIGTERM: a Ctrl-C reaches the
-    whole process group, and the learner's process stops the run and then closes its workers."""
+    whole process group, and the learner's process stops the run and then closes its workers. A worker
+    whose learner is killed ends without a word (:func:`~oripixel_gym.run_folder.workers.end_with_parent`)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    end_with_parent()
     return make_hybrid_env(env_kwargs, hybrid)
 
 

@@ -25,4 +25,10 @@ killed at any moment and resumed without losing or repeating anything (no MuJoCo
     the options given, as parsed values; ``option_conflicts(given, stored, same=None)``: those that
     differ from the stored run, each as ``--name VALUE (the run has STORED)``;
     ``conflicts_message(run_dir, conflicts)``: the error that refuses them.
+:mod:`.workers` (worker processes that neither talk over a Ctrl-C nor outlive their run)
+    ``WorkerPool(max_workers, start_method="spawn")``: a ``ProcessPoolExecutor`` whose workers start in
+    a fresh interpreter, ignore SIGINT from birth and end with the run; leaving its ``with`` block on an
+    exception (a Ctrl-C) ends the running jobs at once. ``results_of(futures, in_order=False)``: their
+    results, those already complete first on a ``KeyboardInterrupt``. ``end_with_parent()``: in any
+    worker (``SubprocVecEnv``'s), end it without a word once the process that started it is gone.
 """
