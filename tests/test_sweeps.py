@@ -1,8 +1,18 @@
-"""oripixel-sweep (Fig. 6): the case grids, the parameter sets per direction and mode, and a tiny
-resumable run through the process pool with its CSV, summary and figure."""
+"""oripixel-sweep (Fig. 6): the case grids, the parameter sets per direction and mode, a tiny
+resumable run through the process pool with its CSV, summary and figure, and its run folder: a kill
+resumed without a repeat or a loss, a cut last line healed, a damaged line and a second writer refused,
+the options of a continued sweep checked as parsed values."""
 
+import inspect
 import json
 import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +22,8 @@ from oripixel_gym.core.published import PUBLISHED_PARAMS
 from oripixel_gym.core.tasks import make_task
 from oripixel_gym.core.trial import TrialSettings
 from oripixel_gym.experiments import sweeps
+from oripixel_gym.run_folder.journal import JournalError
+from oripixel_gym.run_folder.lock import RunLock
 
 
 def test_grids_are_the_papers():
@@ -89,3 +101,142 @@ def test_bad_options_exit_with_status_2(capsys):
         with pytest.raises(SystemExit) as e:
             sweeps.main(argv)
         assert e.value.code == 2
+
+
+# --- the sweep's run folder: kills, damage and a second writer --------------------------------------------
+def tiny_cases(quick, duration, physics):
+    """8 cases of the mass-width sweep (the 50 g box 1.25 spans wide, both modes, four directions) on 3 x 3 modules."""
+    return [dict(c, grid=3, start_xy=sweeps.mass_width_start(c["direction"], c["width_spans"] * sweeps.SPAN, 3))
+            for c in sweeps.mass_width_cases(True, duration, physics) if c["width_spans"] == 1.25 and c["mass"] == 0.05]
+
+
+# oripixel-sweep mass-width on the tiny cases, as a process of its own.
+TINY_SWEEP = f"""
+import sys
+from oripixel_gym.experiments import sweeps
+
+{inspect.getsource(tiny_cases)}
+if __name__ == "__main__":
+    sweeps.SWEEPS["mass-width"] = (tiny_cases, *sweeps.SWEEPS["mass-width"][1:])
+    sys.exit(sweeps.main(sys.argv[1:]))
+"""
+TINY_ARGS = ["mass-width", "--duration", "0.3", "--workers", "1", "--no-progress"]
+REPO = Path(__file__).resolve().parents[1]
+
+
+def without_wall(rows):
+    return [{k: v for k, v in row.items() if k != "wall_s"} for row in rows]
+
+
+def rerun(out, *extra):
+    """oripixel-sweep's exit status on the tiny cases in ``out``, also when it exits through the parser."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setitem(sweeps.SWEEPS, "mass-width", (tiny_cases, *sweeps.SWEEPS["mass-width"][1:]))
+        try:
+            return sweeps.main([*TINY_ARGS, "--out", str(out), *extra])
+        except SystemExit as exc:
+            return exc.code
+
+
+@pytest.fixture(scope="module")
+def clean(tmp_path_factory):
+    """A clean tiny sweep: its folder, results.jsonl lines and rows."""
+    out = tmp_path_factory.mktemp("clean") / "sweep"
+    assert rerun(out) == 0
+    lines = (out / "results.jsonl").read_text().splitlines(keepends=True)
+    assert len(lines) == 8
+    return out, lines, list(sweeps.read_done(out / "results.jsonl").values())
+
+
+def copy_with(clean, tmp_path, lines):
+    """A copy of the clean sweep's folder whose results.jsonl holds ``lines``."""
+    out = tmp_path / "sweep"
+    shutil.copytree(clean[0], out)
+    (out / "results.jsonl").write_text("".join(lines))
+    return out
+
+
+@pytest.mark.parametrize("how", ["SIGKILL", "Ctrl-C"])
+def test_a_killed_sweep_resumes_without_repeating_or_losing_a_trial(clean, tmp_path, how):
+    script = tmp_path / "tiny_sweep.py"
+    script.write_text(TINY_SWEEP)
+    out = tmp_path / "sweep"
+    run = subprocess.Popen([sys.executable, str(script), *TINY_ARGS, "--out", str(out)], cwd=REPO,
+                           start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    journal = out / "results.jsonl"
+    try:
+        deadline = time.monotonic() + 120
+        while run.poll() is None and not (journal.exists() and journal.read_text()) and time.monotonic() < deadline:
+            time.sleep(0.02)
+        if how == "SIGKILL":
+            os.kill(run.pid, signal.SIGKILL)  # the sweep only: its worker is left to end by itself
+        else:
+            os.killpg(run.pid, signal.SIGINT)  # a terminal's Ctrl-C reaches the worker too
+        _, err = run.communicate(timeout=60)  # until the last worker has closed stderr
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert "Traceback" not in err, err
+    assert run.returncode == (-9 if how == "SIGKILL" else 130)
+    done = len(journal.read_text().splitlines())
+    assert 0 < done < 8  # killed mid-way
+    assert rerun(out) == 0
+    assert len(journal.read_text().splitlines()) == 8  # each case once: the journal refuses a case on two lines
+    rows = list(sweeps.read_done(journal).values())
+    assert without_wall(rows) == without_wall(clean[2])
+    summary, clean_summary = (json.loads((o / "summary.json").read_text()) for o in (out, clean[0]))
+    assert {**summary, "wall_s": 0} == {**clean_summary, "wall_s": 0}
+
+
+def test_a_cut_last_line_is_healed_and_its_trial_run_once(clean, tmp_path, caplog):
+    _, lines, rows = clean
+    out = copy_with(clean, tmp_path, [*lines[:-1], lines[-1][:40]])  # killed while writing the last trial
+    assert rerun(out) == 0
+    assert f"{out / 'results.jsonl'}: line 8 is cut short" in caplog.text
+    healed = (out / "results.jsonl").read_text().splitlines(keepends=True)
+    assert healed[:7] == lines[:7] and len(healed) == 8  # the cut trial run again, once
+    assert without_wall(sweeps.read_done(out / "results.jsonl").values()) == without_wall(rows)
+    assert rerun(out) == 0 and (out / "results.jsonl").read_text().splitlines(keepends=True) == healed
+
+
+def test_a_garbage_line_in_the_middle_is_refused_naming_the_file_and_line(clean, tmp_path, capsys):
+    _, lines, _ = clean
+    out = copy_with(clean, tmp_path, [lines[0], "{garbage\n", *lines[1:]])
+    before = (out / "results.jsonl").read_bytes()
+    assert rerun(out) == 2
+    assert f"oripixel-sweep: error: {out / 'results.jsonl'}: line 2 is not valid JSON" in capsys.readouterr().err
+    assert (out / "results.jsonl").read_bytes() == before  # nothing appended, nothing cut
+    with pytest.raises(JournalError, match="line 2 is not valid JSON"):
+        sweeps.read_done(out / "results.jsonl")  # as oripixel-report reads it
+    row = json.loads(lines[2])
+    del row["v"]
+    (out / "results.jsonl").write_text("".join([lines[0], lines[1], json.dumps(row) + "\n", *lines[3:]]))
+    assert rerun(out) == 2
+    assert f"{out / 'results.jsonl'}: line 3 (trial " in capsys.readouterr().err
+
+
+def test_a_second_writer_of_one_out_is_refused(clean, tmp_path, capsys):
+    out = tmp_path / "sweep"
+    out.mkdir()
+    with RunLock(out):  # another sweep writing the folder
+        assert rerun(out) == 2
+    assert f"run folder {str(out)!r} is in use: process {os.getpid()}" in capsys.readouterr().err
+    assert sorted(p.name for p in out.iterdir()) == []
+
+
+def test_a_continued_sweep_takes_its_settings_and_refuses_changed_options_as_parsed_values(clean, capsys):
+    out = clean[0]
+    assert json.loads((out / "run.json").read_text()) == {"sweep": "mass-width", "quick": False, "physics": "fast",
+                                                         "duration": 0.3}
+    for changed, named in ((["--duration=0.5"], "--duration 0.5 (the run has 0.3)"),
+                           (["--physics", "paper"], "--physics paper (the run has fast)"),
+                           (["--quick"], "--quick True (the run has False)")):
+        assert rerun(out, *changed) == 2
+        assert named in capsys.readouterr().err
+    assert rerun(out, "--dur", "0.5") == 2
+    assert "unrecognized arguments: --dur 0.5" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:
+        sweeps.main(["friction", "--out", str(out)])
+    assert exc.value.code == 2 and "holds the mass-width sweep, not the friction sweep" in capsys.readouterr().err
+    assert rerun(out, "--duration", "0.30", "--physics", "fast") == 0  # the run's values, spelled otherwise
+    assert len((out / "results.jsonl").read_text().splitlines()) == 8

@@ -14,10 +14,21 @@ task's plan turns the tilt azimuth onto X); for ``y+`` and ``x-`` the same set w
 half cycle that reverses the motion, in those tasks' interval [pi, 2 pi]). Each trial is scored with
 its mode's weights; the figures show the signed speed ``v`` along the task direction.
 
-Every finished trial is appended to ``results.jsonl`` at once (a killed sweep resumes: cases already
-there are skipped), then ``results.csv``, ``summary.json`` and the figure are written from all of it.
-Trials run on a process pool over all cores (one simulator per worker and object, reused), each
-through :func:`~oripixel_gym.sim.evaluation.evaluate_trial`, the function every
+Writes into ``--out``: ``run.json`` (the sweep, ``--quick``, ``--physics`` and the trial duration),
+``results.jsonl`` (one row per finished trial, appended and fsync'd as it comes: a journal,
+:mod:`oripixel_gym.run_folder.journal`), then ``results.csv``, ``summary.json`` and the figure
+(``<sweep>.png``) of the command line's cases, each written atomically. Running the same command
+again continues the sweep: the cases already in ``results.jsonl`` are not run again, a row a kill
+cut short is cut off and its case run again, and a damaged row (or a case on two rows) is an error
+naming the file and the line (exit status 2, nothing run). An option left out takes the sweep's
+setting from ``run.json``, one given must equal it (checked as parsed values, exit status 2
+naming each that differs). One process at a time writes ``--out`` (``run.lock``: a second one
+exits with status 2); Ctrl-C ends the running trials at once and exits with status 130, every
+finished one kept.
+
+Trials run on a process pool over all cores (:class:`~oripixel_gym.run_folder.workers.WorkerPool`;
+one simulator per worker and object, reused), each through
+:func:`~oripixel_gym.sim.evaluation.evaluate_trial`, the function every
 :class:`~oripixel_gym.sim.evaluation.BatchEvaluator` worker runs (a BatchEvaluator holds one fixed
 object / friction / task, and every case here differs in one of them).
 """
@@ -26,14 +37,13 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
 import math
-import multiprocessing
 import os
 import sys
 import time
 from collections import OrderedDict
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +53,11 @@ from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.objects import BoxObject
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..core.trial import TrialSettings
+from ..run_folder.files import RunFolderError, atomic_write, write_json_atomic, write_text_atomic
+from ..run_folder.journal import Journal, read_journal
+from ..run_folder.lock import RunLock, RunLockedError
+from ..run_folder.options import argument_parser, given_options, run_settings
+from ..run_folder.workers import WorkerPool, results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 
@@ -62,6 +77,8 @@ QUICK_DURATION = 2.0
 FRICTION_BAND = (0.3, 0.9)  # the paper's "stable speed" range, shaded in the figure
 COVERAGE_THRESHOLD_SPANS = 3.0  # the paper: objects covering 3 x 3 modules or more move robustly
 TASK_OF_LABEL = {task: label for label, task in PUBLISHED_TASK.items()}
+RESULTS_FILE = "results.jsonl"
+RUN_FILE = "run.json"
 
 
 def sweep_params(direction: str, mode: str) -> np.ndarray:
@@ -84,10 +101,15 @@ def mass_width_start(direction: str, width: float, grid: int) -> tuple[float, fl
     return (along, across) if direction[0] == "x" else (across, along)
 
 
+def trial_duration(quick: bool, duration: float | None) -> float:
+    """The s of CPG per trial: ``duration``, or 5 s (``quick``: :data:`QUICK_DURATION`) if it is None."""
+    return duration if duration is not None else (QUICK_DURATION if quick else 5.0)
+
+
 def mass_width_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
     masses, widths = (QUICK_MASSES, QUICK_WIDTHS) if quick else (MASSES, WIDTHS)
     grid = QUICK_GRID if quick else MASS_WIDTH_GRID
-    duration = duration if duration is not None else (QUICK_DURATION if quick else 5.0)
+    duration = trial_duration(quick, duration)
     cases = []
     for width in widths:
         for mass in masses:
@@ -100,7 +122,7 @@ def mass_width_cases(quick: bool = False, duration: float | None = None, physics
 
 
 def friction_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
-    duration = duration if duration is not None else (QUICK_DURATION if quick else 5.0)
+    duration = trial_duration(quick, duration)
     return [{"sweep": "friction", "friction": mu, "direction": direction, "mode": mode, "duration": duration,
              "physics": physics, "obj": "i"}
             for mu in (QUICK_FRICTIONS if quick else FRICTIONS) for mode in MODES for direction in DIRECTIONS]
@@ -144,42 +166,60 @@ def run_case(case: dict) -> dict:
     return row
 
 
-# --- driver ------------------------------------------------------------------------------------------
+# --- results.jsonl ---------------------------------------------------------------------------------
+# Fields of a row besides its case's that the summaries read, and their types (a float field may hold an int).
+ROW_FIELDS: dict[str, tuple[type, ...]] = {"v": (float, int), "healthy": (bool,), "feasible": (bool,)}
+
+
+def row_key(row: dict) -> str:
+    """The :func:`case_key` of a ``results.jsonl`` row (its ``case_keys`` name its case's fields);
+    ``ValueError`` naming what is wrong."""
+    names = row.get("case_keys")
+    if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+        raise ValueError(f"case_keys {names!r} is not a list of the names of the row's case fields")
+    missing = [n for n in names if n not in row]
+    if missing:
+        raise ValueError(f"no field {missing[0]!r} (a case field, named in case_keys)")
+    return case_key({n: row[n] for n in names})
+
+
+def check_row(row: dict) -> dict:
+    """``row`` if it holds what the summaries read of a trial; ``ValueError`` naming the field otherwise."""
+    for name, types in ROW_FIELDS.items():
+        value = row.get(name, ...)
+        if value is ... or not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
+            raise ValueError(f"field {name!r} is {'missing' if value is ... else repr(value)}, "
+                             f"not of type {' or '.join(t.__name__ for t in types)}")
+    return row
+
+
 def read_done(path: Path) -> dict[str, dict]:
-    """Rows already in ``results.jsonl`` by case key (a torn last line is ignored)."""
-    done = {}
-    if path.exists():
-        for line in path.read_text().splitlines():
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError:
-                continue
-            case = {k: row[k] for k in row["case_keys"]}
-            done[case_key(case)] = row
-    return done
+    """The rows of a ``results.jsonl`` by case key, read as :func:`run_sweep` reads them without changing
+    the file: a row a kill cut short is left out (with a warning), a damaged one or a case on two rows
+    is a :class:`~oripixel_gym.run_folder.journal.JournalError` naming the file and the line(s)."""
+    return {row_key(row): row for row in read_journal(path, row_key, validate=check_row, what="trial")}
 
 
+# --- driver ------------------------------------------------------------------------------------------
 def run_sweep(cases: list[dict], out: Path, workers: int | None = None, progress: bool = True) -> list[dict]:
-    """Run every case not yet in ``out/results.jsonl``; returns all rows, in case order."""
+    """Run every case not yet in ``out/results.jsonl``, appending each row as its trial ends; returns the
+    rows of ``cases``, in case order. The caller holds ``out``'s :class:`~oripixel_gym.run_folder.lock.RunLock`
+    (:func:`main` does); a damaged ``results.jsonl`` is a
+    :class:`~oripixel_gym.run_folder.journal.JournalError` before anything runs."""
     from tqdm import tqdm
     out.mkdir(parents=True, exist_ok=True)
-    jsonl = out / "results.jsonl"
-    done = read_done(jsonl)
-    todo = [c for c in cases if case_key(c) not in done]
     workers = workers or os.cpu_count() or 1
-    if todo:
-        with open(jsonl, "a") as f, tqdm(total=len(cases), initial=len(cases) - len(todo), disable=not progress,
-                                         desc=cases[0]["sweep"], unit="trial") as bar:
-            context = multiprocessing.get_context("forkserver")
-            with ProcessPoolExecutor(min(workers, len(todo)), mp_context=context) as pool:
-                futures = [pool.submit(run_case, c) for c in todo]
-                for future in as_completed(futures):
-                    row = future.result()
+    with Journal(out / RESULTS_FILE, row_key, validate=check_row, what="trial") as journal:
+        todo = [c for c in cases if case_key(c) not in journal]
+        if todo:
+            with tqdm(total=len(cases), initial=len(cases) - len(todo), disable=not progress,
+                      desc=cases[0]["sweep"], unit="trial") as bar, WorkerPool(min(workers, len(todo)),
+                                                                               "forkserver") as pool:
+                for row in results_of([pool.submit(run_case, c) for c in todo]):
                     row["case_keys"] = sorted(k for k in row if k in cases[0])
-                    f.write(json.dumps(row) + "\n")
-                    f.flush()
-                    done[case_key({k: row[k] for k in row["case_keys"]})] = row
+                    journal.append(row)
                     bar.update(1)
+        done = {row_key(row): row for row in journal.records}
     return [done[case_key(c)] for c in cases]
 
 
@@ -189,11 +229,12 @@ CSV_COLUMNS = ("sweep", "direction", "mode", "mass", "width_spans", "friction", 
 
 
 def write_csv(rows: list[dict], path: Path) -> None:
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({k: row.get(k, "") for k in CSV_COLUMNS})
+    text = io.StringIO(newline="")
+    writer = csv.DictWriter(text, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: row.get(k, "") for k in CSV_COLUMNS})
+    write_text_atomic(path, text.getvalue())
 
 
 def _speed(row: dict) -> float:
@@ -268,7 +309,8 @@ def plot_mass_width(summary: dict, path: Path) -> None:
     fig.colorbar(im, ax=axes, label="speed along the task direction [mm/s]")
     fig.suptitle("Fig. 6(a): speed over mass x width (white dashed: 3 module spans, the paper's threshold; "
                  "red: measured robust threshold)")
-    fig.savefig(path, dpi=110)
+    with atomic_write(path) as fh:
+        fig.savefig(fh, format="png", dpi=110)
     plt.close(fig)
 
 
@@ -288,7 +330,8 @@ def plot_friction(summary: dict, path: Path) -> None:
         ax.legend()
     axes[0].set_ylabel("speed along the task direction [mm/s]")
     fig.suptitle("Fig. 6(b): object i, speed against friction")
-    fig.savefig(path, dpi=110)
+    with atomic_write(path) as fh:
+        fig.savefig(fh, format="png", dpi=110)
     plt.close(fig)
 
 
@@ -298,34 +341,73 @@ SWEEPS = {
 }
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="oripixel-sweep", description=__doc__.split("\n\n")[0])
+def build_parser() -> argparse.ArgumentParser:
+    parser = argument_parser(prog="oripixel-sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("sweep", choices=tuple(SWEEPS))
-    parser.add_argument("--out", type=Path, default=None, help="output folder (default runs/sweep-<sweep>[-quick])")
+    parser.add_argument("--out", type=Path, default=None, help="output folder (default runs/sweep-<sweep>[-quick]; "
+                                                               "reused: the sweep there is continued)")
     parser.add_argument("--quick", action="store_true", help="a coarse subset with 2 s trials, for a demonstration")
     parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     parser.add_argument("--physics", choices=("paper", "fast"), default="fast", help="physics preset (default fast)")
     parser.add_argument("--duration", type=float, default=None, help="s of CPG per trial (default 5, --quick 2)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return parser
+
+
+def sweep_settings(parser: argparse.ArgumentParser, argv: list[str], args: argparse.Namespace,
+                   out: Path) -> dict[str, Any]:
+    """What the sweep in ``out`` runs (``run.json``): this command line's for a new sweep, else the stored
+    settings, which the options given may repeat but not change (a parser error naming each that would)."""
+    given = {name: value for name, value in given_options(parser, argv).items() if name != "sweep"}
+    new = {"sweep": args.sweep, "quick": args.quick, "physics": args.physics,
+           "duration": trial_duration(args.quick, args.duration)}
+    try:
+        settings = run_settings(out / RUN_FILE, new, given)
+    except ValueError as exc:
+        parser.error(str(exc))
+    if settings["sweep"] != args.sweep:
+        parser.error(f"{out} holds the {settings['sweep']} sweep, not the {args.sweep} sweep: pick another --out")
+    return settings
+
+
+def write_outputs(out: Path, sweep: str, rows: list[dict], wall_s: float) -> dict:
+    """``results.csv``, ``summary.json`` and the figure of ``rows``; returns the summary."""
+    _, summarise, plot = SWEEPS[sweep]
+    write_csv(rows, out / "results.csv")
+    summary = summarise(rows)
+    summary["wall_s"] = wall_s
+    write_json_atomic(out / "summary.json", summary)
+    plot(summary, out / f"{sweep}.png")
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser()
     args = parser.parse_args(argv)
     if args.workers is not None and args.workers < 1:
         parser.error(f"--workers must be >= 1, got {args.workers}")
     if args.duration is not None and not (0.001 <= args.duration <= 600):
         parser.error(f"--duration must be in [0.001, 600] s, got {args.duration}")
-    make_cases, summarise, plot = SWEEPS[args.sweep]
     out = args.out or Path("runs") / (f"sweep-{args.sweep}" + ("-quick" if args.quick else ""))
-    cases = make_cases(args.quick, args.duration, args.physics)
-    t0 = time.time()
-    rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
-    write_csv(rows, out / "results.csv")
-    summary = summarise(rows)
-    summary["wall_s"] = time.time() - t0
-    (out / "summary.json").write_text(json.dumps(summary, indent=1))
-    figure = out / f"{args.sweep}.png"
-    plot(summary, figure)
-    key = "robust_from_width_spans" if args.sweep == "mass-width" else "stable_from_friction"
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        with RunLock(out):
+            settings = sweep_settings(parser, argv, args, out)
+            cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"])
+            t0 = time.time()
+            rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
+            summary = write_outputs(out, settings["sweep"], rows, time.time() - t0)
+    except (RunLockedError, RunFolderError) as exc:
+        print(f"oripixel-sweep: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"\ninterrupted; every finished trial is in {out / RESULTS_FILE}: rerun the same command to run "
+              f"the rest", file=sys.stderr)
+        return 130
+    key = "robust_from_width_spans" if settings["sweep"] == "mass-width" else "stable_from_friction"
     print(f"{len(rows)} trials ({summary['unhealthy']} unhealthy) in {out}: results.jsonl, results.csv, "
-          f"summary.json, {figure.name}")
+          f"summary.json, {settings['sweep']}.png")
     for name, case in summary["cases"].items():
         print(f"  {name}: {key} = {case[key]}")
     return 0

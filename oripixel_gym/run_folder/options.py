@@ -10,15 +10,21 @@ may repeat an option but not change it. Comparing command-line tokens misses an 
   (converted and checked by the parser), whatever their defaults;
 - :func:`option_conflicts`: each given option whose parsed value differs from the stored setting,
   as ``--name VALUE (the run has STORED)``; :func:`conflicts_message` the error that refuses them.
+
+A command without ``--resume`` that continues the run in its folder when run again (``oripixel-sweep``,
+the fidelity gate, the validation curve) treats every run on an existing folder as a resume:
+:func:`run_settings` stores a new run's settings and checks a continued run's options against them.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 from ..core.config import option_name
+from .files import RunFolderError, read_json, write_json_atomic
 
 
 def argument_parser(**kwargs: Any) -> argparse.ArgumentParser:
@@ -60,7 +66,30 @@ def option_conflicts(given: Mapping[str, Any], stored: Mapping[str, Any],
     return conflicts
 
 
-def conflicts_message(run_dir: str | os.PathLike, conflicts: Sequence[str]) -> str:
-    """The error refusing a ``--resume`` whose options change the run in ``run_dir``."""
-    return (f"--resume: options conflict with the run in {run_dir}: " + "; ".join(conflicts)
-            + ". Drop them, or start a new run in another folder.")
+def conflicts_message(run_dir: str | os.PathLike, conflicts: Sequence[str], resume_option: str | None = "--resume") -> str:
+    """The error refusing a ``--resume`` whose options change the run in ``run_dir`` (``resume_option``
+    None: a command that continues the run in its folder when run again)."""
+    return ((f"{resume_option}: " if resume_option else "") + f"options conflict with the run in {run_dir}: "
+            + "; ".join(conflicts) + ". Drop them, or start a new run in another folder.")
+
+
+def run_settings(run_file: str | os.PathLike, new: Mapping[str, Any], given: Mapping[str, Any],
+                 same: Callable[[str, Any], bool] | None = None) -> dict[str, Any]:
+    """The settings of the run whose settings file is ``run_file`` (JSON) for a command that continues
+    its run when run again: ``new`` (this command line's settings) for a new run, written to ``run_file``
+    atomically; else the stored settings, which the options ``given`` (:func:`given_options`; those that
+    are not settings are left out) may repeat but not change: ``ValueError`` (:func:`conflicts_message`)
+    naming each that would (``same`` as for :func:`option_conflicts`). :class:`RunFolderError` naming the
+    file and the setting if the stored file lacks one of ``new``'s settings."""
+    path = Path(run_file)
+    if not path.exists():
+        write_json_atomic(path, dict(new))
+        return dict(new)
+    stored = read_json(path)
+    missing = [name for name in new if not isinstance(stored, dict) or name not in stored]
+    if missing:
+        raise RunFolderError(f"{path}: not the settings file of this command (no {', '.join(missing)})")
+    conflicts = option_conflicts({name: value for name, value in given.items() if name in new}, stored, same)
+    if conflicts:
+        raise ValueError(conflicts_message(path.parent, conflicts, resume_option=None))
+    return stored
