@@ -9,18 +9,27 @@ candidate preset. Per case and variant it records the final object position, spe
 task, yaw change and max roll / pitch / z, and prints the distance of each variant from the
 reference: the gate's table (median and worst case over the published sets and the random sets).
 
-The run writes one JSON line per trial to ``OUT/trials.jsonl`` as it goes; running the same
-command again skips what is done. ``OUT/summary.json`` holds the table.
+Writes into ``--out``: ``run.json`` (the trial duration and the seed of the random sets: what a case
+name means), ``trials.jsonl`` (one line per trial, appended and fsync'd as it ends: a journal,
+:mod:`oripixel_gym.run_folder.journal`) and ``summary.json`` (the table of the command line's cases and
+variants, written atomically). Running the same command again continues the run: the trials already
+in ``trials.jsonl`` are not run again, a line a kill cut short is cut off and its trial run again, a
+damaged line (or a trial on two lines) is an error naming the file and the line (exit status 2,
+nothing run). ``--duration`` and ``--seed`` left out take the run's values, given they must equal them
+(parsed values; exit status 2 naming each that differs); ``--random``, ``--objects`` and ``--variants``
+choose which trials the table holds. One process at a time writes ``--out`` (``run.lock``: a second
+one exits with status 2); Ctrl-C ends the running trials at once and exits with status 130, every
+finished one kept.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
@@ -29,9 +38,15 @@ from tqdm import tqdm
 
 from ..core.config import EnvConfig
 from ..core.cpg import cpg_feasible, parameter_bounds
+from ..core.objects import OBJECTS
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..core.tasks import TASK_NAMES, make_task
 from ..core.trial import TrialSettings
+from ..run_folder.files import RunFolderError, write_json_atomic
+from ..run_folder.journal import Journal
+from ..run_folder.lock import RunLock, RunLockedError
+from ..run_folder.options import argument_parser, given_options, run_settings
+from ..run_folder.workers import WorkerPool, results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 
@@ -44,6 +59,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
     "fast-10ms": {"physics": "fast", "timestep": 1e-2},
 }
 FIGURES = ("x", "y", "v", "yaw_change", "max_roll", "max_pitch", "max_z")
+TRIALS_FILE = "trials.jsonl"
+RUN_FILE = "run.json"
 
 
 def random_feasible_sets(n: int, seed: int) -> list[tuple[str, np.ndarray]]:
@@ -96,6 +113,30 @@ def run_case(case: dict[str, Any], variant: str, duration: float, **surface: Any
             "feasible": bool(info["feasible"]), "healthy": bool(info.get("healthy", True)),
             "x": x0 + info["displacement_x"], "y": y0 + info["displacement_y"],
             **{name: float(info[name]) for name in FIGURES[2:]}}
+
+
+def trial_key(row: dict[str, Any]) -> tuple[str, str]:
+    """The (case, variant) of a ``trials.jsonl`` line; ``ValueError`` naming a bad one."""
+    case, variant = row.get("case"), row.get("variant")
+    if not isinstance(case, str):
+        raise ValueError(f"case {case!r} is not a case name")
+    if variant not in VARIANTS:
+        raise ValueError(f"variant {variant!r} is not one of {', '.join(VARIANTS)}")
+    return case, variant
+
+
+def check_trial(row: dict[str, Any]) -> dict[str, Any]:
+    """``row`` if it holds what :func:`compare` reads of a trial; ``ValueError`` naming the field otherwise."""
+    if row.get("kind") not in ("published", "random"):
+        raise ValueError(f"field 'kind' is {row.get('kind', 'missing')!r}, not 'published' or 'random'")
+    for name in (*FIGURES, "wall_s"):
+        value = row.get(name)
+        if not isinstance(value, (float, int)) or isinstance(value, bool):
+            raise ValueError(f"field {name!r} is {'missing' if name not in row else repr(value)}, not a number")
+    for name in ("feasible", "healthy"):
+        if not isinstance(row.get(name), bool):
+            raise ValueError(f"field {name!r} is {row.get(name, 'missing')!r}, not true or false")
+    return row
 
 
 def compare(rows: list[dict[str, Any]]) -> dict[str, Any]:
@@ -172,32 +213,59 @@ def format_table(table: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m oripixel_gym.experiments.fidelity", description=__doc__.split("\n\n")[0])
-    p.add_argument("--out", type=Path, required=True, help="folder of trials.jsonl and summary.json")
+def build_parser() -> argparse.ArgumentParser:
+    p = argument_parser(prog="python -m oripixel_gym.experiments.fidelity", description=__doc__.split("\n\n")[0])
+    p.add_argument("--out", type=Path, required=True, help="folder of trials.jsonl and summary.json (reused: the run "
+                                                         "there is continued)")
     p.add_argument("--random", type=int, default=30, help="random feasible sets, the six tasks in turn (default 30)")
-    p.add_argument("--objects", nargs="+", default=["i", "ii", "iv"], help="Table II objects (default i ii iv)")
+    p.add_argument("--objects", nargs="+", choices=list(OBJECTS), default=["i", "ii", "iv"],
+                   help="Table II objects (default i ii iv)")
     p.add_argument("--variants", nargs="+", choices=tuple(VARIANTS), default=list(VARIANTS))
     p.add_argument("--duration", type=float, default=5.0, help="s of CPG per trial (default 5)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random sets")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    return p
+
+
+def run_trials(out: Path, settings: dict[str, Any], args: argparse.Namespace) -> list[dict[str, Any]]:
+    """Run the command line's trials that ``out/trials.jsonl`` lacks, appending each as it ends; returns
+    the command line's trials (each once, variants then cases)."""
+    jobs = [(c, v) for v in args.variants for c in cases(args.random, args.objects, settings["seed"])]
+    with Journal(out / TRIALS_FILE, trial_key, validate=check_trial, what="trial") as journal:
+        todo = [(c, v) for c, v in jobs if (c["case"], v) not in journal]
+        if todo:
+            with WorkerPool(min(args.workers, len(todo))) as pool:
+                futures = [pool.submit(run_case, c, v, settings["duration"]) for c, v in todo]
+                for row in tqdm(results_of(futures), total=len(futures), unit="trial", desc="fidelity"):
+                    journal.append(row)
+        by_key = {trial_key(row): row for row in journal.records}
+    return [by_key[c["case"], v] for c, v in jobs]
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    p = build_parser()
     args = p.parse_args(argv)
-    if args.random < 0 or args.workers < 1 or args.duration <= 0:
+    if args.random < 0 or args.workers < 1 or not (math.isfinite(args.duration) and args.duration > 0):
         p.error("--random must be >= 0, --workers >= 1, --duration > 0")
+    args.objects, args.variants = list(dict.fromkeys(args.objects)), list(dict.fromkeys(args.variants))
     args.out.mkdir(parents=True, exist_ok=True)
-    path = args.out / "trials.jsonl"
-    rows = [json.loads(line) for line in path.read_text().splitlines() if line.strip()] if path.exists() else []
-    done = {(r["case"], r["variant"]) for r in rows}
-    jobs = [(c, v) for v in args.variants for c in cases(args.random, args.objects, args.seed) if (c["case"], v) not in done]
-    with open(path, "a") as fh, ProcessPoolExecutor(args.workers) as pool:
-        futures = [pool.submit(run_case, c, v, args.duration) for c, v in jobs]
-        for future in tqdm(as_completed(futures), total=len(futures), unit="trial", desc="fidelity"):
-            row = future.result()
-            rows.append(row)
-            fh.write(json.dumps(row) + "\n")
-            fh.flush()
-    table = compare(rows)
-    (args.out / "summary.json").write_text(json.dumps(table, indent=2))
+    try:
+        with RunLock(args.out):
+            try:
+                settings = run_settings(args.out / RUN_FILE, {"duration": args.duration, "seed": args.seed},
+                                        given_options(p, argv))
+            except ValueError as exc:
+                p.error(str(exc))
+            table = compare(run_trials(args.out, settings, args))
+            write_json_atomic(args.out / "summary.json", table)
+    except (RunLockedError, RunFolderError) as exc:
+        print(f"{p.prog}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"\ninterrupted; every finished trial is in {args.out / TRIALS_FILE}: rerun the same command to run "
+              f"the rest", file=sys.stderr)
+        return 130
     print(format_table(table))
     return 0
 

@@ -24,7 +24,9 @@ killed at any moment and resumed without losing or repeating anything (no MuJoCo
     ``argument_parser(**kwargs)``: argparse without abbreviations; ``given_options(parser, argv)``:
     the options given, as parsed values; ``option_conflicts(given, stored, same=None)``: those that
     differ from the stored run, each as ``--name VALUE (the run has STORED)``;
-    ``conflicts_message(run_dir, conflicts)``: the error that refuses them.
+    ``conflicts_message(run_dir, conflicts)``: the error that refuses them; ``run_settings(run_file, new,
+    given)``: for a command that continues its run when run again, the stored settings (or ``new``,
+    stored), the given options checked against them.
 :mod:`.workers` (worker processes that neither talk over a Ctrl-C nor outlive their run)
     ``WorkerPool(max_workers, start_method="spawn")``: a ``ProcessPoolExecutor`` whose workers start in
     a fresh interpreter, ignore SIGINT from birth and end with the run; leaving its ``with`` block on an
