@@ -1,19 +1,27 @@
-"""Benchmark: what a trial costs per physics preset and grid size, and how batches scale.
+"""Benchmark: what a trial and a goal-env decision cost per physics preset and grid size, over bare
+MuJoCo, and how envs scale over the cores.
 
-    python -m oripixel_gym.experiments.bench [--json] [--duration 5] [--presets paper fast] [--grids 3 5 10]
+    python -m oripixel_gym.experiments.bench [--json] [--duration 5] [--presets paper fast] [--grids 3 5]
+                                             [--repeats 3] [--workers N] [--goal-decisions 20]
 
-Per preset and grid (object i, fast X+ published set, task x+):
+Every timing is the median of ``--repeats`` runs; a ratio is the median of the ratios of runs made
+one right after the other in the same process (so other jobs on the machine slow both alike). Per
+preset and grid (``OriPixel-v0``, object i, fast X+ published set, task x+):
 
-* ``ms_per_step``: one env episode's wall time per physics step (settled state cached);
-* ``trial_s`` and ``trials_per_hour_per_core``: one trial of ``--duration`` s on one core;
-* ``scaling_threads`` / ``scaling_processes``: :class:`BatchEvaluator` throughput over
-  ``--workers`` (all cores) against one worker, median of ``--repeats`` runs, threads and
-  processes side by side in the same run;
+* ``core_ms_per_step``: an episode's CPU time (this process) per physics step, settled state cached;
+* ``bare_ms_per_step``: ``mujoco.rollout`` replaying the episode's servo targets from the same
+  settled state, and ``step_cost``, the env's cost over it;
+* ``trial_core_s`` and ``trials_per_core_hour``: one trial of ``--duration`` s;
+* ``vector_scaling``: trials per wall second of ``gym.make_vec`` (:class:`~oripixel_gym.envs.vector.NativeVectorEnv`,
+  ``--workers`` envs on as many threads) over one env's;
+* ``scaling_threads`` / ``scaling_processes``: :class:`BatchEvaluator` throughput over ``--workers``
+  against one worker, threads and processes side by side;
 * ``peak_rss_mb``: peak resident memory of a fresh process that built the env and ran one trial.
 
-On the paper preset's 5 x 5 grid it also reports ``bare_mj_step_ms``, MuJoCo alone
-(``mujoco.rollout`` replaying the exact control sequence of an env episode from the same
-settled state), and ``overhead_ratio``, the env's cost over it.
+Then ``OriPixelGoal-v0`` (fast physics, 5 x 5, object i, 0.25 s decisions, seeded random actions,
+:func:`goal_figures`): decisions per core-second and per wall second, its ``step_cost`` over bare
+``mujoco.rollout`` of the same targets, and the vector env's scaling. The 1-minute load average
+before and after is printed with the table: the figures depend on what else the machine runs.
 """
 
 from __future__ import annotations
@@ -39,36 +47,54 @@ from ..sim.evaluation import BatchEvaluator
 LABEL = "X+"
 PARAMS = PUBLISHED_PARAMS["fast", LABEL]
 TASK = PUBLISHED_TASK[LABEL]
+FULLPHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
 def env_kwargs(physics: str, grid: int, duration: float) -> dict[str, Any]:
     return {"task": TASK, "physics": physics, "rows": grid, "cols": grid, "duration": duration}
 
 
-def episode_controls(env) -> np.ndarray:
-    """Run one episode of ``PARAMS`` and return the servo targets applied at every physics step."""
-    base = env.unwrapped
-    sim = base.simulator
-    record = sim.run_trial(PARAMS, base.settings)
-    return record.controls(CPGController(PARAMS, base.settings.task, sim.layout, sim.obj), sim.model.opt.timestep)
+def rollout_start(sim) -> tuple[np.ndarray, np.ndarray]:
+    """The simulator's state now (``mjSTATE_FULLPHYSICS``) and ``qacc_warmstart``, as ``mujoco.rollout`` starts."""
+    state = np.empty(mujoco.mj_stateSize(sim.model, FULLPHYSICS))
+    mujoco.mj_getState(sim.model, sim.data, state, FULLPHYSICS)
+    return state, sim.data.qacc_warmstart.copy()
 
 
-def bare_step_ms(env, controls: np.ndarray) -> float:
-    """ms per step of ``mujoco.rollout`` over ``controls`` from the env's settled state."""
-    base = env.unwrapped
-    sim = base.simulator
-    sim.reset_to_settled(base.settings.start_xy, base.settings.start_yaw, base.settings.settle)
-    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
-    state = np.empty(mujoco.mj_stateSize(sim.model, spec))
-    mujoco.mj_getState(sim.model, sim.data, state, spec)
-    start = time.perf_counter()
-    mujoco.rollout.rollout(sim.model, sim.data, state[None], controls[None], control_spec=mujoco.mjtState.mjSTATE_CTRL,
-                           initial_warmstart=sim.data.qacc_warmstart[None].copy(), skip_checks=False)
-    return (time.perf_counter() - start) * 1e3 / len(controls)
+def bare_core_s(sim, start: tuple[np.ndarray, np.ndarray], controls: np.ndarray) -> float:
+    """CPU seconds of ``mujoco.rollout`` over ``controls`` (n, nu) from ``start`` (:func:`rollout_start`);
+    the simulator's data is left at the end."""
+    state, warmstart = start
+    t0 = time.process_time()
+    mujoco.rollout.rollout(sim.model, sim.data, state[None], controls[None], initial_warmstart=warmstart[None])
+    return time.process_time() - t0
 
 
-def throughput(kwargs: dict[str, Any], workers: int, parallel: str, episodes: int, repeats: int) -> float:
-    """Median episodes per second of batches of ``episodes`` identical sets (start-up and settle excluded)."""
+def vector_scaling(env_id: str, kwargs: dict[str, Any], action: np.ndarray, num_envs: int, calls: int,
+                   repeats: int) -> float:
+    """Env steps per wall second of ``gym.make_vec(env_id, num_envs)`` over one env's (the same vector env
+    with 1 env), each step ``action``; median over ``repeats`` of ``calls`` calls each, one then the other."""
+    one, many = (gym.make_vec(env_id, num_envs=n, **kwargs) for n in (1, num_envs))
+    for venv in (one, many):
+        venv.reset(seed=0)
+        venv.step(np.tile(action, (venv.num_envs, 1)))  # settle, warm up
+
+    def wall(venv) -> float:
+        actions = np.tile(action, (venv.num_envs, 1))
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            venv.step(actions)
+        return time.perf_counter() - t0
+
+    ratios = [num_envs * wall(one) / wall(many) for _ in range(repeats)]
+    one.close()
+    many.close()
+    return statistics.median(ratios)
+
+
+def throughput(kwargs: dict[str, Any], workers: int, parallel: str, episodes: int, repeats: int) -> list[float]:
+    """Episodes per second of batches of ``episodes`` identical sets, ``repeats`` times (start-up and settle
+    excluded)."""
     rates = []
     with BatchEvaluator(workers=workers, parallel=parallel, **kwargs) as batch:
         batch.evaluate([PARAMS] * workers)  # start and settle every worker
@@ -76,7 +102,7 @@ def throughput(kwargs: dict[str, Any], workers: int, parallel: str, episodes: in
             start = time.perf_counter()
             batch.evaluate([PARAMS] * episodes)
             rates.append(episodes / (time.perf_counter() - start))
-    return statistics.median(rates)
+    return rates
 
 
 def peak_rss_mb(kwargs: dict[str, Any]) -> float:
@@ -91,61 +117,136 @@ def peak_rss_mb(kwargs: dict[str, Any]) -> float:
     return int(out.stdout.strip()) / 1024.0
 
 
-def measure(physics: str, grid: int, duration: float, workers: int, repeats: int, bare: bool) -> dict[str, Any]:
+def measure(physics: str, grid: int, duration: float, workers: int, repeats: int) -> dict[str, Any]:
     """Every figure of one preset on one grid."""
     kwargs = env_kwargs(physics, grid, duration)
     env = gym.make("OriPixel-v0", **kwargs)
+    base = env.unwrapped
+    sim = base.simulator
     env.reset(seed=0)
-    env.step(PARAMS)  # settle and warm up
-    n_steps = int(round(duration / env.unwrapped.simulator.model.opt.timestep))
-    start = time.perf_counter()
-    env.step(PARAMS)
-    trial_s = time.perf_counter() - start
-    row: dict[str, Any] = {"physics": physics, "grid": f"{grid}x{grid}", "timestep_s": env.unwrapped.config.timestep,
-                           "steps_per_trial": n_steps, "ms_per_step": trial_s * 1e3 / n_steps, "trial_s": trial_s,
-                           "trials_per_hour_per_core": 3600.0 / trial_s}
-    if bare:
-        row["bare_mj_step_ms"] = bare_step_ms(env, episode_controls(env))
-        row["overhead_ratio"] = row["ms_per_step"] / row["bare_mj_step_ms"]
+    start = rollout_start(sim)
+    record = sim.run_trial(PARAMS, base.settings)  # settle, warm up, and the servo targets of the trial
+    controls = record.controls(CPGController(PARAMS, base.settings.task, sim.layout, sim.obj), sim.model.opt.timestep)
+    n_steps = len(controls)
+    trial, bare = [], []
+    for _ in range(repeats):
+        env.reset(seed=0)
+        t0 = time.process_time()
+        env.step(PARAMS)
+        trial.append(time.process_time() - t0)
+        bare.append(bare_core_s(sim, start, controls))
+    trial_s = statistics.median(trial)
+    row: dict[str, Any] = {"physics": physics, "grid": f"{grid}x{grid}", "timestep_s": base.config.timestep,
+                           "steps_per_trial": n_steps, "core_ms_per_step": trial_s * 1e3 / n_steps,
+                           "bare_ms_per_step": statistics.median(bare) * 1e3 / n_steps,
+                           "step_cost": statistics.median(t / b for t, b in zip(trial, bare)),
+                           "trial_core_s": trial_s, "trials_per_core_hour": 3600.0 / trial_s}
+    env.close()
+    row["vector_scaling"] = vector_scaling("OriPixel-v0", kwargs, PARAMS, workers, 2, repeats)
     one = throughput(kwargs, 1, "threads", 2, repeats)
     for parallel in ("threads", "processes"):
-        row[f"scaling_{parallel}"] = throughput(kwargs, workers, parallel, 2 * workers, repeats) / one
+        many = throughput(kwargs, workers, parallel, 2 * workers, repeats)
+        row[f"scaling_{parallel}"] = statistics.median(m / o for m, o in zip(many, one))
     row["workers"] = workers
     row["peak_rss_mb"] = peak_rss_mb(kwargs)
-    env.close()
     return row
 
 
-def format_table(rows: list[dict[str, Any]]) -> str:
-    head = (f"{'physics':8s} {'grid':6s} {'step s':>8s} {'ms/step':>8s} {'trial s':>8s} {'trials/h/core':>14s} "
-            f"{'scal thr':>9s} {'scal proc':>9s} {'RSS MB':>7s}")
+def goal_figures(physics: str = "fast", period: float | None = 0.25, decisions: int = 20, repeats: int = 3,
+                 rows: int = 5, obj: str = "i", seed: int = 0, workers: int = 0) -> dict[str, Any]:
+    """``OriPixelGoal-v0`` on ``rows`` x ``rows`` modules with ``obj``, one episode of ``decisions``
+    seeded random actions (fewer if it ends), ``repeats`` times: medians of decisions per core-second
+    and per wall second, simulated s per wall s, the cost per physics step over ``mujoco.rollout`` of
+    the same servo targets from the same settled state, the first reset (a settle) apart; with
+    ``workers`` > 1 the vector env's scaling over them (:func:`vector_scaling`)."""
+    kwargs = {"physics": physics, "decision_period": period, "rows": rows, "cols": rows, "obj": obj, "max_time": 1e3}
+    env = gym.make("OriPixelGoal-v0", record_trajectory=True, **kwargs)
+    t0 = time.perf_counter()
+    env.reset(seed=seed)
+    first_reset_s = time.perf_counter() - t0
+    sim = env.unwrapped.simulator
+    start = rollout_start(sim)
+    rng = np.random.default_rng(seed)
+    actions, controls, simulated = [], [], 0.0
+    for _ in range(decisions):  # the episode's servo targets, recorded
+        action = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+        *_, terminated, truncated, info = env.step(action)
+        actions.append(action)
+        controls.append(info["trajectory"]["controls"])
+        simulated += info["period"]
+        if terminated or truncated:
+            break
+    env.close()
+    controls = np.concatenate(controls)
+    env = gym.make("OriPixelGoal-v0", **kwargs)
+    sim = env.unwrapped.simulator
+    core, wall, bare = [], [], []
+    for _ in range(repeats):
+        env.reset(seed=seed)
+        w0, c0 = time.perf_counter(), time.process_time()
+        for action in actions:
+            env.step(action)
+        core.append(time.process_time() - c0)
+        wall.append(time.perf_counter() - w0)
+        bare.append(bare_core_s(sim, start, controls))
+    env.close()
+    n = len(actions)
+    figures = {"physics": physics, "decision_period": period, "grid": f"{rows}x{rows}", "obj": obj, "decisions": n,
+               "physics_steps": len(controls), "decisions_per_core_s": n / statistics.median(core),
+               "decisions_per_s": n / statistics.median(wall), "sim_s_per_wall_s": simulated / statistics.median(wall),
+               "step_cost": statistics.median(c / b for c, b in zip(core, bare)),
+               "bare_ms_per_step": statistics.median(bare) * 1e3 / len(controls), "first_reset_s": first_reset_s}
+    if workers > 1:
+        figures["vector_scaling"] = vector_scaling("OriPixelGoal-v0", kwargs, actions[0], workers, n, repeats)
+        figures["workers"] = workers
+    return figures
+
+
+def format_table(rows: list[dict[str, Any]], goal: dict[str, Any] | None, load: tuple[float, float]) -> str:
+    head = (f"{'physics':8s} {'grid':6s} {'step s':>8s} {'core ms/step':>12s} {'bare ms':>8s} {'cost':>6s} "
+            f"{'trial core s':>12s} {'trials/core-h':>13s} {'vec scal':>8s} {'batch thr':>9s} {'batch proc':>10s} "
+            f"{'RSS MB':>7s}")
     lines = [head, "-" * len(head)]
     for r in rows:
-        lines.append(f"{r['physics']:8s} {r['grid']:6s} {r['timestep_s']:8.1e} {r['ms_per_step']:8.3f} {r['trial_s']:8.2f} "
-                     f"{r['trials_per_hour_per_core']:14.0f} {r['scaling_threads']:9.2f} {r['scaling_processes']:9.2f} "
-                     f"{r['peak_rss_mb']:7.0f}")
-        if "bare_mj_step_ms" in r:
-            lines.append(f"{'':15s} bare mj_step {r['bare_mj_step_ms']:.3f} ms/step, overhead ratio {r['overhead_ratio']:.3f}")
+        lines.append(f"{r['physics']:8s} {r['grid']:6s} {r['timestep_s']:8.1e} {r['core_ms_per_step']:12.3f} "
+                     f"{r['bare_ms_per_step']:8.3f} {r['step_cost']:6.3f} {r['trial_core_s']:12.3f} "
+                     f"{r['trials_per_core_hour']:13.0f} {r['vector_scaling']:8.2f} {r['scaling_threads']:9.2f} "
+                     f"{r['scaling_processes']:10.2f} {r['peak_rss_mb']:7.0f}")
+    if goal is not None:
+        scaling = f", vector env {goal['vector_scaling']:.2f}x on {goal['workers']}" if "vector_scaling" in goal else ""
+        lines.append(f"OriPixelGoal-v0 {goal['physics']} {goal['grid']} object {goal['obj']}, "
+                     f"{goal['decision_period']} s decisions: {goal['decisions_per_core_s']:.1f} decisions/core-s "
+                     f"({goal['decisions_per_s']:.1f} "
+                     f"per wall s), step cost {goal['step_cost']:.3f} (bare {goal['bare_ms_per_step']:.3f} ms/step)"
+                     f"{scaling}")
+    lines.append(f"medians of the repeats; 1-minute load average {load[0]:.2f} before, {load[1]:.2f} after")
     return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Benchmark OriPixel-v0 per physics preset and grid size.")
-    parser.add_argument("--json", action="store_true", help="print one JSON list instead of a table")
+    parser = argparse.ArgumentParser(description="Benchmark OriPixel-v0 per physics preset and grid size, and "
+                                                 "OriPixelGoal-v0.")
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     parser.add_argument("--duration", type=float, default=5.0, help="trial length [s] (default 5)")
     parser.add_argument("--presets", nargs="+", default=["paper", "fast"], choices=["paper", "fast"])
-    parser.add_argument("--grids", nargs="+", type=int, default=[3, 5, 10], help="grid sizes N (N x N modules)")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="workers for the scaling figures")
-    parser.add_argument("--repeats", type=int, default=3, help="runs per throughput figure (median)")
+    parser.add_argument("--grids", nargs="+", type=int, default=[3, 5], help="grid sizes N (N x N modules)")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                        help="envs / workers for the scaling figures (default: all cores)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs per figure (median)")
+    parser.add_argument("--goal-decisions", type=int, default=20, help="decisions of the goal env (0: none)")
     args = parser.parse_args(argv)
-    if args.duration <= 0 or args.workers < 1 or args.repeats < 1 or min(args.grids) < 1:
-        parser.error("--duration must be > 0 s; --workers, --repeats and --grids >= 1")
-    rows = [measure(physics, grid, args.duration, args.workers, args.repeats, bare=(physics == "paper" and grid == 5))
+    if args.duration <= 0 or args.workers < 1 or args.repeats < 1 or min(args.grids) < 1 or args.goal_decisions < 0:
+        parser.error("--duration must be > 0 s; --workers, --repeats and --grids >= 1; --goal-decisions >= 0")
+    load_before = os.getloadavg()[0]
+    rows = [measure(physics, grid, args.duration, args.workers, args.repeats)
             for physics in args.presets for grid in args.grids]
+    goal = goal_figures(decisions=args.goal_decisions, repeats=args.repeats, workers=args.workers) \
+        if args.goal_decisions else None
+    load = (load_before, os.getloadavg()[0])
     if args.json:
-        print(json.dumps(rows, indent=2))
+        print(json.dumps({"trials": rows, "goal": goal, "load_avg_1min": load}, indent=2))
     else:
-        print(format_table(rows))
+        print(format_table(rows, goal, load))
     return 0
 
 

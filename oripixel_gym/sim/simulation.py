@@ -227,7 +227,8 @@ class SurfaceSimulator:
         m, d = self.model, self.data
         steps_per_frame = max(1, int(round(1.0 / (frame_rate * m.opt.timestep))))
         sensordata = np.empty((n_steps, m.nsensordata))
-        states = np.empty((n_steps, mujoco.mj_stateSize(m, ROLLOUT_STATE))) if self.records_qpos else None
+        start_state = np.empty((1, mujoco.mj_stateSize(m, ROLLOUT_STATE)))
+        states = np.empty((n_steps, start_state.shape[1])) if self.records_qpos else None
         for tick, first in enumerate(range(0, n_steps, per_tick)):
             last = min(first + per_tick, n_steps)
             centre, q = self.object_pose()
@@ -239,36 +240,38 @@ class SurfaceSimulator:
                 end = last
                 if frame_callback is not None:  # up to the step that ends the next frame
                     end = min(last, start + (-(steps_before + start)) % steps_per_frame + 1)
-                self._step_controls(controls[start - first:end - first], sensordata[start:end],
+                self._step_controls(controls[start - first:end - first], start_state, sensordata[start:end],
                                     None if states is None else states[start:end])
                 if frame_callback is not None and (steps_before + end - 1) % steps_per_frame == 0:
                     frame_callback(d)
                 start = end
         return self._stepped_poses(sensordata, None if states is None else states[:, 1:1 + m.nq])
 
-    def _step_controls(self, controls: np.ndarray, sensordata: np.ndarray, states: np.ndarray | None) -> None:
+    def _step_controls(self, controls: np.ndarray, start_state: np.ndarray, sensordata: np.ndarray,
+                       states: np.ndarray | None) -> None:
         """``len(controls)`` physics steps, servo targets ``controls[i]`` at step i, in one ``mujoco.rollout``
         on this thread (the GIL released); writes the sensor values (and, given ``states``, the
-        ``mjSTATE_FULLPHYSICS`` state) after every step into ``sensordata`` (``states``).
+        ``mjSTATE_FULLPHYSICS`` state) after every step into ``sensordata`` (``states``), the state it
+        starts from into ``start_state`` (1, nstate).
 
         The rollout clears MuJoCo's warning counters and stops stepping at a warning: the counters
         are put back, and steps that raised one are stepped again from where they began, one
         ``mj_step`` at a time, as the physics did it (an automatic reset included).
         """
         m, d = self.model, self.data
-        state = np.empty((1, mujoco.mj_stateSize(m, ROLLOUT_STATE)))
-        mujoco.mj_getState(m, d, state[0], ROLLOUT_STATE)
+        mujoco.mj_getState(m, d, start_state[0], ROLLOUT_STATE)
         warmstart = d.qacc_warmstart.copy()
         warnings = d.warning.number.copy()
         n = len(controls)
-        if not hasattr(_THREAD, "rollout"):
-            _THREAD.rollout = mujoco.rollout.Rollout(nthread=0)
-        _THREAD.rollout.rollout([m], [d], state, controls, control_spec=ROLLOUT_CONTROL, skip_checks=True, nstep=n,
-                                initial_warmstart=warmstart, state=states, sensordata=sensordata)
+        rollout = getattr(_THREAD, "rollout", None)
+        if rollout is None:
+            rollout = _THREAD.rollout = mujoco.rollout.Rollout(nthread=0)
+        rollout.rollout([m], [d], start_state, controls, control_spec=ROLLOUT_CONTROL, skip_checks=True, nstep=n,
+                        initial_warmstart=warmstart, state=states, sensordata=sensordata)
         raised = np.count_nonzero(d.warning.number)
         d.warning.number[:] = warnings
         if raised:
-            mujoco.mj_setState(m, d, state[0], ROLLOUT_STATE)
+            mujoco.mj_setState(m, d, start_state[0], ROLLOUT_STATE)
             d.qacc_warmstart[:] = warmstart
             for i in range(n):
                 d.ctrl[:] = controls[i]
