@@ -73,14 +73,16 @@ def bare_core_s(sim, start: tuple[np.ndarray, np.ndarray], controls: np.ndarray)
 def vector_scaling(env_id: str, kwargs: dict[str, Any], action: np.ndarray, num_envs: int, calls: int,
                    repeats: int) -> float:
     """Env steps per wall second of ``gym.make_vec(env_id, num_envs)`` over one env's (the same vector env
-    with 1 env), each step ``action``; median over ``repeats`` of ``calls`` calls each, one then the other."""
+    with 1 env), each step ``action`` from the same reset (seed 0 for every env, so every env does the
+    same work); median over ``repeats`` of ``calls`` calls each, one then the other."""
     one, many = (gym.make_vec(env_id, num_envs=n, **kwargs) for n in (1, num_envs))
     for venv in (one, many):
-        venv.reset(seed=0)
+        venv.reset(seed=[0] * venv.num_envs)
         venv.step(np.tile(action, (venv.num_envs, 1)))  # settle, warm up
 
     def wall(venv) -> float:
         actions = np.tile(action, (venv.num_envs, 1))
+        venv.reset(seed=[0] * venv.num_envs)
         t0 = time.perf_counter()
         for _ in range(calls):
             venv.step(actions)
