@@ -13,6 +13,7 @@ reason in :attr:`TrialRecord.problem`.
 
 from __future__ import annotations
 
+import importlib
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -128,18 +129,27 @@ class SettleCache:
         self._lock = threading.Lock()
 
 
+def simulator_for(obj: SurfaceObject) -> type[SurfaceSimulator]:
+    """The simulator class ``obj.simulator`` names (``"module:Class"``, a :class:`SurfaceSimulator` or a subclass)."""
+    module, _, name = obj.simulator.partition(":")
+    cls = getattr(importlib.import_module(module), name, None)
+    if not (isinstance(cls, type) and issubclass(cls, SurfaceSimulator)):
+        raise TypeError(f"{type(obj).__name__}.simulator = {obj.simulator!r} names no SurfaceSimulator class")
+    return cls
+
+
 class SurfaceSimulator:
     """The compiled surface with one ``MjData``; :meth:`clone` gives another one on the same model.
 
     ``SurfaceSimulator(config, obj)`` is the simulator the object names,
-    :meth:`~oripixel_gym.core.objects.base.SurfaceObject.simulator_class`: this class for a rigid
+    :attr:`~oripixel_gym.core.objects.base.SurfaceObject.simulator` (:func:`simulator_for`): this class for a rigid
     object, :class:`~oripixel_gym.sim.deformables.ClothSimulator` for a cloth (pose and activation
     from its vertices).
     """
 
     def __new__(cls, config: SurfaceConfig | None = None, obj: SurfaceObject | None = None, **kwargs):
         if cls is SurfaceSimulator and obj is not None:  # None: unpickling
-            cls = obj.simulator_class()
+            cls = simulator_for(obj)
         return super().__new__(cls)
 
     def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from abc import ABC, abstractmethod
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
 
@@ -22,8 +22,14 @@ from ..geometry import top_plate_rest_z
 if TYPE_CHECKING:
     import mujoco
 
-    from ...sim.simulation import SurfaceSimulator
-    from ..config import SurfaceConfig
+
+class SurfaceContact(Protocol):
+    """What building an object into the model reads of the surface's settings (a
+    :class:`~oripixel_gym.core.config.SurfaceConfig` is one)."""
+
+    friction: float  # sliding friction plate/object
+    physics: str  # the physics preset's name
+
 
 MAX_LENGTH = 5.0  # m, any object dimension
 MAX_MASS = 100.0  # kg
@@ -42,7 +48,7 @@ def check_lengths(name: str, values: Any, n: int, high: float = MAX_LENGTH, unit
                   flatten=True, valid=lambda a: bool(np.all(a > 0.0) and np.all(a <= high)))
 
 
-def object_contact(config: SurfaceConfig) -> dict[str, Any]:
+def object_contact(config: SurfaceContact) -> dict[str, Any]:
     """``add_geom`` arguments of a geom of the object that touches the plates (the plates' friction)."""
     return dict(condim=3, friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION], **OBJECT_BITS)
 
@@ -89,12 +95,13 @@ class SurfaceObject(ABC):
         """The same object with its footprint scaled by these factors along x and y."""
 
     @abstractmethod
-    def build(self, spec: mujoco.MjSpec, config: SurfaceConfig) -> None:
+    def build(self, spec: mujoco.MjSpec, config: SurfaceContact) -> None:
         """Add the object to the surface's ``spec``, at the origin of x and y, ``spawn_z`` high."""
 
-    @abstractmethod
-    def simulator_class(self) -> type[SurfaceSimulator]:
-        """The :class:`~oripixel_gym.sim.simulation.SurfaceSimulator` (sub)class that simulates this object."""
+    # The simulator that runs this object, as "module:Class" (a SurfaceSimulator or a subclass); the
+    # simulation layer resolves it, as Gymnasium resolves an env's entry point, so the core names the
+    # simulator without importing it.
+    simulator: ClassVar[str]
 
     def principal_inertia(self) -> np.ndarray:
         """Principal moments (3,) [kg m^2] about the centre, in the object geom's frame (boxes and cylinders)."""
@@ -130,10 +137,10 @@ class RigidObject(SurfaceObject):
         return top_plate_rest_z() + C.DROP_HEIGHT + self.height / 2.0
 
     @abstractmethod
-    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceConfig) -> None:
+    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceContact) -> None:
         """Add the geoms to the object's ``body``; the one that touches the plates is named ``"object"``."""
 
-    def build(self, spec: mujoco.MjSpec, config: SurfaceConfig) -> None:
+    def build(self, spec: mujoco.MjSpec, config: SurfaceContact) -> None:
         import mujoco
 
         body = spec.worldbody.add_body(name="object", pos=[0.0, 0.0, self.spawn_z])
@@ -143,7 +150,4 @@ class RigidObject(SurfaceObject):
         for sensor_type in (mujoco.mjtSensor.mjSENS_FRAMEPOS, mujoco.mjtSensor.mjSENS_FRAMEQUAT):
             spec.add_sensor(type=sensor_type, objtype=mujoco.mjtObj.mjOBJ_SITE, objname="object_centre")
 
-    def simulator_class(self) -> type[SurfaceSimulator]:
-        from ...sim.simulation import SurfaceSimulator
-
-        return SurfaceSimulator
+    simulator: ClassVar[str] = "oripixel_gym.sim.simulation:SurfaceSimulator"

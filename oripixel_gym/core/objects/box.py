@@ -8,12 +8,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..coverage import polygon_box_area, rectangle_corners
-from .base import MAX_MASS, RigidObject, check_lengths, object_contact
+from .base import MAX_MASS, RigidObject, SurfaceContact, check_lengths, object_contact
 
 if TYPE_CHECKING:
     import mujoco
 
-    from ..config import SurfaceConfig
 
 
 @dataclass(frozen=True)
@@ -52,7 +51,7 @@ class BoxObject(RigidObject):
         x, y, z = self.size
         return self.mass / 12.0 * np.array([y * y + z * z, x * x + z * z, x * x + y * y])
 
-    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceConfig) -> None:
+    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceContact) -> None:
         import mujoco
 
         body.add_geom(name="object", type=mujoco.mjtGeom.mjGEOM_BOX, size=np.array(self.size) / 2, mass=self.mass,

@@ -12,20 +12,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from .. import constants as C
 from ..coverage import polygon_box_area, rectangle_corners
 from ..geometry import top_plate_rest_z
-from .base import MAX_MASS, OBJECT_BITS, SurfaceObject, check_lengths
+from .base import MAX_MASS, OBJECT_BITS, SurfaceContact, SurfaceObject, check_lengths
 
 if TYPE_CHECKING:
     import mujoco
 
-    from ...sim.deformables import ClothSimulator
-    from ..config import SurfaceConfig
 
 CLOTH_PREFIX = "object_"
 CLOTH_FLEX = CLOTH_PREFIX + "cloth"  # the flex's name in the surface's model
@@ -118,13 +116,10 @@ class ClothObject(SurfaceObject):
 </flexcomp></worldbody></mujoco>"""
         return mujoco.MjSpec.from_string(xml)
 
-    def build(self, spec: mujoco.MjSpec, config: SurfaceConfig) -> None:
+    def build(self, spec: mujoco.MjSpec, config: SurfaceContact) -> None:
         """Attach :meth:`flexcomp_spec` with the prefix that names the flex :data:`CLOTH_FLEX`."""
         self.check_physics(config.physics)
         frame = spec.worldbody.add_frame(pos=[0.0, 0.0, 0.0])
         spec.attach(self.flexcomp_spec(config.friction), frame=frame, prefix=CLOTH_PREFIX)
 
-    def simulator_class(self) -> type[ClothSimulator]:
-        from ...sim.deformables import ClothSimulator
-
-        return ClothSimulator
+    simulator: ClassVar[str] = "oripixel_gym.sim.deformables:ClothSimulator"  # pose and activation from its vertices

@@ -9,12 +9,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..coverage import disc_box_area, polygon_box_area, rectangle_corners
-from .base import MAX_MASS, RigidObject, check_lengths, object_contact
+from .base import MAX_MASS, RigidObject, SurfaceContact, check_lengths, object_contact
 
 if TYPE_CHECKING:
     import mujoco
 
-    from ..config import SurfaceConfig
 
 
 @dataclass(frozen=True)
@@ -63,7 +62,7 @@ class CylinderObject(RigidObject):
         side = self.mass * (3.0 * r * r + h * h) / 12.0
         return np.array([side, side, self.mass * r * r / 2.0])
 
-    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceConfig) -> None:
+    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceContact) -> None:
         """One cylinder geom, its axis (geom z) turned onto body x unless upright."""
         import mujoco
 

@@ -8,12 +8,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..coverage import polygon_box_area, rectangle_corners
-from .base import MAX_MASS, NO_COLLISION, RigidObject, check_lengths, object_contact
+from .base import MAX_MASS, NO_COLLISION, RigidObject, SurfaceContact, check_lengths, object_contact
 
 if TYPE_CHECKING:
     import mujoco
 
-    from ..config import SurfaceConfig
 
 
 @dataclass(frozen=True)
@@ -62,7 +61,7 @@ class HatObject(RigidObject):
         return replace(self, brim_size=(self.brim_size[0] * scale_x, self.brim_size[1] * scale_y),
                        crown_radius=self.crown_radius * s)
 
-    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceConfig) -> None:
+    def add_geoms(self, body: mujoco.MjsBody, config: SurfaceContact) -> None:
         """The brim (the geom that touches the plates) at the bottom, the crown on it; the body's origin
         (and pose site) is the hat's centre, ``height / 2`` above its bottom."""
         import mujoco
