@@ -102,7 +102,9 @@ class GoalEpisode:
         if not self.running:
             raise RuntimeError("call reset() before step(): every episode starts from a reset, also after the last "
                                "one ended (terminated, truncated or stopped by an error)")
-        task, runner, schedule = self.task, self.runner, self.runner.schedule
+        task: GoalTask = self.task
+        runner: PeriodRunner = self.runner
+        schedule: CommandSchedule = runner.schedule
         with runner.safety():
             start_pos, start_yaw = runner.pose()
             before = task.errors(start_pos, start_yaw)
