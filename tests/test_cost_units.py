@@ -173,13 +173,13 @@ def test_compare_curve_counts_what_the_budget_counts():
 
 def test_paper_cases_give_rotation_a_larger_suggestion_cap_and_smooth_its_units():
     args = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200"])
-    cap = {name: paper_cases.run_config(case, "hebo", 0, args).max_suggestions
+    cap = {name: paper_cases.run_config(case, "hebo", 0, args, workers=1).max_suggestions
            for name, case in paper_cases.CASES.items()}
     assert cap["rotation-cw"] == cap["rotation-ccw"] == 12000 and cap["fast-x+"] == cap["smooth-y-"] == 8000
     given = paper_cases.build_parser().parse_args(["--out", "x", "--budget", "200", "--max-suggestions", "9000"])
-    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, given).max_suggestions == 9000
+    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, given, workers=1).max_suggestions == 9000
     counted = paper_cases.build_parser().parse_args(["--out", "x", "--infeasible", "count"])
-    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, counted).max_suggestions is None
+    assert paper_cases.run_config(paper_cases.CASES["rotation-cw"], "hebo", 0, counted, workers=1).max_suggestions is None
     assert paper_cases.case_env(paper_cases.CASES["smooth-y-"], "fast")["cost_units"] == "mm-deg"
 
 
@@ -187,7 +187,7 @@ def test_paper_cases_leave_a_run_scored_in_older_units_out_of_the_table(tmp_path
     case = paper_cases.CASES["smooth-y-"]
     args = paper_cases.build_parser().parse_args(["--out", str(tmp_path), "--cases", case.name, "--seeds", "0",
                                                   "--optimizers", "random", "--budget", "2"])
-    current = paper_cases.run_config(case, "random", 0, args)
+    current = paper_cases.run_config(case, "random", 0, args, workers=1)
     create_run(paper_cases.run_folder(tmp_path, case, "random", 0),
                replace(current, env={**current.env, "cost_units": "si"}))
     assert paper_cases.write_table(args, workers=1)["cases"] == []
