@@ -15,7 +15,7 @@ preset and grid (``OriPixel-v0``, object i, fast X+ published set, task x+):
 * ``vector_scaling``: trials per wall second of ``gym.make_vec`` (:class:`~oripixel_gym.envs.vector.NativeVectorEnv`,
   ``--workers`` envs on as many threads) over one env's;
 * ``scaling_threads`` / ``scaling_processes``: :class:`BatchEvaluator` throughput over ``--workers``
-  against one worker, threads and processes side by side;
+  against one worker (:func:`batch_scaling`), threads and processes side by side;
 * ``peak_rss_mb``: peak resident memory of a fresh process that built the env and ran one trial.
 
 Then ``OriPixelGoal-v0`` (fast physics, 5 x 5, object i, 0.25 s decisions, seeded random actions,
@@ -94,17 +94,26 @@ def vector_scaling(env_id: str, kwargs: dict[str, Any], action: np.ndarray, num_
     return statistics.median(ratios)
 
 
-def throughput(kwargs: dict[str, Any], workers: int, parallel: str, episodes: int, repeats: int) -> list[float]:
-    """Episodes per second of batches of ``episodes`` identical sets, ``repeats`` times (start-up and settle
-    excluded)."""
-    rates = []
-    with BatchEvaluator(workers=workers, parallel=parallel, **kwargs) as batch:
-        batch.evaluate([PARAMS] * workers)  # start and settle every worker
+def batch_scaling(kwargs: dict[str, Any], workers: int, repeats: int) -> dict[str, float]:
+    """:class:`BatchEvaluator` throughput (episodes per wall second, batches of 2 identical sets per
+    worker) with ``workers`` threads and with ``workers`` processes over one worker's, each the median of
+    ``repeats`` ratios of batches run one right after the other (start-up and settle excluded)."""
+    def rate(batch: BatchEvaluator, episodes: int) -> float:
+        start = time.perf_counter()
+        batch.evaluate([PARAMS] * episodes)
+        return episodes / (time.perf_counter() - start)
+
+    ratios: dict[str, list[float]] = {"threads": [], "processes": []}
+    with BatchEvaluator(workers=1, parallel="threads", **kwargs) as one, \
+            BatchEvaluator(workers=workers, parallel="threads", **kwargs) as threads, \
+            BatchEvaluator(workers=workers, parallel="processes", **kwargs) as processes:
+        for batch in (one, threads, processes):
+            batch.evaluate([PARAMS] * workers)  # start and settle every worker
         for _ in range(repeats):
-            start = time.perf_counter()
-            batch.evaluate([PARAMS] * episodes)
-            rates.append(episodes / (time.perf_counter() - start))
-    return rates
+            for parallel, batch in (("threads", threads), ("processes", processes)):
+                single = rate(one, 2)
+                ratios[parallel].append(rate(batch, 2 * workers) / single)
+    return {f"scaling_{parallel}": statistics.median(r) for parallel, r in ratios.items()}
 
 
 def peak_rss_mb(kwargs: dict[str, Any]) -> float:
@@ -145,10 +154,7 @@ def measure(physics: str, grid: int, duration: float, workers: int, repeats: int
                            "trial_core_s": trial_s, "trials_per_core_hour": 3600.0 / trial_s}
     env.close()
     row["vector_scaling"] = vector_scaling("OriPixel-v0", kwargs, PARAMS, workers, 2, repeats)
-    one = throughput(kwargs, 1, "threads", 2, repeats)
-    for parallel in ("threads", "processes"):
-        many = throughput(kwargs, workers, parallel, 2 * workers, repeats)
-        row[f"scaling_{parallel}"] = statistics.median(m / o for m, o in zip(many, one))
+    row.update(batch_scaling(kwargs, workers, repeats))
     row["workers"] = workers
     row["peak_rss_mb"] = peak_rss_mb(kwargs)
     return row
