@@ -16,22 +16,24 @@ from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.core.config import EnvConfig, SurfaceConfig
 from oripixel_gym.core.controller import ContactActivation, CPGController, SurfaceLayout, module_targets
 from oripixel_gym.core.objects import BoxObject, ClothObject, CylinderObject
-from oripixel_gym.core.trial import TrialSettings
+from oripixel_gym.core.trial import TrialSettings, over_surface
 from oripixel_gym.sim.health import ConstraintMonitor
 from oripixel_gym.sim.simulation import STATE_SPEC, SurfaceSimulator
 
 PARAMS = PUBLISHED_PARAMS["fast", "Y+"]
 
 
-def one_step_at_a_time(sim, n_steps, per_tick, tick_controls, constraints, frame_callback, steps_per_frame):
-    """The loop as it reads: per tick the pose, the constraints and the targets, then per physics
-    step ctrl, ``mj_step``, the pose and the frame."""
+def one_step_at_a_time(sim, n_steps, per_tick, tick_controls, constraints, frame_callback, steps_per_frame,
+                       watch_off_surface):
+    """The loop as it reads: per tick the pose, the constraints (while over the surface) and the
+    targets, then per physics step ctrl, ``mj_step``, the pose and the frame."""
     d = sim.data
     pos, quat = np.empty((n_steps, 3)), np.empty((n_steps, 4))
     for tick, first in enumerate(range(0, n_steps, per_tick)):
         last = min(first + per_tick, n_steps)
         centre, q = sim.object_pose()
-        constraints.observe(d)
+        if watch_off_surface or over_surface(sim.config, centre):
+            constraints.observe(d)
         controls = tick_controls(tick, first, last, centre, q)
         for i, k in enumerate(range(first, last)):
             d.ctrl[:] = controls[i]
@@ -58,7 +60,7 @@ def trial_controls(sim, settings, n_steps, nan_at=None):
     return tick_controls
 
 
-def both_loops(sim, settings, n_steps, per_tick, frame_rate=None, nan_at=None):
+def both_loops(sim, settings, n_steps, per_tick, frame_rate=None, nan_at=None, watch_off_surface=True):
     """(poses, state, warnings, frames, constraints) of the reference loop and of ``run_ticks`` from
     the same settled state."""
     m, d = sim.model, sim.data
@@ -80,10 +82,11 @@ def both_loops(sim, settings, n_steps, per_tick, frame_rate=None, nan_at=None):
         controls = trial_controls(sim, settings, n_steps, nan_at)
         if lean:
             kwargs = {} if frame_rate is None else {"frame_callback": callback, "frame_rate": frame_rate}
-            pos, quat = sim.run_ticks(n_steps, per_tick, controls, constraints, watch_off_surface=True, **kwargs)
+            pos, quat = sim.run_ticks(n_steps, per_tick, controls, constraints, watch_off_surface=watch_off_surface,
+                                      **kwargs)
         else:
             pos, quat = one_step_at_a_time(sim, n_steps, per_tick, controls, constraints,
-                                           None if frame_rate is None else callback, steps_per_frame)
+                                           None if frame_rate is None else callback, steps_per_frame, watch_off_surface)
         state = np.empty_like(start)
         mujoco.mj_getState(m, d, state, STATE_SPEC)
         results.append((pos, quat, state, d.warning.number.copy(), frames,
@@ -109,10 +112,11 @@ def small():
     return sim, TrialSettings.from_config(config)
 
 
-@pytest.mark.parametrize("per_tick, frame_rate", [(2, None), (5, None), (3, 30.0), (2, 1000.0)])
-def test_run_ticks_is_one_step_at_a_time(small, per_tick, frame_rate):
+@pytest.mark.parametrize("per_tick, frame_rate, watch", [(2, None, True), (5, None, False), (3, 30.0, True),
+                                                          (2, 1000.0, False)])
+def test_run_ticks_is_one_step_at_a_time(small, per_tick, frame_rate, watch):
     sim, settings = small
-    reference, lean = both_loops(sim, settings, 37, per_tick, frame_rate)  # 37: a short last tick
+    reference, lean = both_loops(sim, settings, 37, per_tick, frame_rate, watch_off_surface=watch)  # a short last tick
     assert_same(reference, lean)
     assert (reference[3] == 0).all()
     if frame_rate is not None:

@@ -58,11 +58,22 @@ class ConstraintMonitor:
         self.max_penetration = 0.0
         self.max_weld_error = 0.0
 
+    @staticmethod
+    def read(data: mujoco.MjData) -> tuple[float | None, float | None]:
+        """The deepest penetration [m] and the largest weld violation now (None: no contact, no weld)."""
+        return (float(-data.contact.dist[:data.ncon].min()) if data.ncon else None,
+                float(np.abs(data.efc_pos[:data.ne]).max()) if data.ne else None)
+
+    def fold(self, reading: tuple[float | None, float | None]) -> None:
+        """Take a :meth:`read` into the maxima."""
+        penetration, weld_error = reading
+        if penetration is not None:
+            self.max_penetration = max(self.max_penetration, penetration)
+        if weld_error is not None:
+            self.max_weld_error = max(self.max_weld_error, weld_error)
+
     def observe(self, data: mujoco.MjData) -> None:
-        if data.ncon:
-            self.max_penetration = max(self.max_penetration, float(-data.contact.dist[:data.ncon].min()))
-        if data.ne:
-            self.max_weld_error = max(self.max_weld_error, float(np.abs(data.efc_pos[:data.ne]).max()))
+        self.fold(self.read(data))
 
 
 @dataclass(frozen=True)

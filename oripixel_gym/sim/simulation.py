@@ -227,11 +227,12 @@ class SurfaceSimulator:
                   steps_before: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n_steps`` physics steps in control ticks of ``per_tick`` steps (the last one may be short).
 
-        At every tick: the object's pose (:meth:`object_pose`), the constraints observed (only while
-        the object is over the surface, a fall off it being physics, unless ``watch_off_surface``),
-        and ``tick_controls`` gives the servo targets of the tick's steps; then the steps
-        (:meth:`_step_controls`) and, every ``1 / frame_rate`` s of the episode (``steps_before``: its
-        physics steps before these), ``frame_callback(data)`` after the step that ends a frame.
+        At every tick: the object's pose (:meth:`object_pose`), the constraints read (taken into
+        ``constraints`` for the ticks the object was over the surface, a fall off it being physics,
+        unless ``watch_off_surface``), and ``tick_controls`` gives the servo targets of the tick's
+        steps; then the steps (:meth:`_step_controls`) and, every ``1 / frame_rate`` s of the episode
+        (``steps_before``: its physics steps before these), ``frame_callback(data)`` after the step
+        that ends a frame.
         Returns the object's centre (n_steps, 3) [m] and quaternion (n_steps, 4) after every step.
         """
         m, d = self.model, self.data
@@ -239,11 +240,12 @@ class SurfaceSimulator:
         sensordata = np.empty((n_steps, m.nsensordata))
         start_state = np.empty((1, mujoco.mj_stateSize(m, ROLLOUT_STATE)))
         states = np.empty((n_steps, start_state.shape[1])) if self.records_qpos else None
+        tick_centres, readings = [], []
         for tick, first in enumerate(range(0, n_steps, per_tick)):
             last = min(first + per_tick, n_steps)
             centre, q = self.object_pose()
-            if watch_off_surface or over_surface(self.config, centre):
-                constraints.observe(d)
+            tick_centres.append(centre)
+            readings.append(ConstraintMonitor.read(d))
             controls = tick_controls(tick, first, last, centre, q)
             start = first
             while start < last:
@@ -255,6 +257,10 @@ class SurfaceSimulator:
                 if frame_callback is not None and (steps_before + end - 1) % steps_per_frame == 0:
                     frame_callback(d)
                 start = end
+        watched = [True] * len(readings) if watch_off_surface else over_surface(self.config, np.array(tick_centres))
+        for reading, over in zip(readings, watched):
+            if over:
+                constraints.fold(reading)
         return self._stepped_poses(sensordata, None if states is None else states[:, 1:1 + m.nq])
 
     def _step_controls(self, controls: np.ndarray, start_state: np.ndarray, sensordata: np.ndarray,
