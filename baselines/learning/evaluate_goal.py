@@ -42,7 +42,7 @@ from typing import Any
 from oripixel_gym.core.objects import OBJECTS
 from oripixel_gym.run_folder.files import RunFolderError, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal
-from oripixel_gym.run_folder.lock import RunLock, RunLockedError
+from oripixel_gym.run_folder.lock import run_locked
 
 from .env_settings import parse_env_argument
 from .figures import plot_paths, write_video
@@ -162,21 +162,16 @@ def main(argv: list[str] | None = None) -> int:
     model_path = checked_inputs(parser, args)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    try:
-        with RunLock(out), open_episode_journal(out) as journal:
+    def body() -> None:
+        with open_episode_journal(out) as journal:
             table, run, wall = evaluate(args, model_path, journal)
             print(table)
             print(f"{run} episodes run in {wall:.0f} s; {out / 'table.md'}, {out / 'paths.png'}")
             if model_path:
                 write_extras(args, model_path, dict(args.env), out)
-    except (RunLockedError, RunFolderError) as exc:
-        print(f"oripixel-evaluate-goal: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"\ninterrupted; every finished episode is in {out / EPISODES_FILE}: rerun the same command to "
-              f"run the rest", file=sys.stderr)
-        return 130
-    return 0
+
+    status, _ = run_locked("oripixel-evaluate-goal", out, body, "episode", out / EPISODES_FILE)
+    return status
 
 
 if __name__ == "__main__":

@@ -40,9 +40,9 @@ from typing import Any
 import numpy as np
 
 from oripixel_gym.core.objects import OBJECTS
-from oripixel_gym.run_folder.files import RunFolderError, atomic_write, write_text_atomic
+from oripixel_gym.run_folder.files import atomic_write, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal, JournalError
-from oripixel_gym.run_folder.lock import RunLock, RunLockedError
+from oripixel_gym.run_folder.lock import run_locked
 from oripixel_gym.run_folder.options import argument_parser, given_options, run_settings
 from oripixel_gym.run_folder.workers import WorkerPool, results_of
 
@@ -223,20 +223,18 @@ def main(argv: list[str] | None = None) -> int:
     wanted = {(*controller, obj, e) for controller in controllers for obj in args.objects for e in episodes}
     out = run / VALIDATION_FOLDER
     out.mkdir(exist_ok=True)
-    try:
-        with RunLock(out), open_journal(out) as journal:
+    def body() -> list:
+        with open_journal(out) as journal:
             env, jobs = checked_jobs(parser, argv, args, run, out, journal, checkpoints, episodes)
             if jobs:
                 run_jobs(jobs, env, min(args.workers, len(jobs)), journal)
             rows = curve_rows([r for r in journal.records if validation_key(r) in wanted])
             write_outputs(run, out, rows, args)
-    except (RunLockedError, RunFolderError) as exc:
-        print(f"{parser.prog}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"\ninterrupted; every finished episode is in {out / EPISODES_FILE}: rerun the same command to run "
-              f"the rest", file=sys.stderr)
-        return 130
+            return rows
+
+    status, rows = run_locked(parser.prog, out, body, "episode", out / EPISODES_FILE)
+    if status:
+        return status
     for controller, decisions, success, distance, n in rows:
         print(f"{controller:8s} {decisions:7d} decisions: success {success:.2f}, mean final distance {distance:.1f} mm "
               f"({n} episodes)")

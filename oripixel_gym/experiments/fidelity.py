@@ -42,9 +42,9 @@ from ..core.objects import OBJECTS
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..core.tasks import TASK_NAMES, make_task
 from ..core.trial import TrialSettings
-from ..run_folder.files import RunFolderError, write_json_atomic
+from ..run_folder.files import write_json_atomic
 from ..run_folder.journal import Journal
-from ..run_folder.lock import RunLock, RunLockedError
+from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
 from ..run_folder.workers import WorkerPool, results_of
 from ..sim.evaluation import evaluate_trial
@@ -250,22 +250,19 @@ def main(argv: list[str] | None = None) -> int:
         p.error("--random must be >= 0, --workers >= 1, --duration > 0")
     args.objects, args.variants = list(dict.fromkeys(args.objects)), list(dict.fromkeys(args.variants))
     args.out.mkdir(parents=True, exist_ok=True)
-    try:
-        with RunLock(args.out):
-            try:
-                settings = run_settings(args.out / RUN_FILE, {"duration": args.duration, "seed": args.seed},
-                                        given_options(p, argv))
-            except ValueError as exc:
-                p.error(str(exc))
-            table = compare(run_trials(args.out, settings, args))
-            write_json_atomic(args.out / "summary.json", table)
-    except (RunLockedError, RunFolderError) as exc:
-        print(f"{p.prog}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"\ninterrupted; every finished trial is in {args.out / TRIALS_FILE}: rerun the same command to run "
-              f"the rest", file=sys.stderr)
-        return 130
+    def body() -> dict:
+        try:
+            settings = run_settings(args.out / RUN_FILE, {"duration": args.duration, "seed": args.seed},
+                                    given_options(p, argv))
+        except ValueError as exc:
+            p.error(str(exc))
+        table = compare(run_trials(args.out, settings, args))
+        write_json_atomic(args.out / "summary.json", table)
+        return table
+
+    status, table = run_locked(p.prog, args.out, body, "trial", args.out / TRIALS_FILE)
+    if status:
+        return status
     print(format_table(table))
     return 0
 

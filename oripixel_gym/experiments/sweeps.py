@@ -53,9 +53,9 @@ from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.objects import BoxObject
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..core.trial import TrialSettings
-from ..run_folder.files import RunFolderError, atomic_write, write_json_atomic, write_text_atomic
+from ..run_folder.files import atomic_write, write_json_atomic, write_text_atomic
 from ..run_folder.journal import Journal, read_journal
-from ..run_folder.lock import RunLock, RunLockedError
+from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
 from ..run_folder.workers import WorkerPool, results_of
 from ..sim.evaluation import evaluate_trial
@@ -391,20 +391,17 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--duration must be in [0.001, 600] s, got {args.duration}")
     out = args.out or Path("runs") / (f"sweep-{args.sweep}" + ("-quick" if args.quick else ""))
     out.mkdir(parents=True, exist_ok=True)
-    try:
-        with RunLock(out):
-            settings = sweep_settings(parser, argv, args, out)
-            cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"])
-            t0 = time.time()
-            rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
-            summary = write_outputs(out, settings["sweep"], rows, time.time() - t0)
-    except (RunLockedError, RunFolderError) as exc:
-        print(f"oripixel-sweep: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"\ninterrupted; every finished trial is in {out / RESULTS_FILE}: rerun the same command to run "
-              f"the rest", file=sys.stderr)
-        return 130
+    def body() -> tuple[dict, list, dict]:
+        settings = sweep_settings(parser, argv, args, out)
+        cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"])
+        t0 = time.time()
+        rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
+        return settings, rows, write_outputs(out, settings["sweep"], rows, time.time() - t0)
+
+    status, result = run_locked("oripixel-sweep", out, body, "trial", out / RESULTS_FILE)
+    if status:
+        return status
+    settings, rows, summary = result
     key = "robust_from_width_spans" if settings["sweep"] == "mass-width" else "stable_from_friction"
     print(f"{len(rows)} trials ({summary['unhealthy']} unhealthy) in {out}: results.jsonl, results.csv, "
           f"summary.json, {settings['sweep']}.png")

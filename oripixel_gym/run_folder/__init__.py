@@ -5,6 +5,8 @@ killed at any moment and resumed without losing or repeating anything (no MuJoCo
     ``RunLock(run_dir)``: a context manager holding ``run_dir/run.lock`` (``fcntl.flock``, the
     holder's pid inside); a second writer gets ``RunLockedError`` naming the folder and the pid
     before it reads or writes anything. A lock left by a killed process is taken over (logged).
+    ``run_locked(prog, run_dir, body, finished, journal)``: a command's body under the lock, as its exit
+    status (0; 2 for a held folder or a damaged file; 130 on Ctrl-C, saying where the finished work is).
 :mod:`.files` (files a resume reads, never half-written)
     ``write_bytes_atomic(path, data)``, ``write_text_atomic(path, text)``,
     ``write_json_atomic(path, obj)`` (indented by 2, newline-terminated), and

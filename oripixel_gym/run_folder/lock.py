@@ -14,8 +14,12 @@ from __future__ import annotations
 import fcntl
 import logging
 import os
+import sys
 import time
 from pathlib import Path
+from typing import Callable, TypeVar
+
+from .files import RunFolderError
 
 LOCK_FILE = "run.lock"
 
@@ -110,3 +114,23 @@ class RunLock:
 
     def __exit__(self, *exc_info) -> None:
         self.release()
+
+
+T = TypeVar("T")
+
+
+def run_locked(prog: str, run_dir: Path, body: Callable[[], T], finished: str, journal: Path) -> tuple[int, T | None]:
+    """``body()`` run holding ``run_dir``'s :class:`RunLock`, as a command's exit status and its result:
+    0 and the result; 2 when another writer holds the folder or a file of it is damaged (said as
+    ``PROG: error: ...``); 130 on Ctrl-C, saying that every finished ``finished`` (episode, trial) is in
+    ``journal`` and that running the same command again runs the rest."""
+    try:
+        with RunLock(run_dir):
+            return 0, body()
+    except (RunLockedError, RunFolderError) as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return 2, None
+    except KeyboardInterrupt:
+        print(f"\ninterrupted; every finished {finished} is in {journal}: rerun the same command to run the rest",
+              file=sys.stderr)
+        return 130, None
