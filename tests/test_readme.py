@@ -16,8 +16,8 @@ README = ROOT / "README.md"
 DOCS = ROOT / "docs"
 REGENERATE = f"run `{docs_reference.COMMAND}` and commit docs/"
 THE_TWO_COMMANDS = (
-    "python3 -m venv .venv && .venv/bin/pip install -e '.[all]' && .venv/bin/oripixel-optimize --task y+ --mode fast "
-    "--budget 48 --batch 8 --out runs/y-fast",
+    "python3 -m venv .venv && .venv/bin/pip install -e '.[all]' -c constraints.txt && .venv/bin/oripixel-optimize "
+    "--task y+ --mode fast --budget 48 --batch 8 --out runs/y-fast",
     ".venv/bin/python -m pytest -q",
 )
 
