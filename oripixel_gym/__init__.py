@@ -3,7 +3,8 @@
 ``import oripixel_gym`` registers ``OriPixel-v0`` (simulation, one CPG trial per episode),
 ``OriPixelGoal-v0`` (simulation, closed loop: a decision every CPG period towards a goal pose),
 ``OriPixelReal-v0`` and ``OriPixelRealGoal-v0`` (the prototype over dynamixel-sdk, or the virtual
-Ori-Pixel; need the ``real`` extra). ``gym.make_vec`` of the simulated envs autoresets in the same step.
+Ori-Pixel; need the ``real`` extra), and the benchmark's rungs (:mod:`.benchmark`: ``OriPixelReach-v0``,
+...). ``gym.make_vec`` of the simulated envs autoresets in the same step.
 Importing the package loads no simulator: the envs are registered by their entry points, and
 :class:`BatchEvaluator` and :func:`evaluate_trial` import MuJoCo on first use.
 """
@@ -12,6 +13,7 @@ import importlib
 
 from gymnasium.envs.registration import register, registry
 
+from .benchmark import register_rungs
 from .core.config import EnvConfig, SurfaceConfig, TrialConfig, default_config
 from .core.cpg import PARAM_BOUNDS, PARAM_NAMES, PARAM_UNITS, CPGParams
 from .core.jsonable import jsonable
@@ -31,6 +33,7 @@ if "OriPixelReal-v0" not in registry:
     register(id="OriPixelReal-v0", entry_point="oripixel_gym.real.env:OriPixelRealEnv")
 if "OriPixelRealGoal-v0" not in registry:
     register(id="OriPixelRealGoal-v0", entry_point="oripixel_gym.real.goal_env:OriPixelRealGoalEnv")
+register_rungs()
 
 # Names of the simulation layer, imported when first used (oripixel_gym.real must run without MuJoCo).
 _LAZY = {"BatchEvaluator": ".sim.evaluation", "evaluate_trial": ".sim.evaluation"}

@@ -8,6 +8,7 @@ import gymnasium as gym
 import tomllib
 
 import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.benchmark import RUNGS
 from oripixel_gym.core.config import GoalConfig, iter_settings
 from oripixel_gym.experiments import docs_reference
 
@@ -62,10 +63,14 @@ def test_every_env_and_command_is_documented():
 
 
 def test_the_readme_maps_every_env_and_command():
+    """The benchmark's rungs are mapped in docs/benchmark.md instead (tests/test_benchmark.py), which the README links."""
     script_modules = {value.split(":")[0] for value in docs_reference.console_scripts().values()}
     tools = [module for module in docs_reference.tool_modules() if module not in script_modules]
+    rungs = {env_id for r in RUNGS for env_id in r.env_ids}
     text = README.read_text()
-    missing = [name for name in [*env_ids(), *console_scripts(), *tools] if f"| `{name}` |" not in text]
+    envs = [env_id for env_id in env_ids() if env_id not in rungs]
+    missing = [name for name in [*envs, *console_scripts(), *tools] if f"| `{name}` |" not in text]
+    missing += [] if "(docs/benchmark.md)" in text else ["a link to docs/benchmark.md"]
     assert not missing, f"README.md's map of envs and commands lacks {missing}"
 
 

@@ -5,7 +5,9 @@ draws), episode ``e`` of the k-th Table II object (i: 0, ii: 1, iv: 3) reset wit
 :func:`episode_seed` ``= HELD_OUT_SEED + 1000 * k + e``, which draws friction, start offset and yaw,
 and goal as :data:`HELD_OUT_ENV` says; so every controller meets the same episodes.
 :func:`evaluate_object` runs some episodes of one controller on one object in one process;
-:func:`run_jobs` spreads such jobs over a pool of worker processes.
+:func:`run_jobs` spreads such jobs over a job pool (:mod:`oripixel_gym.run_folder.cluster`: local worker
+processes, or Ray tasks on a cluster, whose nodes get the model's files from this process:
+:class:`ModelFiles`).
 
 ``episodes.jsonl`` is a journal (:mod:`oripixel_gym.run_folder.journal`) keyed by
 :func:`episode_key` (controller, object, episode): a line a kill cut short is healed, and a damaged
@@ -18,8 +20,11 @@ arguments and model in the calling process, before any worker starts.
 from __future__ import annotations
 
 import functools
+import hashlib
 import json
 import math
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -27,23 +32,25 @@ import gymnasium as gym
 import numpy as np
 
 import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.benchmark import reach
 from oripixel_gym.core.geometry import quat_to_rpy
 from oripixel_gym.core.goal.rollout import run_goal_episode
 from oripixel_gym.core.objects import OBJECTS
 from oripixel_gym.run_folder.files import read_json
 from oripixel_gym.run_folder.journal import Journal, JournalError, read_journal
-from oripixel_gym.run_folder.workers import WorkerPool, results_of
+from oripixel_gym.run_folder.cluster import DEFAULT_BACKEND, job_pool
+from oripixel_gym.run_folder.workers import results_of
 
 from .controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
 from .env_settings import TRAINING_ENV
 from .hybrid import ALGORITHMS, HybridConfig, HybridPolicy, load_agent
 
 CONTROLLERS = ("hybrid", "open-loop", "scripted")
-HELD_OUT_OBJECTS = ("i", "ii", "iv")
-HELD_OUT_SEED = 10_000  # training resets are seeded from small numbers; none reaches this range
+HELD_OUT_OBJECTS = reach.HELD_OUT.objects  # the held-out set of the benchmark's first rung, OriPixelReach-v0
+HELD_OUT_SEED = reach.HELD_OUT.seed  # training resets are seeded from small numbers; none reaches this range
 # The held-out episodes: the training distribution's friction, start and goal ranges, on Table II objects as they are.
 HELD_OUT_ENV: dict[str, Any] = {name: value for name, value in TRAINING_ENV.items()
-                                if name not in ("obj", "object_scale_range", "object_mass_range")}
+                                if name not in ("obj", *reach.HELD_OUT.env)}
 CONTEXT_RANGES = ("friction_range", "start_offset_range", "start_yaw_range")  # drawn per held-out episode
 EPISODES_PER_JOB = 5  # episodes one worker runs before their results are written
 EPISODES_FILE = "episodes.jsonl"
@@ -169,16 +176,57 @@ def episode_jobs(controllers: list[str], objects: list[str], episodes: range,
     return jobs
 
 
+@dataclass(frozen=True)
+class ModelFiles:
+    """A model saved by ``oripixel-train`` (``name``, its bytes) and its ``train.json``: what a worker on
+    another machine needs of ``--model``."""
+
+    name: str
+    model: bytes
+    train_json: bytes
+
+    @classmethod
+    def read(cls, model_path: str) -> ModelFiles:
+        return cls(Path(model_path).name, Path(model_path).read_bytes(), train_json_beside(model_path).read_bytes())
+
+    def path(self) -> str:
+        """The model as a file on this machine, its ``train.json`` beside it: written once per process,
+        into a temporary folder removed when the process ends."""
+        key = hashlib.sha256(self.model + b"\0" + self.train_json).hexdigest()
+        if key not in _MODEL_COPIES:
+            folder = tempfile.TemporaryDirectory(prefix="oripixel-model-")
+            (Path(folder.name) / self.name).write_bytes(self.model)
+            (Path(folder.name) / "train.json").write_bytes(self.train_json)
+            _MODEL_COPIES[key] = folder
+        return str(Path(_MODEL_COPIES[key].name) / self.name)
+
+
+_MODEL_COPIES: dict[str, tempfile.TemporaryDirectory] = {}  # this worker's copies of the models it was sent
+
+
+def evaluate_job(controller: str, obj: str, episodes: list[int], env_overrides: dict[str, Any],
+                 model: ModelFiles | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
+    """:func:`evaluate_object` as a job of :func:`run_jobs`, in a worker that may be on another machine:
+    the hybrid controller's model from ``model``'s bytes."""
+    return evaluate_object(controller, obj, episodes, env_overrides, None if model is None else model.path(),
+                           calibration)
+
+
 def run_jobs(jobs: list[Job], env_overrides: dict[str, Any], model_path: str | None,
-             calibrations: dict[str, dict[str, float]], workers: int) -> Iterator[dict[str, Any]]:
-    """The records of ``jobs`` run on ``workers`` processes (a :class:`~oripixel_gym.run_folder.workers.WorkerPool`:
-    spawned, so that a worker holds no copy of the run folder's lock nor of the torch the checks loaded), in
-    the order of the jobs, with a progress bar. On a Ctrl-C the records of the jobs already done come
-    first, then the ``KeyboardInterrupt``; the running jobs are ended at once."""
+             calibrations: dict[str, dict[str, float]], workers: int, backend: str = DEFAULT_BACKEND,
+             address: str | None = None) -> Iterator[dict[str, Any]]:
+    """The records of ``jobs`` run on ``backend``'s job pool (:func:`~oripixel_gym.run_folder.cluster.job_pool`:
+    ``workers`` spawned processes, which hold no copy of the run folder's lock nor of the torch the checks
+    loaded, or Ray tasks on the cluster at ``address``), in the order of the jobs, with a progress bar.
+    The model at ``model_path`` goes to the workers as :class:`ModelFiles`, once per pool. On a Ctrl-C the
+    records of the jobs already done come first, then the ``KeyboardInterrupt``; the running jobs are
+    ended at once."""
     from tqdm import tqdm
 
-    with WorkerPool(workers) as pool:
-        futures = [pool.submit(evaluate_object, c, obj, eps, env_overrides, model_path if c == "hybrid" else None,
+    with job_pool(backend, workers, address) as pool:
+        hybrid = any(c == "hybrid" for c, _, _ in jobs)
+        model = pool.share(ModelFiles.read(model_path)) if model_path and hybrid else None
+        futures = [pool.submit(evaluate_job, c, obj, eps, env_overrides, model if c == "hybrid" else None,
                                calibrations.get(obj)) for c, obj, eps in jobs]
         with tqdm(total=sum(len(eps) for _, _, eps in jobs), desc="held-out episodes", unit="ep") as bar:
             for records in results_of(futures, in_order=True):

@@ -8,7 +8,7 @@ Each page is hand-written prose above :data:`MARKER` and the generated reference
 * ``settings.md``: every setting of :mod:`oripixel_gym.core.config` (name, default, unit, valid values,
   help), one table per part, and the hardware envs' own constructor arguments;
 * ``envs.md``: every registered ``OriPixel*`` env, its entry points and its class docstring's ``## ...``
-  sections (the docstrings are the envs' specs);
+  sections (the docstrings are the envs' specs); a benchmark rung's id, its summary and arguments;
 * ``commands.md``: the console scripts of the installed distribution and the ``python -m`` tools of the
   package, each with its module docstring's first paragraph;
 * ``development.md``: the layout, every package folder with its docstring's first paragraph and its modules.
@@ -33,6 +33,7 @@ from typing import Any, Callable
 
 import gymnasium as gym
 
+from ..benchmark import RUNGS, Rung
 from ..core.config import PARTS, PHYSICS_PRESETS, GoalConfig, iter_settings
 from ..core.published import PUBLISHED_PARAMS
 
@@ -187,8 +188,25 @@ def env_class(env_id: str) -> type:
     return getattr(importlib.import_module(module), name)
 
 
+def rung_section(env_id: str, rung: Rung) -> str:
+    """A rung's id: its summary, the env it presets with which arguments, its limits and held-out set."""
+    spec = gym.registry[env_id]
+    held = rung.held_out
+    lines = [f"### `{env_id}`", "", rst_to_markdown(rung.summary), "",
+             f"Entry point: `{spec.entry_point}` with the arguments below; `max_episode_steps` "
+             f"{spec.max_episode_steps}, `reward_threshold` {spec.reward_threshold}. Held-out set: objects "
+             f"{', '.join(held.objects)}, {held.episodes} episodes each, seeds {held.seed} + 1000 k + e. The rung: "
+             f"`oripixel_gym.benchmark.{rung.name}`; its baselines: [benchmark.md](benchmark.md).", "",
+             "| argument | value |", "|---|---|"]
+    lines += [f"| `{name}` | `{cell(literal(value))}` |" for name, value in spec.kwargs.items()]
+    return "\n".join(lines) + "\n"
+
+
 def env_section(env_id: str) -> str:
     spec = gym.registry[env_id]
+    rungs = {r.env_id: r for r in RUNGS}
+    if env_id in rungs:
+        return rung_section(env_id, rungs[env_id])
     doc = rst_to_markdown(inspect.getdoc(env_class(env_id)) or "")
     summary, _, body = doc.partition("\n")
     lines = [f"### `{env_id}`", "", summary.strip(), "", f"Entry point: `{spec.entry_point}`."]

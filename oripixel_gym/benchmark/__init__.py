@@ -1,0 +1,37 @@
+"""The benchmark: a ladder of registered goal tasks (rungs) on the surface, each a versioned env id whose
+keyword arguments are its benchmark setting, with a fixed held-out set; plain data, no simulator imported.
+
+One module per rung (MuJoCo Playground's style): its docstring says what the rung asks and why it is
+hard; ``default_config()`` returns the ``OriPixelGoal-v0`` keyword arguments of its setting, beside its
+env id, ``max_episode_steps``, ``reward_threshold`` (None where no return means solved) and held-out
+set (:class:`~.rung.HeldOutSet`). :data:`RUNGS` lists them in ladder order; ``import oripixel_gym``
+registers every rung (:func:`register_rungs`). The baselines' rows are ``oripixel-benchmark``'s
+(docs/benchmark.md).
+"""
+
+from __future__ import annotations
+
+from gymnasium.envs.registration import register, registry
+
+from . import reach
+from .rung import HELD_OUT_SEED, HeldOutSet, Rung
+
+RUNGS: tuple[Rung, ...] = (reach.RUNG,)
+
+__all__ = ["HELD_OUT_SEED", "HeldOutSet", "RUNGS", "Rung", "register_rungs", "rung"]
+
+
+def rung(name: str) -> Rung:
+    """The rung named ``name`` (or registered as ``name``); ``KeyError`` naming the rungs otherwise."""
+    for r in RUNGS:
+        if name in (r.name, r.env_id):
+            return r
+    raise KeyError(f"no rung {name!r}; the rungs are {', '.join(r.name for r in RUNGS)}")
+
+
+def register_rungs() -> None:
+    """Register every rung's env id with Gymnasium (the entry point is imported on ``gym.make`` only)."""
+    for r in RUNGS:
+        if r.env_id not in registry:
+            register(id=r.env_id, entry_point=r.entry_point, kwargs=r.default_config(),
+                     max_episode_steps=r.max_episode_steps, reward_threshold=r.reward_threshold)
