@@ -189,7 +189,7 @@ def no_workers(*args, **kwargs):
     ("--model missing", "--model: no file"),
 ])
 def test_bad_inputs_are_refused_by_name_before_any_worker_starts(case, named, models, tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(rollouts, "WorkerPool", no_workers)
+    monkeypatch.setattr(rollouts, "job_pool", no_workers)
     option, value = case.split(" ")
     if option == "--model":
         extra = ["--controllers", "hybrid", "--model", str(models.get(value, tmp_path / "missing.zip"))]

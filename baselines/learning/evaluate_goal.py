@@ -2,6 +2,7 @@
 
     oripixel-evaluate-goal --out runs/eval [--model runs/hybrid/final.zip] [--controllers hybrid open-loop scripted]
                            [--objects i ii iv] [--episodes 20] [--env NAME=VALUE ...] [--video] [--workers N]
+                           [--backend ray --address auto]
 
 The held-out set (:mod:`baselines.learning.rollouts`): Table II objects i, ii and iv (sizes and
 masses outside what ``oripixel-train`` draws, see docs/learning.md#the-training-distribution),
@@ -22,7 +23,10 @@ error, time to goal, the paper's smoothness terms z std and roll / pitch std,
 headless machine); with ``--virtual [EPISODE]``, ``virtual.json`` / ``virtual.png``: that held-out
 episode of the first object run by the hybrid agent in simulation and on the in-process virtual
 Ori-Pixel (``OriPixelRealGoal-v0``, real time, :mod:`baselines.learning.virtual_comparison`).
-One run at a time writes ``--out`` (``run.lock``, :mod:`oripixel_gym.run_folder.lock`).
+One run at a time writes ``--out`` (``run.lock``, :mod:`oripixel_gym.run_folder.lock`). The episodes run on
+``--workers`` local processes, or with ``--backend ray --address ...`` as Ray tasks on a cluster
+(:mod:`oripixel_gym.run_folder.cluster`; the model goes to the nodes from this process): the same records,
+the files still written here.
 
 Every option and input is checked before any worker starts: the env arguments (each object's env
 built and reset once), the model (loaded once, as the algorithm its ``train.json`` names, its
@@ -40,6 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.run_folder.cluster import add_backend_options, check_backend
 from oripixel_gym.run_folder.files import RunFolderError, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal
 from oripixel_gym.run_folder.lock import run_locked
@@ -78,6 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
                    help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    add_backend_options(p)
     p.add_argument("--video", action="store_true", help="also write episode.mp4 of the first hybrid episode")
     p.add_argument("--virtual", type=int, nargs="?", const=0, metavar="EPISODE",
                    help="also run held-out episode EPISODE (default 0) of the first object with the hybrid agent on "
@@ -90,6 +96,10 @@ def checked_inputs(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
     status 2) naming the option or file otherwise. Returns the absolute path of ``--model`` (None without one)."""
     if args.episodes < 1 or args.workers < 1 or args.first_episode < 0 or (args.virtual or 0) < 0:
         parser.error("--episodes and --workers must be positive integers, --first-episode and --virtual at least 0")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
     if "hybrid" in args.controllers and not args.model:
         parser.error("the hybrid controller needs --model (or leave it out of --controllers)")
     try:
@@ -119,7 +129,7 @@ def evaluate(args: argparse.Namespace, model_path: str | None, journal: Journal)
     episodes = range(args.first_episode, args.first_episode + args.episodes)
     jobs = episode_jobs(args.controllers, args.objects, episodes, journal)
     start = time.perf_counter()
-    for record in run_jobs(jobs, env_overrides, model_path, calibrations, args.workers):
+    for record in run_jobs(jobs, env_overrides, model_path, calibrations, args.workers, args.backend, args.address):
         journal.append(record)
     wall = time.perf_counter() - start
     by_key = {episode_key(r): r for r in journal.records}

@@ -3,25 +3,28 @@
 A backend's :meth:`evaluate` yields ``(position, TrialResult, wall_time [s])`` as each
 evaluation finishes, so the run can journal it at once; :meth:`cancel` drops the evaluations of the
 batch that have not started (a run at its time limit), and :meth:`evaluate` then ends once the
-running ones are yielded. Both backends run
-:class:`oripixel_gym.sim.evaluation.BatchEvaluator`, whose results equal sequential
-``OriPixel-v0.step`` calls bit for bit; infeasible parameter sets come back without simulation.
+running ones are yielded (on Ray, which cannot tell the running ones, it drops every evaluation not
+finished). Both backends run :class:`oripixel_gym.sim.evaluation.BatchEvaluator`, whose results equal
+sequential ``OriPixel-v0.step`` calls bit for bit; infeasible parameter sets come back without
+simulation. The ray backend's tasks go through the Ray job pool every batch runner uses
+(:class:`oripixel_gym.run_folder.cluster.RayPool`).
 """
 
 from __future__ import annotations
 
 import json
 import time
-from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from typing import Any, Iterator, Protocol, Sequence
 
 import numpy as np
 
 from oripixel_gym.core.trial import TrialResult
+from oripixel_gym.run_folder.cluster import BACKENDS, DEFAULT_BACKEND, RayPool, check_backend
 from oripixel_gym.sim.evaluation import BatchEvaluator
 
-BACKEND_NAMES = ("local", "ray")
-DEFAULT_BACKEND = "local"  # this machine's threads
+BACKEND_NAMES = BACKENDS  # local: this machine's threads; ray: a Ray cluster
+__all__ = ["BACKEND_NAMES", "DEFAULT_BACKEND", "Backend", "LocalBackend", "RayBackend", "make_backend"]
 
 
 class Backend(Protocol):
@@ -58,21 +61,10 @@ class LocalBackend:
     def evaluate(self, params: Sequence[np.ndarray]) -> Iterator[tuple[int, TrialResult, float]]:
         futures = {self._feeders.submit(self._one, p): j for j, p in enumerate(params)}
         self._futures = list(futures)
-        pending = set(futures)
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in sorted(done, key=futures.get):
-                    if not future.cancelled():
-                        result, wall = future.result()
-                        yield futures[future], result, wall
-        finally:
-            for future in pending:
-                future.cancel()
+        yield from as_finished(futures, cancel_each)
 
     def cancel(self) -> None:
-        for future in self._futures:
-            future.cancel()  # only those not started
+        cancel_each(self._futures)  # only those not started
 
     def close(self) -> None:
         self._feeders.shutdown(wait=True, cancel_futures=True)
@@ -94,63 +86,60 @@ def evaluate_on_worker(env_kwargs: dict[str, Any], params: np.ndarray) -> tuple[
 
 
 class RayBackend:
-    """Each evaluation is a Ray task (1 CPU) on a Ray cluster.
-
-    ``address``: that of an existing cluster (``"auto"``, ``"ray://host:10001"``, ``"host:6379"``),
-    ``"local"`` to start a private local instance with ``workers`` CPUs, or None for Ray's default
-    (``RAY_ADDRESS`` if set, else a new local instance). Connects only if Ray is not initialised
-    already, and disconnects on :meth:`close` only what it connected. The workers need
-    ``oripixel-gym`` installed (the same version) to import this module.
+    """Each evaluation is a Ray task (1 CPU) on a Ray cluster, through a
+    :class:`~oripixel_gym.run_folder.cluster.RayPool` (``address``: see :mod:`oripixel_gym.run_folder.cluster`;
+    ``"local"`` starts a private instance of ``workers`` CPUs). Connects only if Ray is not initialised
+    already, and disconnects on :meth:`close` only what it connected. The env settings go to the cluster
+    once; each Ray worker process keeps one evaluator per env configuration (:func:`evaluate_on_worker`).
     """
 
     def __init__(self, env_kwargs: dict[str, Any], workers: int, address: str | None = None):
-        try:
-            import ray
-        except ImportError as exc:
-            raise RuntimeError("the ray backend needs Ray: pip install 'oripixel-gym[ray]'") from exc
-        self._ray = ray
-        self._owns_connection = not ray.is_initialized()
-        if self._owns_connection:
-            if address == "local":
-                ray.init(num_cpus=workers, include_dashboard=False, configure_logging=False)
-            else:
-                ray.init(address=address, configure_logging=False)
-        self._task = ray.remote(num_cpus=1)(evaluate_on_worker)
-        self._env = ray.put(env_kwargs)
-        self._pending: list = []
+        self._pool = RayPool(workers, address)
+        self._env = self._pool.share(env_kwargs)
+        self._futures: list[Future] = []
 
     def evaluate(self, params: Sequence[np.ndarray]) -> Iterator[tuple[int, TrialResult, float]]:
-        refs = {self._task.remote(self._env, np.asarray(p, float)): j for j, p in enumerate(params)}
-        self._pending = list(refs)
-        try:
-            while self._pending:
-                done, self._pending = self._ray.wait(self._pending, num_returns=1)
-                for ref in done:
-                    result, wall = self._ray.get(ref)
-                    yield refs[ref], result, wall
-        finally:
-            for ref in self._pending:
-                self._ray.cancel(ref)
+        futures = {self._pool.submit(evaluate_on_worker, self._env, np.asarray(p, float)): j
+                   for j, p in enumerate(params)}
+        self._futures = list(futures)
+        yield from as_finished(futures, self._pool.cancel)
 
     def cancel(self) -> None:
         """Drop every evaluation not finished yet (Ray cannot tell those that started)."""
-        for ref in self._pending:
-            self._ray.cancel(ref)
-        self._pending = []
+        self._pool.cancel(self._futures)
 
     def close(self) -> None:
-        if self._owns_connection and self._ray.is_initialized():
-            self._ray.shutdown()
+        self._pool.close()
+
+
+def as_finished(futures: dict[Future, int], cancel) -> Iterator[tuple[int, TrialResult, float]]:
+    """(position, result, wall time [s]) of each of ``futures`` (future -> position) as it finishes, those
+    finished together in position order; cancelled ones are left out. On leaving early, ``cancel`` is
+    called with the futures not finished."""
+    pending = set(futures)
+    try:
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in sorted(done, key=futures.get):
+                if not future.cancelled():
+                    result, wall = future.result()
+                    yield futures[future], result, wall
+    finally:
+        if pending:
+            cancel(pending)
+
+
+def cancel_each(futures) -> None:
+    """Cancel each of ``futures`` that has not started."""
+    for future in futures:
+        future.cancel()
 
 
 def make_backend(name: str, env_kwargs: dict[str, Any], workers: int, address: str | None = None,
                  parallel: str = "threads") -> Backend:
     """The backend called ``name`` (one of :data:`BACKEND_NAMES`); ``parallel``: the local backend's
     threads or processes."""
+    check_backend(name, address)
     if name == "local":
-        if address is not None:
-            raise ValueError("address is only used by the ray backend")
         return LocalBackend(env_kwargs, workers, parallel)
-    if name == "ray":
-        return RayBackend(env_kwargs, workers, address)
-    raise ValueError(f"backend must be one of {BACKEND_NAMES}, got {name!r}")
+    return RayBackend(env_kwargs, workers, address)

@@ -37,10 +37,10 @@ from oripixel_gym.core.config import (
     option_name,
 )
 from oripixel_gym.core.cpg import PARAM_NAMES, PARAM_UNITS
+from oripixel_gym.run_folder.cluster import add_backend_options
 from oripixel_gym.run_folder.lock import RunLockedError
 from oripixel_gym.run_folder.options import argument_parser, conflicts_message, option_conflicts
 
-from .backends import BACKEND_NAMES, DEFAULT_BACKEND
 from .journal import BEST_FILE, CSV_FILE, JOURNAL_FILE, PLOT_FILE, JournalError
 from .run_config import ENV_ARGUMENTS, RUN_OPTIONS, RunConfig, run_option_fields, validate_execution
 from .runner import OptimizationResult, cap_message, create_run, load_run, resume
@@ -53,10 +53,7 @@ def add_execution_options(p: argparse.ArgumentParser) -> None:
     """Options that say how a run is executed (they may change on --resume)."""
     g = p.add_argument_group("execution")
     g.add_argument("--workers", type=int, help="parallel evaluations / local Ray CPUs (default: all CPUs)")
-    g.add_argument("--backend", choices=BACKEND_NAMES, default=DEFAULT_BACKEND,
-                   help=f"where batches run (default: {DEFAULT_BACKEND})")
-    g.add_argument("--address", help="Ray cluster address for --backend ray ('auto', 'host:6379', "
-                                     "'ray://host:10001', or 'local' for a private local instance)")
+    add_backend_options(g)
     g.add_argument("--no-progress", action="store_true", help="no progress bar")
     g.add_argument("--no-overlap", action="store_true",
                    help="hebo-feasible, hebo-cmaes: compute each next batch before its simulations instead of "

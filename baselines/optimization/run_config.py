@@ -13,7 +13,6 @@ is created, so a resumed run keeps its batches on any machine.
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import os
 import re
@@ -25,8 +24,8 @@ import numpy as np
 
 from oripixel_gym.core.config import TRIAL_PARTS, EnvConfig, iter_settings
 from oripixel_gym.core.cpg import PARAM_NAMES
+from oripixel_gym.run_folder.cluster import check_backend
 
-from .backends import BACKEND_NAMES
 from .optimizers import DEFAULT_HANDOVER, HEBO_OPTIMIZERS, OPTIMIZER_NAMES
 from .space import SearchSpace
 
@@ -305,10 +304,5 @@ def validate_execution(workers: int | None, backend: str, address: str | None) -
     if workers is None:
         workers = os.cpu_count() or 1
     _check_int("workers", workers, 1)
-    if backend not in BACKEND_NAMES:
-        raise ValueError(f"backend must be one of {BACKEND_NAMES}, got {backend!r}")
-    if backend == "local" and address is not None:
-        raise ValueError("address is only used by the ray backend (backend='ray')")
-    if backend == "ray" and importlib.util.find_spec("ray") is None:
-        raise ValueError("backend 'ray' needs Ray installed: pip install 'oripixel-gym[ray]'")
+    check_backend(backend, address)
     return int(workers)

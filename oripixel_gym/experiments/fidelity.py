@@ -1,6 +1,7 @@
 """Fidelity gate: how far each physics preset lands from a converged reference.
 
     python -m oripixel_gym.experiments.fidelity --out runs/fidelity [--random 30] [--objects i ii iv] [--workers 2]
+                                                [--backend ray --address auto]
 
 Every case (a published set on each object, or a random feasible parameter set of one of the six
 tasks on one of the objects in turn) runs as a 5 s trial under the reference (the paper's Euler integrator at 0.1 ms, where a
@@ -19,7 +20,9 @@ nothing run). ``--duration`` and ``--seed`` left out take the run's values, give
 (parsed values; exit status 2 naming each that differs); ``--random``, ``--objects`` and ``--variants``
 choose which trials the table holds. One process at a time writes ``--out`` (``run.lock``: a second
 one exits with status 2); Ctrl-C ends the running trials at once and exits with status 130, every
-finished one kept.
+finished one kept. The trials run on ``--workers`` local processes, or with ``--backend ray --address ...``
+as Ray tasks on a cluster (:mod:`oripixel_gym.run_folder.cluster`: the same trials, the files still
+written here).
 """
 
 from __future__ import annotations
@@ -46,7 +49,8 @@ from ..run_folder.files import write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
-from ..run_folder.workers import WorkerPool, results_of
+from ..run_folder.cluster import add_backend_options, check_backend, job_pool
+from ..run_folder.workers import results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 
@@ -224,17 +228,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=5.0, help="s of CPG per trial (default 5)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random sets")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    add_backend_options(p)
     return p
 
 
 def run_trials(out: Path, settings: dict[str, Any], args: argparse.Namespace) -> list[dict[str, Any]]:
-    """Run the command line's trials that ``out/trials.jsonl`` lacks, appending each as it ends; returns
-    the command line's trials (each once, variants then cases)."""
+    """Run the command line's trials that ``out/trials.jsonl`` lacks on its ``--backend``'s job pool,
+    appending each as it ends; returns the command line's trials (each once, variants then cases)."""
     jobs = [(c, v) for v in args.variants for c in cases(args.random, args.objects, settings["seed"])]
     with Journal(out / TRIALS_FILE, trial_key, validate=check_trial, what="trial") as journal:
         todo = [(c, v) for c, v in jobs if (c["case"], v) not in journal]
         if todo:
-            with WorkerPool(min(args.workers, len(todo))) as pool:
+            with job_pool(args.backend, min(args.workers, len(todo)), args.address) as pool:
                 futures = [pool.submit(run_case, c, v, settings["duration"]) for c, v in todo]
                 for row in tqdm(results_of(futures), total=len(futures), unit="trial", desc="fidelity"):
                     journal.append(row)
@@ -248,6 +253,10 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.random < 0 or args.workers < 1 or not (math.isfinite(args.duration) and args.duration > 0):
         p.error("--random must be >= 0, --workers >= 1, --duration > 0")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        p.error(str(exc))
     args.objects, args.variants = list(dict.fromkeys(args.objects)), list(dict.fromkeys(args.variants))
     args.out.mkdir(parents=True, exist_ok=True)
     def body() -> dict:

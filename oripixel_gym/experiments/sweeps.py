@@ -27,7 +27,8 @@ exits with status 2); Ctrl-C ends the running trials at once and exits with stat
 finished one kept.
 
 Trials run on a process pool over all cores (:class:`~oripixel_gym.run_folder.workers.WorkerPool`;
-one simulator per worker and object, reused), each through
+one simulator per worker and object, reused), or with ``--backend ray --address ...`` as Ray tasks on a
+cluster (:mod:`oripixel_gym.run_folder.cluster`: the same rows, the files still written here), each through
 :func:`~oripixel_gym.sim.evaluation.evaluate_trial`, the function every
 :class:`~oripixel_gym.sim.evaluation.BatchEvaluator` worker runs (a BatchEvaluator holds one fixed
 object / friction / task, and every case here differs in one of them).
@@ -57,7 +58,8 @@ from ..run_folder.files import atomic_write, write_json_atomic, write_text_atomi
 from ..run_folder.journal import Journal, read_journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
-from ..run_folder.workers import WorkerPool, results_of
+from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
+from ..run_folder.workers import results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 
@@ -201,10 +203,13 @@ def read_done(path: Path) -> dict[str, dict]:
 
 
 # --- driver ------------------------------------------------------------------------------------------
-def run_sweep(cases: list[dict], out: Path, workers: int | None = None, progress: bool = True) -> list[dict]:
+def run_sweep(cases: list[dict], out: Path, workers: int | None = None, progress: bool = True,
+              backend: str = DEFAULT_BACKEND, address: str | None = None) -> list[dict]:
     """Run every case not yet in ``out/results.jsonl``, appending each row as its trial ends; returns the
-    rows of ``cases``, in case order. The caller holds ``out``'s :class:`~oripixel_gym.run_folder.lock.RunLock`
-    (:func:`main` does); a damaged ``results.jsonl`` is a
+    rows of ``cases``, in case order. The trials run on ``backend``'s job pool
+    (:func:`~oripixel_gym.run_folder.cluster.job_pool`: ``workers`` local processes, default all cores, or
+    Ray tasks on the cluster at ``address``). The caller holds ``out``'s
+    :class:`~oripixel_gym.run_folder.lock.RunLock` (:func:`main` does); a damaged ``results.jsonl`` is a
     :class:`~oripixel_gym.run_folder.journal.JournalError` before anything runs."""
     from tqdm import tqdm
     out.mkdir(parents=True, exist_ok=True)
@@ -213,8 +218,8 @@ def run_sweep(cases: list[dict], out: Path, workers: int | None = None, progress
         todo = [c for c in cases if case_key(c) not in journal]
         if todo:
             with tqdm(total=len(cases), initial=len(cases) - len(todo), disable=not progress,
-                      desc=cases[0]["sweep"], unit="trial") as bar, WorkerPool(min(workers, len(todo)),
-                                                                               "forkserver") as pool:
+                      desc=cases[0]["sweep"], unit="trial") as bar, job_pool(backend, min(workers, len(todo)),
+                                                                             address, "forkserver") as pool:
                 for row in results_of([pool.submit(run_case, c) for c in todo]):
                     row["case_keys"] = sorted(k for k in row if k in cases[0])
                     journal.append(row)
@@ -348,6 +353,7 @@ def build_parser() -> argparse.ArgumentParser:
                                                                "reused: the sweep there is continued)")
     parser.add_argument("--quick", action="store_true", help="a coarse subset with 2 s trials, for a demonstration")
     parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    add_backend_options(parser)
     parser.add_argument("--physics", choices=("paper", "fast"), default="fast", help="physics preset (default fast)")
     parser.add_argument("--duration", type=float, default=None, help="s of CPG per trial (default 5, --quick 2)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -389,13 +395,18 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--workers must be >= 1, got {args.workers}")
     if args.duration is not None and not (0.001 <= args.duration <= 600):
         parser.error(f"--duration must be in [0.001, 600] s, got {args.duration}")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
     out = args.out or Path("runs") / (f"sweep-{args.sweep}" + ("-quick" if args.quick else ""))
     out.mkdir(parents=True, exist_ok=True)
     def body() -> tuple[dict, list, dict]:
         settings = sweep_settings(parser, argv, args, out)
         cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"])
         t0 = time.time()
-        rows = run_sweep(cases, out, args.workers, progress=not args.no_progress)
+        rows = run_sweep(cases, out, args.workers, progress=not args.no_progress, backend=args.backend,
+                         address=args.address)
         return settings, rows, write_outputs(out, settings["sweep"], rows, time.time() - t0)
 
     status, result = run_locked("oripixel-sweep", out, body, "trial", out / RESULTS_FILE)

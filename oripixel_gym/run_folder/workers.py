@@ -7,7 +7,8 @@ killed (SIGKILL, the OOM killer) without a chance to stop its workers. So:
   or ``forkserver``, never ``fork``: they hold no copy of the run folder's lock or open journal) and
   ignore SIGINT from birth (the run's process alone handles it: it saves what is done and exits);
   leaving its ``with`` block on an exception (a ``KeyboardInterrupt`` included) cancels the jobs not
-  started and ends the running ones at once instead of waiting for them;
+  started and ends the running ones at once instead of waiting for them; it is the ``local`` job pool
+  of :mod:`oripixel_gym.run_folder.cluster` (the ``ray`` one runs the same jobs on a Ray cluster);
 - :func:`results_of`: the results of its jobs as they complete (or in order); on a
   ``KeyboardInterrupt`` the results already complete come first, then the interrupt, so a caller
   that saves each result as it comes saves all that is done;
@@ -97,6 +98,15 @@ class WorkerPool(ProcessPoolExecutor):
     def submit(self, fn, /, *args, **kwargs) -> Future:
         with _sigint_deferred_and_ignored():  # the workers start here, deaf to SIGINT from their first instruction
             return super().submit(fn, *args, **kwargs)
+
+    def share(self, value: Any) -> Any:
+        """``value``, to pass to :meth:`submit` (the job pools' interface, :mod:`~oripixel_gym.run_folder.cluster`)."""
+        return value
+
+    def cancel(self, futures: Sequence[Future]) -> None:
+        """Cancel the jobs of ``futures`` that have not started."""
+        for future in futures:
+            future.cancel()
 
     def stop(self) -> None:
         """Cancel the jobs not started, end the running ones (their workers get SIGTERM) and wait for the

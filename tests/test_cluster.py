@@ -1,0 +1,75 @@
+"""The ray backend on a two-node Ray cluster (a head and one more node on this machine, 1 CPU each) gives
+what the local backend gives: a sweep's rows, the fidelity gate's trials, the held-out episodes (the
+hybrid model sent to the nodes) and a PPO run's training (--vec ray against --vec subproc); the job pool
+runs a job on each node at once and cancels one not finished; the cluster the commands connect to is
+left running."""
+
+import json
+
+import numpy as np
+import pytest
+from small_envs import SMALL_SURFACE
+
+from oripixel_gym.experiments import fidelity, sweeps
+from oripixel_gym.run_folder.cluster import RayPool, check_backend, job_pool
+from oripixel_gym.run_folder.journal import read_journal
+from oripixel_gym.run_folder.workers import results_of
+
+ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'oripixel-gym[ray]')")
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """The address of a Ray cluster of two nodes on this machine, 1 CPU each, for the whole module."""
+    from ray.cluster_utils import Cluster
+
+    two_nodes = Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "include_dashboard": False})
+    try:
+        two_nodes.add_node(num_cpus=1)
+        two_nodes.wait_for_nodes()
+        yield two_nodes.address
+    finally:
+        two_nodes.shutdown()
+
+
+def without_wall_times(rows):
+    return [{k: v for k, v in row.items() if k != "wall_s"} for row in rows]
+
+
+def test_the_backend_options_are_checked_by_name():
+    with pytest.raises(ValueError, match=r"--address is only used by the ray backend \(--backend ray\)"):
+        check_backend("local", "auto", options=True)
+    with pytest.raises(ValueError, match=r"backend must be one of \('local', 'ray'\), got 'dask'"):
+        check_backend("dask", None)
+
+
+# A job on the cluster: wait 2 s (so that a second job finds this node's only CPU taken), then name the node.
+NODE_AFTER_2_S = "__import__('time').sleep(2.0) or __import__('ray').get_runtime_context().get_node_id()"
+
+
+def test_the_pool_runs_a_job_on_each_node_at_once_and_cancels_one_not_finished(cluster):
+    with job_pool("ray", 1, cluster) as pool:
+        assert isinstance(pool, RayPool) and pool._connection.cpus() == 2
+        futures = [pool.submit(eval, NODE_AFTER_2_S) for _ in range(3)]
+        pool.cancel(futures[2:])
+        nodes = list(results_of(futures[:2]))
+        assert futures[2].cancelled()
+        assert len(set(nodes)) == 2, "the two jobs ran on one node"
+        assert pool.submit(sum, pool.share([1, 2, 3])).result() == 6  # a shared value arrives as the value
+    assert not ray.is_initialized()  # disconnected; the cluster runs on (the next tests use it)
+
+
+def test_a_sweep_on_the_cluster_gives_the_local_rows(cluster, tmp_path, monkeypatch):
+    cases = [dict(c, duration=0.3) for c in sweeps.friction_cases() if c["friction"] in (0.3, 0.6, 1.0)
+             and c["direction"] == "x+"]
+    monkeypatch.setattr(sweeps, "SWEEPS", {**sweeps.SWEEPS, "friction": (lambda *a: cases, sweeps.friction_summary,
+                                                                           sweeps.plot_friction)})
+    rows = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        out = tmp_path / backend
+        assert sweeps.main(["friction", "--out", str(out), "--duration", "0.3", "--no-progress", *options]) == 0
+        rows[backend] = {key: without_wall_times([row])[0] for key, row in sweeps.read_done(out / sweeps.RESULTS_FILE).items()}
+        summary = json.loads((out / "summary.json").read_text())
+        rows[backend]["summary"] = {k: v for k, v in summary.items() if k != "wall_s"}
+    assert len(rows["local"]) == 6 + 1 and all(r.get("healthy", True) for r in rows["local"].values())
+    assert rows["ray"] == rows["local"]
