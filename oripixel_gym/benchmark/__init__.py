@@ -4,7 +4,8 @@ keyword arguments are its benchmark setting, with a fixed held-out set; plain da
 One module per rung (MuJoCo Playground's style): its docstring says what the rung asks and why it is
 hard; ``default_config()`` returns the ``OriPixelGoal-v0`` keyword arguments of its setting, beside its
 env id, ``max_episode_steps``, ``reward_threshold`` (None where no return means solved) and held-out
-set (:class:`~.rung.HeldOutSet`). :data:`RUNGS` lists them in ladder order; ``import oripixel_gym``
+set (:class:`~.rung.HeldOutSet`). Each rung is registered twice: as itself and in Gymnasium-Robotics'
+goal-conditioned form (``...Dict-v0``: Dict observation, ``compute_reward``; for HER). :data:`RUNGS` lists them in ladder order; ``import oripixel_gym``
 registers every rung (:func:`register_rungs`). The baselines' rows are ``oripixel-benchmark``'s
 (docs/benchmark.md).
 """
@@ -24,7 +25,7 @@ __all__ = ["HELD_OUT_SEED", "HeldOutSet", "RUNGS", "Rung", "register_rungs", "ru
 def rung(name: str) -> Rung:
     """The rung named ``name`` (or registered as ``name``); ``KeyError`` naming the rungs otherwise."""
     for r in RUNGS:
-        if name in (r.name, r.env_id):
+        if name == r.name or name in r.env_ids:
             return r
     raise KeyError(f"no rung {name!r}; the rungs are {', '.join(r.name for r in RUNGS)}")
 
@@ -32,6 +33,7 @@ def rung(name: str) -> Rung:
 def register_rungs() -> None:
     """Register every rung's env id with Gymnasium (the entry point is imported on ``gym.make`` only)."""
     for r in RUNGS:
-        if r.env_id not in registry:
-            register(id=r.env_id, entry_point=r.entry_point, kwargs=r.default_config(),
-                     max_episode_steps=r.max_episode_steps, reward_threshold=r.reward_threshold)
+        for env_id in r.env_ids:
+            if env_id not in registry:
+                register(id=env_id, entry_point=r.entry_point, kwargs=r.config_of(env_id),
+                         max_episode_steps=r.max_episode_steps, reward_threshold=r.reward_threshold)

@@ -51,7 +51,8 @@ class Rung:
 
     ``default_config`` returns those arguments (a fresh dict each call); ``summary`` is the first
     paragraph of the rung module's docstring. Every rung is also registered in Gymnasium-Robotics'
-    goal-conditioned form as :attr:`dict_env_id`.
+    goal-conditioned form as :attr:`dict_env_id` (``goal_conditioned=True``: Dict observation,
+    ``compute_reward``, success does not end the episode), for relabelling learners (HER).
     """
 
     name: str
@@ -64,9 +65,21 @@ class Rung:
     entry_point: str = GOAL_ENTRY_POINT
 
     @property
+    def dict_env_id(self) -> str:
+        """The id of the goal-conditioned form (``OriPixelReach-v0``: ``OriPixelReachDict-v0``)."""
+        name, version = self.env_id.rsplit("-", 1)
+        return f"{name}Dict-{version}"
+
+    @property
     def env_ids(self) -> tuple[str, ...]:
-        """The ids registered for this rung."""
-        return (self.env_id,)
+        """The ids registered for this rung: its own and its goal-conditioned form's."""
+        return self.env_id, self.dict_env_id
+
+    def config_of(self, env_id: str) -> dict[str, Any]:
+        """The keyword arguments registered for ``env_id`` (one of :attr:`env_ids`)."""
+        if env_id not in self.env_ids:
+            raise KeyError(f"{env_id!r} is not an id of rung {self.name} ({', '.join(self.env_ids)})")
+        return {**self.default_config(), **({"goal_conditioned": True} if env_id == self.dict_env_id else {})}
 
     def held_out_env(self, obj: str) -> dict[str, Any]:
         """The keyword arguments of object ``obj``'s held-out episodes (over the rung's)."""

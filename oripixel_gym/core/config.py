@@ -653,6 +653,10 @@ class GoalConfig:
     success_reward: float = setting(10.0, "reward on success", low=0.0, high=1e6, cli=False)
     failure_penalty: float = setting(10.0, "penalty when the object leaves the surface or the physics is unhealthy",
                                      low=0.0, high=1e6, cli=False)
+    goal_conditioned: bool = setting(
+        False, "Gymnasium-Robotics' goal-conditioned form: a Dict observation (observation, achieved_goal, "
+        "desired_goal), the sparse reward of compute_reward (0 within success_distance and success_yaw, -1 "
+        "otherwise), and success does not end the episode", kind=bool, cli=False)
 
     def __post_init__(self):
         _check_fields(self)

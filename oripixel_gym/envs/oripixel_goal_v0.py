@@ -64,6 +64,10 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     error (goal yaw - object yaw); object velocity x, y [m/s] and yaw rate [rad/s] over the last
     period; object centre relative to the surface centre x, y [m]; sin, cos of the CPG phase;
     the context: object size x, y, z [m], mass [kg], friction. Values are clipped into the bounds.
+    With ``goal_conditioned=True``, Gymnasium-Robotics' form: ``Dict(observation=Box(12,),
+    achieved_goal=Box(4,), desired_goal=Box(4,))``, ``observation`` the entries above that do not
+    depend on the goal (velocity to friction), the two goals the object's and the goal's pose as
+    x, y [m] (world frame), cos and sin of the yaw.
 
     ## Rewards
     Per step: ``position_weight * (d_before - d_after) + yaw_weight * (|e_before| - |e_after|)``
@@ -71,6 +75,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     - z_weight * max|z - z0|`` over the period (the smoothness terms of Eq. 4, 0 by default),
     ``+ success_reward`` on success, ``- failure_penalty`` when the object leaves the surface or
     the physics is unhealthy (then the progress terms are 0). ``info["reward_terms"]`` has each term.
+    With ``goal_conditioned``: the sparse ``compute_reward(achieved_goal, desired_goal, info)`` of
+    the step's observation, 0 within ``success_distance`` and ``success_yaw``, else -1 (vectorised
+    over leading axes, as HER relabels with it); ``info["reward_terms"]`` still has the dense terms.
 
     ## Starting state
     As ``OriPixel-v0``: the object settled at ``start_xy`` (default: the surface centre, or
@@ -85,7 +92,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
     of its yaw at every control tick of a whole period, ``info["is_success"]``), the object
     leaving the surface, or unhealthy physics (``info["healthy"] = False`` and
-    ``info["unhealthy_reason"]``). Truncated: ``max_time`` seconds of CPG. A step after the end
+    ``info["unhealthy_reason"]``); with ``goal_conditioned`` success does not end the episode (as
+    Gymnasium-Robotics' envs). Truncated: ``max_time`` seconds of CPG. A step after the end
     (or before the first ``reset``) raises ``RuntimeError``: every episode starts from a reset.
 
     ## Arguments
@@ -97,7 +105,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     [(0.03, 0.10) m; its upper end at most the surface's diagonal, else ``ValueError``],
     ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m], ``success_yaw`` [3 deg],
     ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad], ``tilt_weight`` [0 /rad],
-    ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10].
+    ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10], ``goal_conditioned``
+    [False].
     From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context

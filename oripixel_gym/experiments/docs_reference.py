@@ -192,7 +192,12 @@ def rung_section(env_id: str, rung: Rung) -> str:
     """A rung's id: its summary, the env it presets with which arguments, its limits and held-out set."""
     spec = gym.registry[env_id]
     held = rung.held_out
-    lines = [f"### `{env_id}`", "", rst_to_markdown(rung.summary), "",
+    summary = rst_to_markdown(rung.summary)
+    if env_id == rung.dict_env_id:
+        summary = (f"`{rung.env_id}` in Gymnasium-Robotics' goal-conditioned form (`goal_conditioned=True`): a Dict "
+                   f"observation (`observation`, `achieved_goal`, `desired_goal`), the sparse `compute_reward`, and "
+                   f"success does not end the episode; for relabelling learners such as HER.")
+    lines = [f"### `{env_id}`", "", summary, "",
              f"Entry point: `{spec.entry_point}` with the arguments below; `max_episode_steps` "
              f"{spec.max_episode_steps}, `reward_threshold` {spec.reward_threshold}. Held-out set: objects "
              f"{', '.join(held.objects)}, {held.episodes} episodes each, seeds {held.seed} + 1000 k + e. The rung: "
@@ -204,7 +209,7 @@ def rung_section(env_id: str, rung: Rung) -> str:
 
 def env_section(env_id: str) -> str:
     spec = gym.registry[env_id]
-    rungs = {r.env_id: r for r in RUNGS}
+    rungs = {env_id: r for r in RUNGS for env_id in r.env_ids}
     if env_id in rungs:
         return rung_section(env_id, rungs[env_id])
     doc = rst_to_markdown(inspect.getdoc(env_class(env_id)) or "")

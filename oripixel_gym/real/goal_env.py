@@ -57,7 +57,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     As ``OriPixelGoal-v0``: ``Box(16,)`` float32; the object's pose is the last pose streamed in
     the period (at reset: the measured start), the velocity is measured between the poses at the
     period's start and end, the context is the configured object and ``friction``. The next
-    period's plan and progress start from the pose of this observation.
+    period's plan and progress start from the pose of this observation. With ``goal_conditioned``
+    the Dict of ``OriPixelGoal-v0``'s goal-conditioned form.
 
     ## Rewards
     As ``OriPixelGoal-v0`` (the same terms in ``info["reward_terms"]``), over the streamed poses

@@ -7,8 +7,6 @@ from typing import Any, Callable
 import gymnasium as gym
 import numpy as np
 
-from .task import ACTION_NAMES
-
 Policy = Callable[[np.ndarray], "np.ndarray | None"]  # None: stop the episode here (a controller that is done)
 
 
@@ -16,7 +14,8 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
                      max_steps: int | None = None) -> dict[str, Any]:
     """One episode of ``policy(obs) -> action`` on a goal env (``OriPixelGoal-v0`` or ``OriPixelRealGoal-v0``).
 
-    Returns arrays over the decisions: ``obs`` (n + 1, 16), ``action`` (n, 10), ``reward`` (n,),
+    Returns arrays over the decisions: ``obs`` (n + 1, 16; a dict of such arrays for a Dict observation),
+    ``action`` (n, 10), ``reward`` (n,),
     ``object_xy`` (n + 1, 2) [m], ``object_yaw`` (n + 1,) [rad], ``distance`` (n + 1,) [m] and
     ``time`` (n + 1,) [s of CPG], the reset's first; ``goal_xy``, ``goal_yaw``, ``start_xy``,
     ``start_yaw``, ``terminated``, ``truncated``, ``is_success``, ``stopped``; ``infos`` (every
@@ -39,8 +38,12 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
         infos.append(info)
     poses = [reset_info, *infos]
     context = reset_info["context"]
+    if isinstance(obs, dict):
+        observations = {key: np.array([o[key] for o in observations]) for key in obs}
+    else:
+        observations = np.array(observations)
     return {
-        "obs": np.array(observations), "action": np.array(actions).reshape(-1, len(ACTION_NAMES)),
+        "obs": observations, "action": np.array(actions).reshape(-1, env.action_space.shape[0]),
         "reward": np.array(rewards, float), "object_xy": np.array([i["object_xy"] for i in poses]),
         "object_yaw": np.array([i["object_yaw"] for i in poses]), "distance": np.array([i["distance"] for i in poses]),
         "time": np.array([i["time"] for i in poses]), "goal_xy": np.array(reset_info["goal_xy"]),

@@ -5,7 +5,9 @@ the pose the policy saw; turns the proposed CPG parameters' period into whole co
 the command into the IK workspace over them and sets it on the schedule
 (:class:`~.commands.CommandSchedule`); runs the period; and from the object's motion
 (:class:`~.task.PeriodMotion`) finds whether it left the surface or succeeded, the reward terms,
-the velocity of the next observation, the episode's end and ``info``.
+the velocity of the next observation, the episode's end and ``info``. In the goal-conditioned form
+(``goal_conditioned``) the reward is :meth:`~.task.GoalTask.compute_reward` of the observation's own
+achieved and desired goal, and success does not end the episode.
 
 The envs differ only in their :class:`PeriodRunner`: how a period runs (MuJoCo physics steps,
 :class:`~oripixel_gym.sim.closed_loop.ClosedLoopSurface`, or the hardware's control ticks,
@@ -89,7 +91,7 @@ class GoalEpisode:
         """Stop the episode (an error, the env closed): the next step needs a reset."""
         self.running = False
 
-    def observation(self) -> np.ndarray:
+    def observation(self) -> np.ndarray | dict[str, np.ndarray]:
         """The observation of the object's pose now (:meth:`~.task.GoalTask.observation`)."""
         pos, yaw = self.runner.pose()
         return self.task.observation(pos, yaw, self.velocity, self.runner.schedule.phase(), self.context.obj,
@@ -123,7 +125,8 @@ class GoalEpisode:
         terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.start_z, success,
                                   left or problem is not None, problem is not None)
         self.velocity = motion.velocity()
-        terminated = bool(success or left or problem is not None)
+        goal_conditioned = task.config.goal_conditioned
+        terminated = bool((success and not goal_conditioned) or left or problem is not None)
         truncated = bool(not terminated and schedule.time >= task.config.max_time - 1e-9)
         self.running = not (terminated or truncated)
         info = {**task.goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
@@ -136,4 +139,9 @@ class GoalEpisode:
                 "context": context_info(self.context), **period.info}
         if period.trajectory is not None:
             info["trajectory"] = period.trajectory
-        return self.observation(), float(sum(terms.values())), terminated, truncated, info
+        observation = self.observation()
+        if goal_conditioned:
+            reward = float(task.compute_reward(observation["achieved_goal"], observation["desired_goal"], info))
+        else:
+            reward = float(sum(terms.values()))
+        return observation, reward, terminated, truncated, info

@@ -4,15 +4,17 @@
 Nothing here imports the MuJoCo simulator; both envs measure the object's pose their own way
 (physics steps, or the streamed poses at the control ticks) and hand it to :class:`GoalTask`:
 the spaces, the goal draw, the observation vector, the plan and CPG parameters an action asks
-for, the success test and the reward terms (over a :class:`PeriodMotion`). :func:`goal_arguments`
-splits an env's keyword arguments into the goal's own settings and the rest.
+for, the success test and the reward terms (over a :class:`PeriodMotion`), and with
+``goal_conditioned`` the Dict observation and sparse reward of Gymnasium-Robotics' form
+(:meth:`GoalTask.compute_reward`). :func:`goal_arguments` splits an env's keyword arguments into the
+goal's own settings and the rest.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 from gymnasium import spaces
@@ -28,6 +30,10 @@ ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction",
 OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
                      "yaw_rate", "object_x", "object_y", "phase_sin", "phase_cos", "size_x", "size_y",
                      "size_z", "mass", "friction")
+# The goal-conditioned form: "observation" holds the entries that do not depend on the goal (so a relabelled
+# goal leaves it valid), "achieved_goal" and "desired_goal" a pose each: x, y [m], cos and sin of the yaw.
+GOAL_FREE_NAMES = tuple(name for name in OBSERVATION_NAMES if not name.startswith(("goal_", "yaw_error_")))
+POSE_GOAL_NAMES = ("x", "y", "yaw_cos", "yaw_sin")
 GOAL_OPTIONS = ("goal_xy", "goal_yaw")  # reset options that set the goal
 MAX_SPEED = 1.0  # m/s, observation bound (the health limit of the object's speed)
 MAX_YAW_RATE = 10.0  # rad/s, observation bound
@@ -100,7 +106,7 @@ class GoalTask:
             raise ValueError(f"goal_distance_range = {goal_config.goal_distance_range!r} m reaches beyond the surface: "
                              f"no two points over this {surface.rows} x {surface.cols} surface are more than "
                              f"{reach:.3f} m apart (the largest distance that fits it)")
-        self.action_space, self.observation_space = goal_spaces(surface)
+        self.action_space, self.observation_space = goal_spaces(surface, goal_config.goal_conditioned)
         self.goal_xy = surface.extent / 2.0
         self.goal_yaw = 0.0
 
@@ -141,15 +147,32 @@ class GoalTask:
                 "goal_yaw": float(self.goal_yaw)}
 
     def observation(self, xy: np.ndarray, yaw: float, velocity: np.ndarray, phase: float, obj: SurfaceObject,
-                    friction: float) -> np.ndarray:
-        """The 16 observation entries (:data:`OBSERVATION_NAMES`), clipped into the space."""
+                    friction: float) -> np.ndarray | dict[str, np.ndarray]:
+        """The 16 observation entries (:data:`OBSERVATION_NAMES`), clipped into the space; with
+        ``goal_conditioned`` the Dict of :data:`GOAL_FREE_NAMES` and the object's and the goal's pose
+        (:data:`POSE_GOAL_NAMES`)."""
         error = wrap_angle(self.goal_yaw - yaw)
         centre = self.surface.extent / 2.0
         obs = np.array([*(self.goal_xy - xy[:2]), math.sin(error), math.cos(error), *velocity,
                         *(xy[:2] - centre), math.sin(phase), math.cos(phase), *obj.footprint_xy, obj.height,
                         obj.mass, friction])
-        obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+        if not self.config.goal_conditioned:
+            return clipped(obs, self.observation_space)
+        free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
+        space = self.observation_space
+        return {"observation": clipped(obs[free], space["observation"]),
+                "achieved_goal": clipped(pose_goal(xy, yaw), space["achieved_goal"]),
+                "desired_goal": clipped(pose_goal(self.goal_xy, self.goal_yaw), space["desired_goal"])}
+
+    def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any) -> np.ndarray:
+        """The sparse reward of the goal-conditioned form, vectorised over the leading axes of the poses
+        (..., 4) (:data:`POSE_GOAL_NAMES`): 0 where the achieved pose is within ``success_distance`` and
+        ``success_yaw`` of the desired one, -1 elsewhere (float32; ``info`` is not read)."""
+        a, g = np.asarray(achieved_goal, np.float64), np.asarray(desired_goal, np.float64)
+        distance = np.hypot(a[..., 0] - g[..., 0], a[..., 1] - g[..., 1])
+        yaw_error = np.arctan2(a[..., 3] * g[..., 2] - a[..., 2] * g[..., 3], a[..., 2] * g[..., 2] + a[..., 3] * g[..., 3])
+        inside = (distance <= self.config.success_distance) & (np.abs(yaw_error) <= self.config.success_yaw)
+        return np.where(inside, 0.0, -1.0).astype(np.float32)
 
     # --- what an action asks for ----------------------------------------------------------------------
     def proposed_params(self, action: np.ndarray) -> np.ndarray:
@@ -200,9 +223,18 @@ class GoalTask:
 
 
 class GoalOfTask:
-    """``goal_xy`` and ``goal_yaw`` of an env that keeps its :class:`GoalTask` in ``self.task``."""
+    """``goal_xy``, ``goal_yaw`` and ``compute_reward`` of an env that keeps its :class:`GoalTask` in ``self.task``."""
 
     task: GoalTask
+
+    @property
+    def compute_reward(self) -> Callable[[np.ndarray, np.ndarray, Any], np.ndarray]:
+        """``compute_reward(achieved_goal, desired_goal, info)``, the goal-conditioned form's sparse reward
+        (:meth:`GoalTask.compute_reward`) as HER relabels with it; only that form has it (an env with a
+        ``compute_reward`` is goal-conditioned to SB3 and Gymnasium-Robotics), others raise ``AttributeError``."""
+        if not self.task.config.goal_conditioned:
+            raise AttributeError("compute_reward: only the goal-conditioned form (goal_conditioned=True) has one")
+        return self.task.compute_reward
 
     @property
     def goal_xy(self) -> np.ndarray:
@@ -230,12 +262,30 @@ def goal_arguments(kwargs: dict[str, Any], env_id: str, parts: tuple[str, ...], 
     return GoalConfig(**goal_kwargs), rest
 
 
-def goal_spaces(surface: SurfaceConfig) -> tuple[spaces.Box, spaces.Box]:
-    """The action space ``Box(-1, 1, (10,))`` and the observation space ``Box(16,)`` of a goal env on ``surface``."""
+def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False) -> tuple[spaces.Box, spaces.Space]:
+    """The action space ``Box(-1, 1, (10,))`` and the observation space ``Box(16,)`` of a goal env on
+    ``surface``; ``goal_conditioned``: ``Dict(observation=Box(12,), achieved_goal=Box(4,), desired_goal=Box(4,))``."""
     action_space = spaces.Box(-1.0, 1.0, (len(ACTION_NAMES),), np.float32)
     span = float(max(surface.extent)) + 1.0
     high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
                     np.float32)
     low = np.array([-span, -span, -1, -1, -MAX_SPEED, -MAX_SPEED, -MAX_YAW_RATE, -span, -span, -1, -1, 0, 0, 0, 0, 0],
                    np.float32)
-    return action_space, spaces.Box(low, high, dtype=np.float32)
+    if not goal_conditioned:
+        return action_space, spaces.Box(low, high, dtype=np.float32)
+    free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
+    pose = spaces.Box(np.array([-span, -span, -1, -1], np.float32), np.array([span, span, 1, 1], np.float32),
+                      dtype=np.float32)
+    return action_space, spaces.Dict({"observation": spaces.Box(low[free], high[free], dtype=np.float32),
+                                      "achieved_goal": pose, "desired_goal": pose})
+
+
+def pose_goal(xy: np.ndarray, yaw: float) -> np.ndarray:
+    """A pose as the goal-conditioned form's goal vector: x, y [m], cos and sin of ``yaw`` [rad]."""
+    return np.array([xy[0], xy[1], math.cos(yaw), math.sin(yaw)])
+
+
+def clipped(values: np.ndarray, space: spaces.Box) -> np.ndarray:
+    """``values`` with NaN and infinities set to 0, clipped into ``space`` (float32)."""
+    values = np.nan_to_num(values, nan=0.0, posinf=0.0, neginf=0.0)
+    return np.clip(values, space.low, space.high).astype(np.float32)
