@@ -73,3 +73,76 @@ def test_a_sweep_on_the_cluster_gives_the_local_rows(cluster, tmp_path, monkeypa
         rows[backend]["summary"] = {k: v for k, v in summary.items() if k != "wall_s"}
     assert len(rows["local"]) == 6 + 1 and all(r.get("healthy", True) for r in rows["local"].values())
     assert rows["ray"] == rows["local"]
+
+
+def test_the_fidelity_gate_on_the_cluster_gives_the_local_trials(cluster, tmp_path):
+    gate = ["--variants", "fast-10ms", "--random", "1", "--objects", "ii", "--duration", "0.3"]
+    trials = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        out = tmp_path / backend
+        assert fidelity.main(["--out", str(out), *gate, *options]) == 0
+        trials[backend] = sorted(without_wall_times(read_journal(out / fidelity.TRIALS_FILE, fidelity.trial_key)),
+                                 key=fidelity.trial_key)
+    assert len(trials["local"]) == 6 and all(t["healthy"] for t in trials["local"])
+    assert trials["ray"] == trials["local"]
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory):
+    """An (untrained) PPO model of the small goal env, saved with its train.json as oripixel-train saves it."""
+    pytest.importorskip("stable_baselines3")
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from baselines.learning.hybrid import HybridConfig, make_hybrid_env
+
+    env = {"physics": "fast", "decision_period": 0.25, "max_time": 1.0, "settle": 0.2, **SMALL_SURFACE}
+    folder = tmp_path_factory.mktemp("model")
+    (folder / "train.json").write_text(json.dumps({"algo": "ppo", "hybrid": HybridConfig().to_dict(), "env": env}))
+    venv = DummyVecEnv([lambda: make_hybrid_env(env, HybridConfig())])
+    PPO("MlpPolicy", venv, n_steps=8, batch_size=8, seed=3, device="cpu").save(folder / "final.zip")
+    return folder / "final.zip"
+
+
+def test_the_held_out_episodes_on_the_cluster_are_the_local_ones(cluster, model, tmp_path):
+    from baselines.learning import evaluate_goal, rollouts
+
+    small = ["--env", "max_time=1.0", "--env", "settle=0.2", "--env", f"rows={SMALL_SURFACE['rows']}",
+             "--env", f"cols={SMALL_SURFACE['cols']}"]
+    run = ["--controllers", "hybrid", "scripted", "--model", str(model), "--objects", "ii", "--episodes", "2", *small]
+    records = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        out = tmp_path / backend
+        assert evaluate_goal.main(["--out", str(out), *run, *options]) == 0
+        records[backend] = rollouts.load_records(out / rollouts.EPISODES_FILE)
+    assert [(r["controller"], r["episode"]) for r in records["local"]] == [
+        ("hybrid", 0), ("hybrid", 1), ("scripted", 0), ("scripted", 1)]
+    assert records["ray"] == records["local"]
+    assert records["local"][0]["path_xy"] != records["local"][2]["path_xy"]  # the model, not the prior alone, acted
+
+
+TRAINING = ["--algo", "ppo", "--set", "n_steps=16", "--set", "batch_size=16", "--set", "n_epochs=1", "--n-envs", "2",
+            "--timesteps", "192", "--checkpoint-every", "1000", "--seed", "4", "--no-progress",
+            *[arg for name, value in {**SMALL_SURFACE, "obj": '"ii"', "max_time": 1.0, "settle": 0.2,
+                                      "object_scale_range": "null", "object_mass_range": "null"}.items()
+              for arg in ("--env", f"{name}={value}")]]
+
+
+def test_ppo_on_ray_actors_learns_what_it_learns_on_subprocess_workers(cluster, tmp_path):
+    import torch
+    from stable_baselines3 import PPO
+
+    from baselines.learning import train
+
+    episodes, weights = {}, {}
+    for vec, options in (("subproc", []), ("ray", ["--address", cluster])):
+        out = tmp_path / vec
+        assert train.main(["--out", str(out), "--vec", vec, *options, *TRAINING]) == 0
+        episodes[vec] = [[(e["r"], e["l"], e["is_success"], e["decisions"]) for e in env]
+                         for env in train.read_monitor(out / "monitor")]
+        weights[vec] = PPO.load(out / "final.zip", device="cpu").policy.state_dict()
+    assert [len(env) for env in episodes["subproc"]] == [24, 24]  # 192 decisions, 4 per episode, 2 envs
+    assert episodes["ray"] == episodes["subproc"]
+    assert weights["ray"].keys() == weights["subproc"].keys()
+    assert all(torch.equal(weights["ray"][k], weights["subproc"][k]) for k in weights["subproc"])
+    assert not ray.is_initialized()

@@ -1,6 +1,7 @@
 """``oripixel-train``: train the hybrid agent (SAC or PPO over the CPG of ``OriPixelGoal-v0``).
 
-    oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--vec native|subproc] [--seed 0]
+    oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--vec native|subproc|ray]
+                   [--address auto] [--seed 0]
                    [--prior scripted|none] [--env NAME=VALUE ...] [--hyperparams FILE] [--set NAME=VALUE ...]
                    [--checkpoint-every 5000] [--resume]
 
@@ -27,9 +28,12 @@ seeded from ``--seed`` and the decisions done, so they replay no episode, and th
 generators continue from where the checkpoint saved them. Ctrl-C or SIGTERM stops at the next decision,
 saves a checkpoint and the learning curve so far and exits with status 130 (the env workers ignore
 both signals). The envs, one per CPU by default, run in ``SubprocVecEnv`` workers (``--vec subproc``, the
-default) or on threads of the learner's process (``--vec native``,
+default), on threads of the learner's process (``--vec native``,
 :class:`~baselines.learning.vec_env.NativeVecEnv`: MuJoCo steps without the GIL, but the goal env's Python
-between physics steps does not); both give the same envs the same calls. ``--env`` passes any
+between physics steps does not) or in Ray actors on the cluster at ``--address`` (``--vec ray``,
+:class:`~baselines.learning.vec_env.RayVecEnv`; ``--address`` as for the other commands'
+``--backend ray``, :mod:`oripixel_gym.run_folder.cluster`, given anew on each resume); all three give the
+same envs the same calls. ``--env`` passes any
 ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``);
 they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md#the-training-distribution).
 """
@@ -54,6 +58,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from oripixel_gym import jsonable
+from oripixel_gym.run_folder.cluster import check_ray
 from oripixel_gym.run_folder.files import RunFolderError, atomic_write, read_json, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.lock import RunLock, RunLockedError
 from oripixel_gym.run_folder.options import argument_parser, conflicts_message, given_options, option_conflicts
@@ -78,9 +83,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--algo", choices=ALGORITHMS, default="sac", help="learner (default: sac)")
     p.add_argument("--timesteps", type=int, default=100_000, help="total decisions over all envs (default: 100000)")
     p.add_argument("--n-envs", type=int, default=os.cpu_count() or 1, help="parallel envs (default: all CPUs)")
-    p.add_argument("--vec", choices=("native", "subproc"), default="subproc",
+    p.add_argument("--vec", choices=("native", "subproc", "ray"), default="subproc",
                    help="subproc: one worker process per env (default, 10-20 %% faster on 2 cores: the goal env's "
-                        "Python per control tick contends for the GIL on threads); native: threads of this process")
+                        "Python per control tick contends for the GIL on threads); native: threads of this process; "
+                        "ray: one Ray actor per env on the cluster at --address")
+    p.add_argument("--address", help="the Ray cluster of --vec ray: 'auto', 'HOST:PORT', 'ray://HOST:10001' or 'local' "
+                                     "(a private instance of --n-envs CPUs); default: RAY_ADDRESS, else a cluster "
+                                     "started here by 'ray start', else a private instance")
     p.add_argument("--seed", type=int, default=0, help=f"seed of the learner in [0, {SEED_LIMIT}); env i is seeded "
                                                        "seed + i (default: 0)")
     p.add_argument("--prior", choices=PRIORS, default="scripted",
@@ -110,6 +119,16 @@ def check_execution(args: argparse.Namespace) -> None:
             raise ValueError(f"--{name.replace('_', '-')} must be a positive integer, got {getattr(args, name)}")
     if not 0 <= args.seed < SEED_LIMIT:
         raise ValueError(f"--seed must be in [0, {SEED_LIMIT}), got {args.seed}")
+    if not args.resume:
+        check_address(args.address, args.vec)
+
+
+def check_address(address: str | None, vec: str) -> None:
+    """``ValueError`` if ``--address`` is given without ``--vec ray``, or ``--vec ray`` without Ray installed."""
+    if address is not None and vec != "ray":
+        raise ValueError(f"--address is only used with --vec ray, not --vec {vec}")
+    if vec == "ray":
+        check_ray("--vec ray")
 
 
 def new_run_settings(args: argparse.Namespace) -> dict[str, Any]:
@@ -470,14 +489,15 @@ def make_training_venv(settings: dict[str, Any]):
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
-    from .vec_env import NativeVecEnv
+    from .vec_env import NativeVecEnv, RayVecEnv
 
-    n_envs = settings["n_envs"]
-    subproc = n_envs > 1 and settings.get("vec", "subproc") == "subproc"  # a train.json from before --vec: subproc
+    n_envs, vec = settings["n_envs"], settings.get("vec", "subproc")  # a train.json from before --vec: subproc
+    subproc = n_envs > 1 and vec == "subproc"
     env_fn = functools.partial(make_worker_env if subproc else make_hybrid_env, settings["env"], settings["hybrid"])
-    return make_vec_env(env_fn, n_envs=n_envs, seed=settings["seed"],
-                        vec_env_cls=SubprocVecEnv if subproc else NativeVecEnv,
-                        monitor_kwargs={"info_keywords": ("is_success",)})
+    vec_env_cls, vec_env_kwargs = ((RayVecEnv, {"address": settings.get("address")}) if vec == "ray" else
+                                   (SubprocVecEnv if subproc else NativeVecEnv, None))
+    return make_vec_env(env_fn, n_envs=n_envs, seed=settings["seed"], vec_env_cls=vec_env_cls,
+                        vec_env_kwargs=vec_env_kwargs, monitor_kwargs={"info_keywords": ("is_success",)})
 
 
 def learning_curve(per_env: list[list[dict[str, Any]]], window: int = 50) -> dict[str, np.ndarray]:
@@ -622,6 +642,7 @@ def main(argv: list[str] | None = None) -> int:
         try:
             if args.resume:
                 settings = resumed_settings(out, given_options(parser, argv))
+                check_address(args.address, settings.get("vec", "subproc"))
             elif (out / "train.json").exists():
                 raise FileExistsError(f"{out} already holds a run: pass --resume to continue it or pick another --out")
         except (ValueError, TypeError, FileExistsError) as exc:
@@ -630,7 +651,7 @@ def main(argv: list[str] | None = None) -> int:
         stop = StopRequest()
         with stop.handling():
             try:
-                final = train(settings, out, args.resume, stop)
+                final = train({**settings, "address": args.address}, out, args.resume, stop)
             except KeyboardInterrupt:
                 final = None
             curve = write_learning_curve(out)
