@@ -111,7 +111,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context
     ranges, every physics argument (``physics="fast"`` is about 4-6x cheaper), ``render_mode``
-    ("rgb_array" or "human"), ``width``, ``height``. ``task``, ``mode``, ``weights``, ``duration``
+    ("rgb_array", "human" or "rgb_array_list": :meth:`render` returns the frames of the last period, one
+    every ``1 / metadata["render_fps"]`` s of the episode, ``render_fps`` the 30 Hz rounded to whole
+    physics steps; after a reset, the frame of the settled state), ``width``, ``height``. ``task``, ``mode``, ``weights``, ``duration``
     and ``normalize_actions`` are not arguments here (the action is always normalised).
 
     ## Info
@@ -126,11 +128,12 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     * v0: initial version.
     """
 
-    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
+    metadata = {"render_modes": ["rgb_array", "rgb_array_list", "human"], "render_fps": 30}
 
     def __init__(self, **kwargs):
         self.goal_config, kwargs = goal_arguments(kwargs, "OriPixelGoal-v0", tuple(PARTS), NOT_GOAL_ARGUMENTS)
-        self.env_config = EnvConfig.from_kwargs(**kwargs)
+        frame_list = kwargs.get("render_mode") == "rgb_array_list"  # the frames of rgb_array, a period's at a time
+        self.env_config = EnvConfig.from_kwargs(**{**kwargs, **({"render_mode": "rgb_array"} if frame_list else {})})
         self._start_rendering()
         trial = self.env_config.trial
         self.task = GoalTask(self.goal_config, self.config)
@@ -145,7 +148,10 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
         self.context = EpisodeContext(self.simulator, self.obj, self.config, trial.start_yaw, self.env_config.context,
                                       self.env_config.options.start_noise)
         self.loop = ClosedLoopSurface(self.simulator, trial.control_rate, self.goal_config.transition, self._rendering,
-                                      self.metadata["render_fps"], trial.record_trajectory)
+                                      self.metadata["render_fps"], trial.record_trajectory, record_frames=frame_list)
+        if frame_list:
+            self.render_mode = "rgb_array_list"
+            self.metadata = {**self.metadata, "render_fps": 1.0 / self.loop.frame_interval}
         self.episode = GoalEpisode(self.task, self.loop)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space
         self.task.goal_xy = np.array(self._nominal_start)
@@ -160,3 +166,10 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
 
     def step(self, action):
         return self.episode.step(action)
+
+    def render(self):
+        if self.render_mode == "rgb_array_list":
+            if self.loop.frames is None:  # no period run yet: the state now
+                return [self._rendering.rgb(self.simulator.model, self.simulator.data)]
+            return list(self.loop.frames)
+        return super().render()

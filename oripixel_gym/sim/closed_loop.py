@@ -7,7 +7,9 @@ a decision period is whole control ticks (``control_rate``), each with the modul
 the object's pose at the tick (the paper's rule, as
 :meth:`~oripixel_gym.sim.simulation.SurfaceSimulator.run_trial` has it) and the schedule's servo
 targets at every physics step (:meth:`~oripixel_gym.sim.simulation.SurfaceSimulator.run_ticks`).
-Health (:mod:`oripixel_gym.sim.health`) is measured per period, constraints at every tick.
+Health (:mod:`oripixel_gym.sim.health`) is measured per period, constraints at every tick. With
+``record_frames`` it renders a frame every ``1 / frame_rate`` s of the episode and keeps the last
+period's (:attr:`ClosedLoopSurface.frames`), the env's ``rgb_array_list`` rendering.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from contextlib import nullcontext
 import numpy as np
 
 from ..core.controller import REST
-from ..core.geometry import yaw_of
+from ..core.geometry import LEGS_PER_MODULE, yaw_of
 from ..core.goal.commands import CommandSchedule
 from ..core.goal.step import PeriodResult
 from .health import ConstraintMonitor, TrialHealth, warning_counts, warning_problem
@@ -28,17 +30,24 @@ from .simulation import SurfaceSimulator, steps_per_tick
 class ClosedLoopSurface:
     """Steps one :class:`SurfaceSimulator` a decision period at a time under the commands of its
     ``schedule`` (on the physics step ``dt`` [s]); shows frames on ``rendering``'s viewer at
-    ``frame_rate`` [Hz] and, with ``record_trajectory``, returns every physics step's pose and servo
-    targets."""
+    ``frame_rate`` [Hz] (with ``record_frames``, renders them into :attr:`frames` instead) and, with
+    ``record_trajectory``, returns every physics step's pose and servo targets."""
 
     def __init__(self, sim: SurfaceSimulator, control_rate: float, transition: float = 0.1,
-                 rendering: Rendering | None = None, frame_rate: float = 30.0, record_trajectory: bool = False):
+                 rendering: Rendering | None = None, frame_rate: float = 30.0, record_trajectory: bool = False,
+                 record_frames: bool = False):
         self.sim = sim
         self.dt = sim.model.opt.timestep
         self.steps_per_tick = steps_per_tick(control_rate, self.dt)
         self.tick_time = self.steps_per_tick * self.dt  # s
         self.schedule = CommandSchedule(sim.layout, self.dt, transition)
         self.rendering, self.frame_rate, self.record_trajectory = rendering, frame_rate, record_trajectory
+        if record_frames and rendering is None:
+            raise ValueError("record_frames needs a rendering to render the frames with")
+        self.record_frames = record_frames
+        # The frames of the last period (None before the episode's first), one every frame_interval s.
+        self.frames: list[np.ndarray] | None = None
+        self.frame_interval = steps_per_tick(frame_rate, self.dt) * self.dt  # s
         self.start_pos = np.zeros(3)  # m, the object's centre at the episode's start
         self.settle_problem: str | None = None
 
@@ -52,6 +61,7 @@ class ClosedLoopSurface:
         self.schedule.begin(self.sim.obj)
         self.start_pos, _ = self.sim.object_pose()
         self.settle_problem = settle_problem
+        self.frames = None
 
     def pose(self) -> tuple[np.ndarray, float]:
         """The object's centre (3,) [m] and yaw [rad] from the pose sensors."""
@@ -73,7 +83,7 @@ class ClosedLoopSurface:
         start_pos, start_quat = sim.object_pose()
         tick_pos, tick_yaw = np.empty((n_ticks + 1, 3)), np.empty(n_ticks + 1)
         active = np.empty((n_ticks, sim.layout.n_modules), bool)
-        controls_log = np.empty((n_steps, sim.model.nu)) if self.record_trajectory else None
+        controls_log = np.empty((n_steps, LEGS_PER_MODULE * sim.layout.n_modules)) if self.record_trajectory else None
 
         def tick_controls(tick: int, first: int, last: int, centre: np.ndarray, quat: np.ndarray) -> np.ndarray:
             yaw = yaw_of(quat)
@@ -86,6 +96,12 @@ class ClosedLoopSurface:
             return controls
 
         frame_callback = self.rendering.frame_callback(sim.model) if self.rendering is not None else None
+        if self.record_frames:
+            frames: list[np.ndarray] = []
+            self.frames = frames
+
+            def frame_callback(data):
+                frames.append(self.rendering.rgb(sim.model, data))
         pos, quat = sim.run_ticks(n_steps, per_tick, tick_controls, constraints, watch_off_surface=True,
                                   frame_callback=frame_callback, frame_rate=self.frame_rate, steps_before=k0)
         self.schedule.advance(n_steps)
