@@ -85,6 +85,32 @@ def test_tiny_sweep_runs_resumes_and_writes_its_outputs(tmp_path, monkeypatch):
     assert (tmp_path / "results.csv").read_text().count("\n") == 3
 
 
+def test_a_sweep_of_a_fitted_simulation_runs_its_settings_and_keeps_them(tmp_path, monkeypatch, capsys):
+    fitted = tmp_path / "fit.json"
+    fitted.write_text(json.dumps({"settings": {"servo_kp": 3.0}}))
+
+    def one_case(quick, duration, physics, settings=None):
+        return [dict(c, duration=1.0) for c in sweeps.friction_cases(quick, duration, physics, settings)
+                if c["friction"] == 0.6 and c["direction"] == "x+" and c["mode"] == "fast"]
+
+    monkeypatch.setattr(sweeps, "SWEEPS", {**sweeps.SWEEPS, "friction": (one_case, *sweeps.SWEEPS["friction"][1:])})
+    default, stiff = tmp_path / "default", tmp_path / "stiff"
+    assert sweeps.main(["friction", "--out", str(default), "--no-progress"]) == 0
+    assert sweeps.main(["friction", "--out", str(stiff), "--settings", str(fitted), "--no-progress"]) == 0
+    row = json.loads((stiff / "results.jsonl").read_text())
+    assert row["settings"] == {"servo_kp": 3.0} and "settings" not in json.loads((default / "results.jsonl").read_text())
+    assert json.loads((stiff / "run.json").read_text())["settings"] == {"servo_kp": 3.0}
+    assert row["v"] > 1.5 * json.loads((default / "results.jsonl").read_text())["v"]  # a stiffer servo: faster
+    fitted.write_text(json.dumps({"settings": {"servo_kp": 2.0}}))
+    with pytest.raises(SystemExit) as exc:
+        sweeps.main(["friction", "--out", str(stiff), "--settings", str(fitted)])
+    assert exc.value.code == 2 and "--settings" in capsys.readouterr().err
+    fitted.write_text(json.dumps({"settings": {"servo_kp": -1}}))
+    with pytest.raises(SystemExit) as exc:
+        sweeps.main(["friction", "--out", str(tmp_path / "bad"), "--settings", str(fitted)])
+    assert exc.value.code == 2 and "servo_kp" in capsys.readouterr().err
+
+
 def test_mass_width_summary_and_figure(tmp_path):
     rows = []
     for c in sweeps.mass_width_cases(quick=True):
@@ -104,10 +130,11 @@ def test_bad_options_exit_with_status_2(capsys):
 
 
 # --- the sweep's run folder: kills, damage and a second writer --------------------------------------------
-def tiny_cases(quick, duration, physics):
+def tiny_cases(quick, duration, physics, settings=None):
     """8 cases of the mass-width sweep (the 50 g box 1.25 spans wide, both modes, four directions) on 3 x 3 modules."""
     return [dict(c, grid=3, start_xy=sweeps.mass_width_start(c["direction"], c["width_spans"] * sweeps.SPAN, 3))
-            for c in sweeps.mass_width_cases(True, duration, physics) if c["width_spans"] == 1.25 and c["mass"] == 0.05]
+            for c in sweeps.mass_width_cases(True, duration, physics, settings)
+            if c["width_spans"] == 1.25 and c["mass"] == 0.05]
 
 
 # oripixel-sweep mass-width on the tiny cases, as a process of its own.

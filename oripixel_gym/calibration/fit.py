@@ -79,6 +79,8 @@ FIT_PARAMETERS = {p.name: p for p in (
     FitParameter("servo_kp", 0.3, 30.0, "N m/rad", log=True),
     FitParameter("servo_force_limit", 0.05, 1.5, "N m", log=True),
     FitParameter("servo_delay", 0.0, 0.08, "s"),
+    FitParameter("servo_delay_spread", 0.0, 0.05, "s"),
+    FitParameter("servo_kp_spread", 0.0, 0.5, ""),
     FitParameter("servo_damping", 0.003, 0.3, "N m s/rad", log=True),
     FitParameter("joint_damping", 0.01, 0.5, "N m s/rad", log=True),
     FitParameter("joint_stiffness", 0.0, 1.0, "N m/rad"),

@@ -78,6 +78,8 @@ RIGID = ("i", "ii", "iii", "iv")
 OBJECT_TRIALS = tuple((n, "fast") for n in TABLE_II_MODES) + (("i", "smooth"), ("ii", "smooth"), ("iii", "smooth"))
 
 RELATIVE_TOLERANCE = 0.25  # |simulation - paper| / paper at which a figure still agrees
+# The settings fitted to the prototype's figures (python -m oripixel_gym.experiments.prototype_fit), shipped.
+SHIPPED_FIT = Path(__file__).resolve().parents[2] / "envs_assets" / "prototype_fit.json"
 TRIAL_DURATION = 5.0  # s of CPG, as in the paper's optimiser
 MOVED_MM = 10.0  # displacement along the rigid plate's direction [mm] in 5 s that counts as moved
 CACHE_FILE = "trials.json"
@@ -271,11 +273,16 @@ def ik_leg_order(order: str) -> Iterator[None]:
 
 
 def trial_spec(task: str, mode: str, params: np.ndarray, obj: str = "i", physics: str = "paper",
-               leg_order: str = "package", start_xy: tuple[float, float] | None = None) -> dict:
-    """Everything that decides a trial, JSON-friendly: it is the trial's cache key."""
-    return {"task": task, "mode": mode, "params": [float(p) for p in params], "obj": obj, "physics": physics,
+               leg_order: str = "package", start_xy: tuple[float, float] | None = None,
+               settings: dict | None = None) -> dict:
+    """Everything that decides a trial, JSON-friendly: it is the trial's cache key. ``settings``: more
+    ``OriPixel-v0`` surface settings (a fitted simulation's, e.g.), in the key only when given."""
+    spec = {"task": task, "mode": mode, "params": [float(p) for p in params], "obj": obj, "physics": physics,
             "duration": TRIAL_DURATION, "leg_order": leg_order,
             "start_xy": None if start_xy is None else [float(v) for v in start_xy]}
+    if settings:
+        spec["settings"] = dict(settings)
+    return spec
 
 
 def trial_key(spec: dict) -> str:
@@ -293,7 +300,7 @@ def run_trial(spec: dict) -> dict:
     kwargs = {k: spec[k] for k in ("task", "mode", "obj", "physics", "duration")}
     if spec["start_xy"] is not None:
         kwargs["start_xy"] = tuple(spec["start_xy"])
-    config = EnvConfig.from_kwargs(TRIAL_PARTS, record_trajectory=True, **kwargs)
+    config = EnvConfig.from_kwargs(TRIAL_PARTS, record_trajectory=True, **kwargs, **spec.get("settings", {}))
     simulator = SurfaceSimulator(config.surface, config.trial.obj)
     start = time.perf_counter()
     with ik_leg_order(spec["leg_order"]):
@@ -340,17 +347,18 @@ def cached_trials(specs: list[dict], runner: TrialRunner, cache_path: Path, prog
 
 
 # --- the trials each section needs ----------------------------------------------------------------
-def published_specs() -> dict[tuple[str, str], dict]:
+def published_specs(settings: dict | None = None) -> dict[tuple[str, str], dict]:
     """Object i, paper physics: per (mode, direction) the set ``oripixel-sweep`` runs there (published
-    fast sets; smooth: the published Y+ set, sigma + pi for y+ and x-)."""
-    return {(mode, d): trial_spec(d, mode, sweeps.sweep_params(d, mode)) for mode in sweeps.MODES
+    fast sets; smooth: the published Y+ set, sigma + pi for y+ and x-); ``settings``: see :func:`trial_spec`."""
+    return {(mode, d): trial_spec(d, mode, sweeps.sweep_params(d, mode), settings=settings) for mode in sweeps.MODES
             for d in sweeps.DIRECTIONS}
 
 
-def object_specs(names: tuple[str, ...]) -> dict[tuple[str, str], dict]:
+def object_specs(names: tuple[str, ...], settings: dict | None = None) -> dict[tuple[str, str], dict]:
     """The Table II trials of ``names`` (:data:`OBJECT_TRIALS`): the X+ direction's set of the mode,
-    physics ``fast`` (the cloth needs it; objects v and vi ran so)."""
-    return {(n, mode): trial_spec("x+", mode, sweeps.sweep_params("x+", mode), obj=n, physics="fast")
+    physics ``fast`` (the cloth needs it; objects v and vi ran so); ``settings``: see :func:`trial_spec`."""
+    return {(n, mode): trial_spec("x+", mode, sweeps.sweep_params("x+", mode), obj=n, physics="fast",
+                                  settings=settings)
             for n, mode in OBJECT_TRIALS if n in names}
 
 
@@ -390,29 +398,34 @@ def mode_mean(trials: dict[tuple[str, str], dict], mode: str, figure: str) -> fl
 HEADLINE_SOURCE = "this report: published sets, object i, physics paper, 5 s (`oripixel-report`)"
 
 
-def headline_section(trials: dict[tuple[str, str], dict]) -> Section:
-    rows = [relative_row(f"{mode} mode speed along {axis.upper()} (mean of {axis}+ and {axis}-)",
-                         PROTOTYPE_SPEED_MM_S[mode, axis], axis_speed_mm_s(trials, mode, axis), "mm/s",
-                         HEADLINE_SOURCE)
+def headline_rows(trials: dict[tuple[str, str], dict], source: str, label: str = "") -> list[Row]:
+    """The prototype's figures against the published sets' ``trials`` (claims end in ``label``)."""
+    rows = [relative_row(f"{mode} mode speed along {axis.upper()} (mean of {axis}+ and {axis}-){label}",
+                         PROTOTYPE_SPEED_MM_S[mode, axis], axis_speed_mm_s(trials, mode, axis), "mm/s", source)
             for mode in sweeps.MODES for axis in "yx"]
     z = {mode: mode_mean(trials, mode, "z_std") * 1e3 for mode in sweeps.MODES}
     yaw = {mode: mode_mean(trials, mode, "yaw_std") for mode in sweeps.MODES}
-    rows += [relative_row(f"{mode} mode z std (mean of 4 directions)", PROTOTYPE_Z_STD_MM[mode], z[mode], "mm",
-                          HEADLINE_SOURCE) for mode in sweeps.MODES]
-    rows += [relative_row(f"{mode} mode rotation (yaw) std (mean of 4 directions)",
-                          PROTOTYPE_ROTATION_STD_RAD[mode], yaw[mode], "rad", HEADLINE_SOURCE)
+    rows += [relative_row(f"{mode} mode z std (mean of 4 directions){label}", PROTOTYPE_Z_STD_MM[mode], z[mode], "mm",
+                          source) for mode in sweeps.MODES]
+    rows += [relative_row(f"{mode} mode rotation (yaw) std (mean of 4 directions){label}",
+                          PROTOTYPE_ROTATION_STD_RAD[mode], yaw[mode], "rad", source)
              for mode in sweeps.MODES]
     speed = {mode: np.mean([axis_speed_mm_s(trials, mode, a) for a in "xy"]) for mode in sweeps.MODES}
     paper_speed = {mode: np.mean([PROTOTYPE_SPEED_MM_S[mode, a] for a in "xy"]) for mode in sweeps.MODES}
     rows += [
-        relative_row("smooth / fast speed ratio", paper_speed["smooth"] / paper_speed["fast"],
-                     speed["smooth"] / speed["fast"], "", HEADLINE_SOURCE),
-        relative_row("smooth / fast z std ratio", PROTOTYPE_Z_STD_MM["smooth"] / PROTOTYPE_Z_STD_MM["fast"],
-                     z["smooth"] / z["fast"], "", HEADLINE_SOURCE),
-        relative_row("smooth / fast rotation std ratio",
+        relative_row(f"smooth / fast speed ratio{label}", paper_speed["smooth"] / paper_speed["fast"],
+                     speed["smooth"] / speed["fast"], "", source),
+        relative_row(f"smooth / fast z std ratio{label}", PROTOTYPE_Z_STD_MM["smooth"] / PROTOTYPE_Z_STD_MM["fast"],
+                     z["smooth"] / z["fast"], "", source),
+        relative_row(f"smooth / fast rotation std ratio{label}",
                      PROTOTYPE_ROTATION_STD_RAD["smooth"] / PROTOTYPE_ROTATION_STD_RAD["fast"],
-                     yaw["smooth"] / yaw["fast"], "", HEADLINE_SOURCE),
+                     yaw["smooth"] / yaw["fast"], "", source),
     ]
+    return rows
+
+
+def headline_section(trials: dict[tuple[str, str], dict]) -> Section:
+    rows = headline_rows(trials, HEADLINE_SOURCE)
     lines = ["Object i (300 x 300 mm plate), paper physics (Euler, 0.5 ms), 5 s of CPG from the middle of the side",
              "opposite the travel. Fast: the published set of each direction; smooth: the published smooth Y+ set",
              "(sigma + pi for y+ and x-; only Y+ was published). Speed: signed `v` along the task direction; z std:",
@@ -811,13 +824,60 @@ def leg_assignment_section(package: dict[str, dict], authors: dict[str, dict]) -
     return Section("Leg assignment", [row], "\n".join(lines))
 
 
+# --- section: the fitted simulation ----------------------------------------------------------------
+def fitted_section(default: dict[tuple[str, str], dict], fitted: dict[tuple[str, str], dict],
+                   objects_default: dict[tuple[str, str], dict], objects_fitted: dict[tuple[str, str], dict],
+                   path: Path, settings: dict, friction: tuple[dict, str] | None) -> Section:
+    """The published sets under the default and the fitted simulation (``settings`` from ``path``), side by
+    side against the prototype; the rigid objects and (if swept) the friction threshold under both."""
+    source = f"this report: published sets, object i, physics paper, 5 s, settings of `{path.name}`"
+    rows = headline_rows(fitted, source, " (fitted simulation)")
+    base = {r.claim: r for r in headline_rows(default, HEADLINE_SOURCE)}
+    lines = [f"The default simulation against the one `{path}` holds: " + ", ".join(f"`{k}={v}`" for k, v in
+             settings.items()) + " (fitted to the prototype's figures by "
+             "`python -m oripixel_gym.experiments.prototype_fit`, or to recorded episodes by `oripixel-calibrate`). "
+             "Same trials as the first section.", "",
+             "| figure | prototype | default simulation | fitted simulation |", "|---|---|---|---|"]
+    for row in rows:
+        claim = row.claim.removesuffix(" (fitted simulation)")
+        lines.append(f"| {claim} | {row.paper} | {base[claim].simulation} ({base[claim].difference.split('(')[-1]} "
+                     f"| {row.simulation} ({row.difference.split('(')[-1]} |")
+    lines += ["", "Table II's rigid objects under the X+ direction's set (physics fast, as in the Table II section):", "",
+              "| object | mode | default: dx, dy [mm] | fitted: dx, dy [mm] |", "|---|---|---|---|"]
+    for key in objects_default:
+        cells = [f"{t['displacement_x'] * 1e3:.1f}, {t['displacement_y'] * 1e3:.1f}"
+                 + ("" if t["healthy"] else f" ({t['unhealthy_reason']})")
+                 for t in (objects_default[key], objects_fitted[key])]
+        lines.append(f"| {key[0]} | {key[1]} | {cells[0]} | {cells[1]} |")
+    if friction is None:
+        lines += ["", f"Friction threshold of the fitted simulation: not available: run `oripixel-sweep friction "
+                  f"--settings {path} --out runs/sweep-friction-fitted`."]
+    else:
+        summary, folder = friction
+        if "problem" in summary:
+            lines += ["", f"Friction threshold of the fitted simulation: not available: {summary['problem']}."]
+        else:
+            thresholds = _thresholds(summary, "stable_from_friction")
+            lines += ["", f"Friction threshold of the fitted simulation ({folder}): the speed is stable from friction "
+                      + (f"{np.median(thresholds):.2f} (median over the cases)" if thresholds else "(none found)")
+                      + f"; paper {PAPER_FRICTION_THRESHOLD}."]
+    return Section("The fitted simulation", rows, "\n".join(lines))
+
+
 # --- the page -------------------------------------------------------------------------------------
-def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, progress: bool) -> list[Section]:
-    """Run (or read from the cache) every trial the page needs, then build its sections."""
+def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, progress: bool,
+               fitted: Path | None = None) -> list[Section]:
+    """Run (or read from the cache) every trial the page needs, then build its sections (``fitted``: a
+    file of settings, :func:`oripixel_gym.calibration.fitted_settings`, for the section of the fitted
+    simulation)."""
     deformables, deformable_problems = read_deformables(runs)
     missing = tuple(n for n in DEFORMABLES if (n, "fast") not in deformables) if run_missing else ()
     groups = {"published": published_specs(), "objects": object_specs(RIGID), "authors": authors_order_specs(),
               "deformables": object_specs(missing)}
+    if fitted is not None:
+        from ..calibration.fit import fitted_settings
+        settings = fitted_settings(fitted)
+        groups.update(fitted=published_specs(settings), fitted_objects=object_specs(RIGID, settings))
     specs = [s for group in groups.values() for s in group.values()]
     results = dict(zip(map(trial_key, specs), cached_trials(specs, runner, out / CACHE_FILE, progress)))
     got = {name: {k: results[trial_key(s)] for k, s in group.items()} for name, group in groups.items()}
@@ -831,10 +891,30 @@ def run_pieces(out: Path, runs: Path, run_missing: bool, runner: TrialRunner, pr
     except RunFolderError as exc:
         table, table_problem = None, str(exc)
     package_fast = {d: got["published"]["fast", d] for d in sweeps.DIRECTIONS}
-    return [headline_section(got["published"]), rotation_section(table, table_problem),
-            *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS), objects_section(objects, deformable_problems),
-            workspace_section(out), leg_assignment_section(package_fast, got["authors"]),
-            optimiser_section(table, table_problem)]
+    sections = [headline_section(got["published"]), rotation_section(table, table_problem),
+                *(sweep_section(runs, out, claim) for claim in SWEEP_CLAIMS),
+                objects_section(objects, deformable_problems), workspace_section(out),
+                leg_assignment_section(package_fast, got["authors"]), optimiser_section(table, table_problem)]
+    if fitted is not None:
+        sections.insert(1, fitted_section(got["published"], got["fitted"], got["objects"], got["fitted_objects"],
+                                          fitted, settings, fitted_friction(runs)))
+    return sections
+
+
+FITTED_FRICTION_SWEEP = "sweep-friction-fitted"
+
+
+def fitted_friction(runs: Path) -> tuple[dict, str] | None:
+    """The friction sweep of the fitted simulation in ``runs/sweep-friction-fitted``: its summary (checked
+    as the friction section's) and folder; None where there is none, the problem as the summary's
+    ``problem`` where it cannot be read."""
+    folder = runs / FITTED_FRICTION_SWEEP
+    if not ((folder / "summary.json").exists() or (folder / "results.jsonl").exists()):
+        return None
+    try:
+        return load_sweep(folder, next(c for c in SWEEP_CLAIMS if c.sweep == "friction"))[0], str(folder)
+    except RunFolderError as exc:
+        return {"problem": str(exc)}, str(folder)
 
 
 def render_page(sections: list[Section], wall_s: float) -> str:
@@ -858,14 +938,14 @@ def render_page(sections: list[Section], wall_s: float) -> str:
 
 
 def build_report(out: Path, runs: Path, run_missing: bool = False, runner: TrialRunner = run_trial,
-                 progress: bool = True) -> Path:
+                 progress: bool = True, fitted: Path | None = None) -> Path:
     """Write ``out/report.md`` and its figures, holding ``out``'s lock; returns the page's path.
     :class:`~oripixel_gym.run_folder.lock.RunLockedError` (before anything runs) if another report
     writes ``out``."""
     start = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     with RunLock(out):
-        sections = run_pieces(out, runs, run_missing, runner, progress)
+        sections = run_pieces(out, runs, run_missing, runner, progress, fitted)
         page = out / REPORT_FILE
         write_text_atomic(page, render_page(sections, time.perf_counter() - start))
     return page
@@ -877,11 +957,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=Path, default=Path("runs"), help="folder of the results it reads (default runs)")
     parser.add_argument("--run-missing", action="store_true",
                         help="also run the cheap missing pieces: quick sweeps, objects v and vi (never an optimiser)")
+    parser.add_argument("--fitted", default=str(SHIPPED_FIT),
+                        help="settings of a fitted simulation (a prototype_fit.json or calibration.json) shown beside "
+                             "the default one, or 'none' (default: the shipped fit to the prototype's figures, "
+                             f"envs_assets/{SHIPPED_FIT.name})")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
+    fitted = None if args.fitted == "none" else Path(args.fitted)
+    if fitted is not None and not fitted.is_file():
+        parser.error(f"--fitted: no file {fitted}")
     start = time.perf_counter()
     try:
-        page = build_report(args.out, args.runs, args.run_missing, progress=not args.no_progress)
+        page = build_report(args.out, args.runs, args.run_missing, progress=not args.no_progress, fitted=fitted)
     except RunLockedError as exc:
         print(f"oripixel-report: error: {exc}", file=sys.stderr)
         return 2

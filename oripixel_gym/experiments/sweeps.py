@@ -54,7 +54,7 @@ from ..core.config import TRIAL_PARTS, EnvConfig
 from ..core.objects import BoxObject
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..core.trial import TrialSettings
-from ..run_folder.files import atomic_write, write_json_atomic, write_text_atomic
+from ..run_folder.files import RunFolderError, atomic_write, write_json_atomic, write_text_atomic
 from ..run_folder.journal import Journal, read_journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
@@ -108,7 +108,13 @@ def trial_duration(quick: bool, duration: float | None) -> float:
     return duration if duration is not None else (QUICK_DURATION if quick else 5.0)
 
 
-def mass_width_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
+def with_settings(cases: list[dict], settings: dict[str, Any] | None) -> list[dict]:
+    """``cases`` with more surface ``settings`` (a fitted simulation's), a case field only when given."""
+    return [{**c, "settings": dict(settings)} for c in cases] if settings else cases
+
+
+def mass_width_cases(quick: bool = False, duration: float | None = None, physics: str = "fast",
+                     settings: dict[str, Any] | None = None) -> list[dict]:
     masses, widths = (QUICK_MASSES, QUICK_WIDTHS) if quick else (MASSES, WIDTHS)
     grid = QUICK_GRID if quick else MASS_WIDTH_GRID
     duration = trial_duration(quick, duration)
@@ -120,14 +126,16 @@ def mass_width_cases(quick: bool = False, duration: float | None = None, physics
                     cases.append({"sweep": "mass-width", "mass": mass, "width_spans": width, "direction": direction,
                                   "mode": mode, "grid": grid, "duration": duration, "physics": physics,
                                   "start_xy": mass_width_start(direction, width * SPAN, grid)})
-    return cases
+    return with_settings(cases, settings)
 
 
-def friction_cases(quick: bool = False, duration: float | None = None, physics: str = "fast") -> list[dict]:
+def friction_cases(quick: bool = False, duration: float | None = None, physics: str = "fast",
+                   settings: dict[str, Any] | None = None) -> list[dict]:
     duration = trial_duration(quick, duration)
-    return [{"sweep": "friction", "friction": mu, "direction": direction, "mode": mode, "duration": duration,
-             "physics": physics, "obj": "i"}
-            for mu in (QUICK_FRICTIONS if quick else FRICTIONS) for mode in MODES for direction in DIRECTIONS]
+    return with_settings([{"sweep": "friction", "friction": mu, "direction": direction, "mode": mode,
+                           "duration": duration, "physics": physics, "obj": "i"}
+                          for mu in (QUICK_FRICTIONS if quick else FRICTIONS) for mode in MODES
+                          for direction in DIRECTIONS], settings)
 
 
 def case_key(case: dict) -> str:
@@ -135,7 +143,8 @@ def case_key(case: dict) -> str:
 
 
 def env_kwargs(case: dict) -> dict[str, Any]:
-    kwargs = dict(task=case["direction"], mode=case["mode"], duration=case["duration"], physics=case["physics"])
+    kwargs = dict(task=case["direction"], mode=case["mode"], duration=case["duration"], physics=case["physics"],
+                  **case.get("settings", {}))
     if case["sweep"] == "mass-width":
         w = case["width_spans"] * SPAN
         kwargs.update(obj=BoxObject((w, w, BOX_HEIGHT), case["mass"], "sweep box"), rows=case["grid"],
@@ -356,6 +365,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_backend_options(parser)
     parser.add_argument("--physics", choices=("paper", "fast"), default="fast", help="physics preset (default fast)")
     parser.add_argument("--duration", type=float, default=None, help="s of CPG per trial (default 5, --quick 2)")
+    parser.add_argument("--settings", type=Path, default=None,
+                        help="a fitted simulation's settings (prototype_fit.json or calibration.json) for every trial")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
@@ -367,6 +378,13 @@ def sweep_settings(parser: argparse.ArgumentParser, argv: list[str], args: argpa
     given = {name: value for name, value in given_options(parser, argv).items() if name != "sweep"}
     new = {"sweep": args.sweep, "quick": args.quick, "physics": args.physics,
            "duration": trial_duration(args.quick, args.duration)}
+    if args.settings is not None:
+        from ..calibration.fit import fitted_settings
+        try:
+            new["settings"] = fitted_settings(args.settings)
+        except (OSError, RunFolderError, ValueError) as exc:
+            parser.error(f"--settings: {exc}")
+        given["settings"] = new["settings"]
     try:
         settings = run_settings(out / RUN_FILE, new, given)
     except ValueError as exc:
@@ -403,7 +421,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     def body() -> tuple[dict, list, dict]:
         settings = sweep_settings(parser, argv, args, out)
-        cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"])
+        cases = SWEEPS[settings["sweep"]][0](settings["quick"], settings["duration"], settings["physics"],
+                                             settings.get("settings"))
         t0 = time.time()
         rows = run_sweep(cases, out, args.workers, progress=not args.no_progress, backend=args.backend,
                          address=args.address)
