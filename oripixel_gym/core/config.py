@@ -45,11 +45,17 @@ class PhysicsPreset:
 
 
 # "paper": Sec. II-B of the paper, the reference. "fast": chosen by the fidelity gate
-# (docs/reproduction.md#fidelity-gate-the-physics-presets).
+# (docs/reproduction.md#fidelity-gate-the-physics-presets). "reduced": not the linkage but 25 free top plates
+# driven through a fitted servo response (oripixel_gym.sim.reduced), gated against "fast"
+# (python -m oripixel_gym.experiments.reduced_gate); for pre-training and search only.
 PHYSICS_PRESETS = {
     "paper": PhysicsPreset("euler", C.TIMESTEP, C.TIMESTEP),
     "fast": PhysicsPreset("discrete", 5e-3, 1e-2),
+    "reduced": PhysicsPreset("discrete", 5e-3, 5e-3),
 }
+# What the reduced model's servo response was fitted at (oripixel_gym.sim.reduced): it models no other value.
+REDUCED_FITTED_AT = {"actuation": "ideal", "joint_stiffness": C.JOINT_STIFFNESS, "joint_damping": C.JOINT_DAMPING,
+                     "plate_on_leg": False}
 
 
 @dataclass(frozen=True)
@@ -209,7 +215,9 @@ class SurfaceConfig:
     joint_damping: float = setting(C.JOINT_DAMPING, "damper of every linkage hinge", unit="N m s/rad",
                                    low=0.01, high=10.0)
     friction: float = setting(C.FRICTION, "sliding friction plate/object", low=0.0, high=10.0)
-    physics: str = setting("paper", "physics preset: paper (Euler, 0.5 ms) or fast (discrete, 5 ms)", kind=str,
+    physics: str = setting("paper", "physics preset: paper (Euler, 0.5 ms), fast (discrete, 5 ms) or reduced (no "
+                                    "linkage: 25 free top plates driven through a servo response fitted to fast; for "
+                                    "pre-training and search only, confirm results under fast or paper)", kind=str,
                            choices=tuple(PHYSICS_PRESETS))
     timestep: float | None = setting(None, "physics step (default: the preset's; at most the preset's largest "
                                            "faithful step)", unit="s", kind="timestep", low=1e-5)
@@ -234,6 +242,17 @@ class SurfaceConfig:
             meta = {**fields_by_name(SurfaceConfig)["timestep"].metadata, "kind": float, "high": preset.max_timestep}
             value = check_field("timestep", self.timestep, meta)
             object.__setattr__(self, "timestep", value)
+        if self.physics == "reduced":
+            self._check_reduced()
+
+    def _check_reduced(self) -> None:
+        """``ValueError`` naming a setting the reduced model's fitted servo response does not model."""
+        ideal = ACTUATION_PRESETS["ideal"]
+        fitted = {**REDUCED_FITTED_AT, **{name: getattr(ideal, name) for name in PRESET_SETTINGS}}
+        for name, value in fitted.items():
+            if getattr(self, name) != value:
+                raise ValueError(f"physics='reduced' models only {name} = {value!r} (its servo response was fitted "
+                                 f"there), got {name} = {getattr(self, name)!r}")
 
     @property
     def preset(self) -> PhysicsPreset:
@@ -448,6 +467,10 @@ class EnvConfig:
                              f"{self.surface.physics!r}")
         if self.trial.start_xy is not None:
             validate_start_xy(self.trial.start_xy, self.surface)
+        if self.surface.physics == "reduced" and self.context.servo_active:
+            drawn = [name for name in SERVO_RANGES if getattr(self.context, name) is not None]
+            raise ValueError(f"{', '.join(drawn)}: physics='reduced' has no servos to draw (its plates follow a "
+                             f"fitted servo response); use physics='fast' or 'paper'")
         for name in ("servo_delay_range", "servo_delay_spread_range"):
             if getattr(self.context, name) is not None and not self.surface.has_servo_delay:
                 raise ValueError(f"{name} needs servos with a command latency (their model then holds a command "

@@ -143,6 +143,14 @@ def _spread_servos(spec: mujoco.MjSpec, config: SurfaceConfig) -> None:
             servo.delay = float(delay)
 
 
+def add_top_plate_geom(plate, config: SurfaceConfig) -> None:
+    """The top plate's box on body ``plate`` (origin at the top joint centre O_R): the geom the object touches."""
+    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
+                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
+                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
+                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+
+
 def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     """One Canfield module as a spec, centred at the origin, ready to be attached."""
     spec = mujoco.MjSpec()
@@ -182,10 +190,7 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
     else:
         plate = world.add_body(name="plate", pos=plate_pos)
         plate.add_freejoint(name="plate_free")
-    plate.add_geom(name="plate", type=_BOX, size=np.array(C.TOP_PLATE_SIZE) / 2,
-                   pos=[0, 0, C.TOP_PLATE_SIZE[2] / 2], mass=C.TOP_PLATE_MASS, rgba=[0.95, 0.75, 0.3, 1.0],
-                   friction=[config.friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION],
-                   condim=3, solref=C.CONTACT_SOLREF, solimp=C.CONTACT_SOLIMP, **PLATE_BITS)
+    add_top_plate_geom(plate, config)
     for k in range(1 if config.plate_on_leg else 0, 3):
         spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name=f"weld{k}", name1=f"short{k}", name2="plate",
                           objtype=mujoco.mjtObj.mjOBJ_BODY, solref=C.WELD_SOLREF, solimp=C.WELD_SOLIMP,
@@ -195,7 +200,9 @@ def canfield_module_spec(config: SurfaceConfig) -> mujoco.MjSpec:
 
 def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjSpec:
     """The whole surface with ``config.rows x config.cols`` modules and the object (if any; it adds itself,
-    :meth:`~oripixel_gym.core.objects.base.SurfaceObject.build`)."""
+    :meth:`~oripixel_gym.core.objects.base.SurfaceObject.build`). Under ``physics="reduced"`` each module is
+    :func:`~oripixel_gym.sim.reduced.reduced_module_spec` (a free top plate welded to a mocap target, no
+    linkage) and ``MjData.userdata`` holds the servo response's state."""
     spec = mujoco.MjSpec()
     spec.modelname = "oripixel"
     opt = spec.option
@@ -217,7 +224,13 @@ def surface_spec(config: SurfaceConfig, obj: SurfaceObject | None) -> mujoco.MjS
     span = max(extent) + C.TOP_PLATE_SIZE[0]
     world.add_camera(name="overview", pos=np.array([extent[0] / 2, extent[1] / 2, 0.08]) - 1.7 * span * view,
                      xyaxes=[1, 0, 0, 0, -view[2], view[1]])
-    module = canfield_module_spec(config)
+    if config.physics == "reduced":  # no linkage: free top plates driven through the servo response
+        from .reduced import SERVO_STATE_SIZE, reduced_module_spec
+
+        module = reduced_module_spec(config)
+        spec.nuserdata = SERVO_STATE_SIZE * config.n_modules
+    else:
+        module = canfield_module_spec(config)
     index, centres = module_grid(config.rows, config.cols, config.pitch)
     for (ix, iy), (x, y) in zip(index, centres):
         frame = world.add_frame(pos=[x, y, 0.0])

@@ -144,12 +144,14 @@ class SurfaceSimulator:
     ``SurfaceSimulator(config, obj)`` is the simulator the object names,
     :attr:`~oripixel_gym.core.objects.base.SurfaceObject.simulator` (:func:`simulator_for`): this class for a rigid
     object, :class:`~oripixel_gym.sim.deformables.ClothSimulator` for a cloth (pose and activation
-    from its vertices).
+    from its vertices); under ``physics="reduced"`` :class:`~oripixel_gym.sim.reduced.ReducedSimulator`.
     """
 
     def __new__(cls, config: SurfaceConfig | None = None, obj: SurfaceObject | None = None, **kwargs):
         if cls is SurfaceSimulator and obj is not None:  # None: unpickling
             cls = simulator_for(obj)
+            if config.physics == "reduced":  # a rigid object (a cloth needs physics="fast")
+                cls = getattr(importlib.import_module(".reduced", __package__), "ReducedSimulator")
         return super().__new__(cls)
 
     def __init__(self, config: SurfaceConfig, obj: SurfaceObject, *, _model: mujoco.MjModel | None = None,
@@ -189,14 +191,21 @@ class SurfaceSimulator:
         """Role of every module (REST if inactive) for the object at ``centre`` / ``quat``."""
         return controller.module_roles(centre[:2], yaw_of(quat))
 
+    # --- the servos: the hooks a simulator of another surface model overrides ---------------------
+    control_spec: int = ROLLOUT_CONTROL  # what a physics step's controls are (mjtState bits of mjSTATE_USER)
+
+    def _hold_servos(self, angle: float) -> None:
+        """Command every servo to ``angle`` [rad], as if it had been commanded for ever."""
+        self.data.ctrl[:] = angle
+        hold_command_history(self.model, self.data, angle)
+
     # --- settling --------------------------------------------------------------------------------
     def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> SettledState:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         warnings_before = warning_counts(d)
         self._place_object(start_xy, start_yaw)
-        d.ctrl[:] = C.SETTLE_LEG_ANGLE
-        hold_command_history(m, d, C.SETTLE_LEG_ANGLE)
+        self._hold_servos(C.SETTLE_LEG_ANGLE)
         n_steps = int(round(settle_duration / m.opt.timestep))
         if n_steps:
             mujoco.mj_step(m, d, nstep=n_steps)
@@ -265,8 +274,8 @@ class SurfaceSimulator:
 
     def _step_controls(self, controls: np.ndarray, start_state: np.ndarray, sensordata: np.ndarray,
                        states: np.ndarray | None) -> None:
-        """``len(controls)`` physics steps, servo targets ``controls[i]`` at step i, in one ``mujoco.rollout``
-        on this thread (the GIL released); writes the sensor values (and, given ``states``, the
+        """``len(controls)`` physics steps, the controls (:attr:`control_spec`) ``controls[i]`` at step i, in one
+        ``mujoco.rollout`` on this thread (the GIL released); writes the sensor values (and, given ``states``, the
         ``mjSTATE_FULLPHYSICS`` state) after every step into ``sensordata`` (``states``), the state it
         starts from into ``start_state`` (1, nstate).
 
@@ -282,7 +291,7 @@ class SurfaceSimulator:
         rollout = getattr(_THREAD, "rollout", None)
         if rollout is None:
             rollout = _THREAD.rollout = mujoco.rollout.Rollout(nthread=0)
-        rollout.rollout([m], [d], start_state, controls, control_spec=ROLLOUT_CONTROL, skip_checks=True, nstep=n,
+        rollout.rollout([m], [d], start_state, controls, control_spec=self.control_spec, skip_checks=True, nstep=n,
                         initial_warmstart=warmstart, state=states, sensordata=sensordata)
         raised = np.count_nonzero(d.warning.number)
         d.warning.number[:] = warnings
@@ -290,7 +299,7 @@ class SurfaceSimulator:
             mujoco.mj_setState(m, d, start_state[0], ROLLOUT_STATE)
             d.qacc_warmstart[:] = warmstart
             for i in range(n):
-                d.ctrl[:] = controls[i]
+                mujoco.mj_setState(m, d, controls[i], self.control_spec)
                 mujoco.mj_step(m, d)
                 sensordata[i] = d.sensordata
                 if states is not None:
