@@ -6,13 +6,15 @@ the real goal env, and :class:`ScriptedController` is also the prior the hybrid 
 
 * :class:`ScriptedController` — closed loop: every decision period it heads for the goal
   (``direction`` = bearing of the goal) and turns in proportion to the yaw error, turning only
-  once the position error no longer dominates. The CPG residual is zero.
+  once the position error no longer dominates. The CPG residual is zero. On an env with the
+  amplitude entry (``amplitude_action``, :meth:`ScriptedController.for_goal`) it also slows down near
+  the goal and stands still once well inside the success tolerances, so the pose holds (``success_hold``).
 * :class:`OpenLoopController` — the CPG run without feedback, as a user of the published sets
   would: from the first observation it picks the yaw error and the direction once, turns on the
   spot for ``|yaw error| / yaw_rate`` seconds (skipped if that is more than half the episode: an
   object that hardly turns), heads along the direction for ``distance / speed`` seconds and then
-  stops (returns ``None``); ``speed`` and ``yaw_rate`` are calibrated in simulation with
-  :func:`calibrate_open_loop`.
+  stops (returns ``None``; with the amplitude entry it stands still instead, for the env to judge the
+  hold); ``speed`` and ``yaw_rate`` are calibrated in simulation with :func:`calibrate_open_loop`.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from typing import Callable, Protocol
 import gymnasium as gym
 import numpy as np
 
+from oripixel_gym.core.config import GoalConfig
 from oripixel_gym.core.goal.task import ACTION_NAMES, OBSERVATION_NAMES
 
 OBS = {name: i for i, name in enumerate(OBSERVATION_NAMES)}
@@ -46,11 +49,14 @@ def goal_errors(obs: np.ndarray) -> tuple[float, float, float]:
     return math.hypot(dx, dy), math.atan2(dy, dx), yaw_error
 
 
-def twist_action(bearing: float, rotation: float) -> np.ndarray:
-    """The action that heads along ``bearing`` [rad] with rotation command ``rotation`` in [-1, 1], no residual."""
-    action = np.zeros(ACTION_SIZE, np.float32)
+def twist_action(bearing: float, rotation: float, amplitude: float | None = None) -> np.ndarray:
+    """The action that heads along ``bearing`` [rad] with rotation command ``rotation`` in [-1, 1], no residual;
+    with ``amplitude`` in [0, 1] also the amplitude entry of ``amplitude_action`` (``2 amplitude - 1``)."""
+    action = np.zeros(ACTION_SIZE + (amplitude is not None), np.float32)
     action[DIRECTION] = bearing / math.pi
     action[ROTATION] = float(np.clip(rotation, -1.0, 1.0))
+    if amplitude is not None:
+        action[ACTION_SIZE] = 2.0 * float(np.clip(amplitude, 0.0, 1.0)) - 1.0
     return action
 
 
@@ -61,11 +67,37 @@ class ScriptedController:
     ``rotation = clip(yaw_error / yaw_full_turn, -1, 1) * w`` with ``w = 1`` once the object is within
     ``turn_distance`` [m] of the goal, falling linearly to ``min_turn_share`` at ``3 turn_distance``:
     far from the goal most of the push goes into translation.
+
+    With ``stop_distance`` [m] and ``stop_yaw`` [rad] set (an env with the amplitude entry), the action
+    has it too: the CPG's amplitude is ``max(distance / slow_distance, |yaw error| / slow_yaw)``, clipped
+    into [``min_amplitude``, 1] (the object slows down in proportion to the error: at full amplitude it
+    moves about 24 mm/s and turns 8 deg/s, linearly less below), and 0 (stand still) once within both
+    ``stop_distance`` and ``stop_yaw``.
     """
 
     yaw_full_turn: float = 0.10  # rad of yaw error that commands a full turn
     turn_distance: float = 0.015  # m
     min_turn_share: float = 0.3
+    stop_distance: float | None = None  # m; None: no amplitude entry
+    stop_yaw: float | None = None  # rad
+    slow_distance: float = 0.012  # m of distance error below which the amplitude falls
+    slow_yaw: float = 0.05  # rad of yaw error below which the amplitude falls
+    min_amplitude: float = 0.05
+
+    STOP_INSIDE = 0.5  # stand still within this fraction of the success tolerances (for_goal)
+
+    def __post_init__(self):
+        if (self.stop_distance is None) != (self.stop_yaw is None):
+            raise ValueError(f"stop_distance and stop_yaw are set together (an env with the amplitude entry) or "
+                             f"not at all, got {self.stop_distance!r} and {self.stop_yaw!r}")
+
+    @classmethod
+    def for_goal(cls, goal: GoalConfig) -> "ScriptedController":
+        """The controller for a goal env of these settings: with ``amplitude_action``, one that stands still
+        within :data:`STOP_INSIDE` of ``success_distance`` and ``success_yaw``."""
+        if not goal.amplitude_action:
+            return cls()
+        return cls(stop_distance=cls.STOP_INSIDE * goal.success_distance, stop_yaw=cls.STOP_INSIDE * goal.success_yaw)
 
     def reset(self) -> None:
         pass
@@ -73,7 +105,13 @@ class ScriptedController:
     def act(self, obs: np.ndarray) -> np.ndarray:
         distance, bearing, yaw_error = goal_errors(obs)
         share = float(np.clip(1.0 - (distance - self.turn_distance) / (2.0 * self.turn_distance), self.min_turn_share, 1.0))
-        return twist_action(bearing, share * yaw_error / self.yaw_full_turn)
+        rotation = share * yaw_error / self.yaw_full_turn
+        if self.stop_distance is None:
+            return twist_action(bearing, rotation)
+        if distance <= self.stop_distance and abs(yaw_error) <= self.stop_yaw:
+            return twist_action(bearing, rotation, 0.0)
+        amplitude = max(distance / self.slow_distance, abs(yaw_error) / self.slow_yaw)
+        return twist_action(bearing, rotation, max(self.min_amplitude, min(1.0, amplitude)))
 
 
 @dataclass
@@ -84,6 +122,7 @@ class OpenLoopController:
     yaw_rate: float  # rad/s of the base set turning on the spot (calibrated)
     decision_period: float  # s
     max_decisions: int = 10_000  # longest plan (the episode's); a turn longer than half of it is skipped
+    amplitude: bool = False  # the env has the amplitude entry: full amplitude, then stand still instead of stopping
 
     def __post_init__(self):
         for name in ("speed", "yaw_rate", "decision_period"):
@@ -102,12 +141,16 @@ class OpenLoopController:
         if n_turn > self.max_decisions // 2:
             n_turn = 0  # a turn this slow does not fit the episode: head for the goal at once
         n_move = min(self.max_decisions - n_turn, int(round(distance / self.speed / self.decision_period)))
-        return [twist_action(bearing, math.copysign(1.0, yaw_error))] * n_turn + [twist_action(bearing, 0.0)] * n_move
+        full = 1.0 if self.amplitude else None
+        return ([twist_action(bearing, math.copysign(1.0, yaw_error), full)] * n_turn
+                + [twist_action(bearing, 0.0, full)] * n_move)
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:
         if self._plan is None:
             self._plan = self.plan(obs)
-        return self._plan.pop(0) if self._plan else None
+        if self._plan:
+            return self._plan.pop(0)
+        return twist_action(0.0, 0.0, 0.0) if self.amplitude else None
 
 
 def calibrate_open_loop(make_env: Callable[[], gym.Env], seconds: float = 4.0, seed: int = 0) -> dict[str, float]:
@@ -116,7 +159,8 @@ def calibrate_open_loop(make_env: Callable[[], gym.Env], seconds: float = 4.0, s
     env = make_env()
     try:
         rates = {}
-        for name, action in (("speed", twist_action(0.0, 0.0)), ("yaw_rate", twist_action(0.0, 1.0))):
+        full = 1.0 if env.action_space.shape[0] > ACTION_SIZE else None  # the amplitude entry at full amplitude
+        for name, action in (("speed", twist_action(0.0, 0.0, full)), ("yaw_rate", twist_action(0.0, 1.0, full))):
             env.reset(seed=seed, options={"goal_xy": (0.0, 0.0)})
             _, _, _, _, info = env.step(action)
             t0, xy0, yaw0 = info["time"], np.array(info["object_xy"]), info["object_yaw"]

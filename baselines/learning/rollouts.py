@@ -33,6 +33,7 @@ import numpy as np
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym.benchmark import reach
+from oripixel_gym.core.config import GoalConfig
 from oripixel_gym.core.geometry import quat_to_rpy
 from oripixel_gym.core.goal.rollout import run_goal_episode
 from oripixel_gym.core.objects import OBJECTS
@@ -121,14 +122,17 @@ def train_json_beside(model_path: str) -> Path:
 
 
 def make_controller(controller: str, model_path: str | None, calibration: dict[str, float] | None,
-                    decision_period: float, max_time: float = math.inf) -> GoalController | HybridPolicy:
+                    decision_period: float, max_time: float = math.inf,
+                    goal: GoalConfig | None = None) -> GoalController | HybridPolicy:
     """One of :data:`CONTROLLERS`: the open-loop one runs on ``calibration``, the hybrid one is the model at
-    ``model_path`` with the settings of its ``train.json``."""
+    ``model_path`` with the settings of its ``train.json``; ``goal``: the env's goal settings (with
+    ``amplitude_action`` the scripted and open-loop controllers use the amplitude entry)."""
     if controller == "scripted":
-        return ScriptedController()
+        return ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
     if controller == "open-loop":
         return OpenLoopController(calibration["speed"], calibration["yaw_rate"], decision_period,
-                                  max(1, int(min(max_time / decision_period, 10_000))))
+                                  max(1, int(min(max_time / decision_period, 10_000))),
+                                  amplitude=goal is not None and goal.amplitude_action)
     settings = json.loads(train_json_beside(model_path).read_text())
     return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
 
@@ -150,7 +154,7 @@ def evaluate_object(controller: str, obj: str, episodes: list[int], env_override
     env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, record_trajectory=True)))
     goal = env.unwrapped.goal_config
     period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
-    policy = make_controller(controller, model_path, calibration, period, goal.max_time)
+    policy = make_controller(controller, model_path, calibration, period, goal.max_time, goal)
     act = policy.act if hasattr(policy, "act") else policy
     records = []
     for episode in episodes:

@@ -14,10 +14,10 @@ from __future__ import annotations
 
 from gymnasium.envs.registration import register, registry
 
-from . import reach
+from . import precision, reach
 from .rung import HELD_OUT_SEED, HeldOutSet, Rung
 
-RUNGS: tuple[Rung, ...] = (reach.RUNG,)
+RUNGS: tuple[Rung, ...] = (reach.RUNG, precision.RUNG)
 
 __all__ = ["HELD_OUT_SEED", "HeldOutSet", "RUNGS", "Rung", "register_rungs", "rung"]
 

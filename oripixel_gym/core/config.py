@@ -676,6 +676,14 @@ class GoalConfig:
     success_reward: float = setting(10.0, "reward on success", low=0.0, high=1e6, cli=False)
     failure_penalty: float = setting(10.0, "penalty when the object leaves the surface or the physics is unhealthy",
                                      low=0.0, high=1e6, cli=False)
+    amplitude_action: bool = setting(
+        False, "the action has an 11th entry, amplitude: every active module's leg angles are moved towards the rest "
+        "pose (45 deg) to (a + 1) / 2 of the CPG's swing (-1: stand still at rest, +1: the CPG as asked), a "
+        "command blended in over the transition like the others", kind=bool, cli=False)
+    success_hold: float | None = setting(
+        None, "success: the object within success_distance and success_yaw at every control tick for this long, "
+        "across decisions (default: at every tick of one decision period)", unit="s", kind="period", low=1e-3,
+        high=600.0, cli=False)
     goal_conditioned: bool = setting(
         False, "Gymnasium-Robotics' goal-conditioned form: a Dict observation (observation, achieved_goal, "
         "desired_goal), the sparse reward of compute_reward (0 within success_distance and success_yaw, -1 "
@@ -687,9 +695,10 @@ class GoalConfig:
         for name in ("goal_distance_range", "goal_yaw_range"):
             if getattr(self, name) is None:
                 raise ValueError(f"{name} must be (low, high), got None")
-        if self.decision_period is not None:
-            meta = {**fields_by_name(GoalConfig)["decision_period"].metadata, "kind": float}
-            object.__setattr__(self, "decision_period", check_field("decision_period", self.decision_period, meta))
+        for name in ("decision_period", "success_hold"):
+            if getattr(self, name) is not None:
+                meta = {**fields_by_name(GoalConfig)[name].metadata, "kind": float}
+                object.__setattr__(self, name, check_field(name, getattr(self, name), meta))
         if self.fixed_task is not None:
             object.__setattr__(self, "fixed_task", make_task(self.fixed_task).name)
         resolve_base_params(self.base_params)  # ValueError early

@@ -53,8 +53,11 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     | 8 | direction | world direction of travel, ``pi * a`` [rad] (0: +X, 0.5: +Y, +-1: -X, -0.5: -Y) |
     | 9 | rotation | rotation command: each module pushes along ``(1 - abs(a)) u(direction) + a t``, ``t`` the counter-clockwise tangent about the object's centre (+1: turn counter-clockwise on the spot) |
 
-    With ``fixed_task`` set, entries 8 and 9 are ignored and the task's plan of ``OriPixel-v0`` is
-    driven. A residual whose CPG leaves the IK workspace at any physics step of the period is
+    With ``amplitude_action=True`` the action is ``Box(-1, 1, (11,))``; entry 10, amplitude, moves every
+    active module's leg angles towards the rest pose (45 deg) to ``(a + 1) / 2`` of the CPG's swing
+    (-1: stand still, +1: as without it), a command blended in over ``transition`` like the others
+    (``info["amplitude"]``). With ``fixed_task`` set, entries 8 and 9 are ignored and the task's plan of
+    ``OriPixel-v0`` is driven. A residual whose CPG leaves the IK workspace at any physics step of the period is
     pulled back towards the base set (then the base set's inclination is scaled down; last
     resort: the rest pose); ``info`` says what was done, nothing raises. A NaN or a value outside
     [-1, 1] (beyond rounding) raises ``ValueError`` naming the entry.
@@ -90,7 +93,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
 
     ## Episode end
     Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
-    of its yaw at every control tick of a whole period, ``info["is_success"]``), the object
+    of its yaw at every control tick of a whole period, ``info["is_success"]``; with ``success_hold``
+    at every tick of the last ``success_hold`` seconds, across periods, ``info["held"]`` the time
+    held so far), the object
     leaving the surface, or unhealthy physics (``info["healthy"] = False`` and
     ``info["unhealthy_reason"]``); with ``goal_conditioned`` success does not end the episode (as
     Gymnasium-Robotics' envs). Truncated: ``max_time`` seconds of CPG. A step after the end
@@ -106,7 +111,7 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m], ``success_yaw`` [3 deg],
     ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad], ``tilt_weight`` [0 /rad],
     ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10], ``goal_conditioned``
-    [False].
+    [False], ``amplitude_action`` [False], ``success_hold`` [None s].
     From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context

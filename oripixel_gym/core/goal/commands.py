@@ -10,6 +10,9 @@ simulator's physics step, or the hardware's control tick), shared by simulation 
 * **No servo jumps** (:class:`PeriodTargets`): after a change the servo targets blend from the old
   command's (still running on its own clock; where it leaves the workspace it holds its last
   target, :func:`hold_last_finite`) to the new one's over the transition (a :func:`smoothstep`).
+* **Amplitude** (:attr:`CPGCommand.amplitude`): a command may move every role's leg angles towards the
+  rest pose, down to standing still; a change of amplitude is a new command like any other, so it is
+  blended in over the transition from the phase reached.
 * **IK workspace** (:meth:`CommandSchedule.fit_command`): a command that leaves the workspace at
   any step of the period is pulled back towards the base set (bisection on the residual), then
   the base set's inclination is scaled down, and as a last resort the modules hold the rest pose;
@@ -49,15 +52,18 @@ def plan_key(plan: MotionPlan) -> tuple:
 
 @dataclass(frozen=True)
 class CPGCommand:
-    """A CPG parameter set (8,) under a motion plan; ``rest``: every module holds the rest pose instead."""
+    """A CPG parameter set (8,) under a motion plan; ``rest``: every module holds the rest pose instead;
+    ``amplitude`` in [0, 1]: every role's leg angles moved towards the rest pose to this fraction of the
+    CPG's swing about it (0: stand still at rest, 1: the CPG)."""
 
     params: np.ndarray
     plan: MotionPlan
     rest: bool = False
+    amplitude: float = 1.0
 
     def same_as(self, other: "CPGCommand | None") -> bool:
         return (other is not None and self.rest == other.rest and np.array_equal(self.params, other.params)
-                and plan_key(self.plan) == plan_key(other.plan))
+                and plan_key(self.plan) == plan_key(other.plan) and self.amplitude == other.amplitude)
 
 
 @dataclass(frozen=True)
@@ -100,6 +106,8 @@ class Segment:
             t = np.arange(k0 - self.anchor_step, k1 - self.anchor_step) * self.dt
             height, inclination = cpg_height_inclination(self.command.params, t, self._group_phase)
             theta, _ = canfield_ik(height, inclination, self._azimuth)
+            if self.command.amplitude != 1.0:
+                theta = C.SETTLE_LEG_ANGLE + self.command.amplitude * (theta - C.SETTLE_LEG_ANGLE)
         self._last_targets = (k0, k1, theta)
         return theta
 
@@ -201,23 +209,26 @@ class CommandSchedule:
             self._feasible = (self.segment, segment)
         return ok
 
-    def fit_command(self, base: np.ndarray, proposed: np.ndarray, plan: MotionPlan, n_steps: int) -> tuple[CPGCommand, CommandFit]:
+    def fit_command(self, base: np.ndarray, proposed: np.ndarray, plan: MotionPlan, n_steps: int,
+                    amplitude: float = 1.0) -> tuple[CPGCommand, CommandFit]:
         """The command closest to ``proposed`` on the segment from ``base`` that stays inside the
-        workspace for ``n_steps`` steps (see the module docstring for the fallbacks)."""
+        workspace for ``n_steps`` steps (see the module docstring for the fallbacks), at ``amplitude``
+        (:class:`CPGCommand`; a scaled swing is inside the workspace where the CPG's is)."""
         base, proposed = np.asarray(base, float), np.asarray(proposed, float)
-        command = CPGCommand(proposed, plan)
+        command = CPGCommand(proposed, plan, amplitude=amplitude)
         if self.feasible(command, n_steps):
             return command, CommandFit(1.0, 1.0, None)
         delta = proposed - base
-        if self.feasible(CPGCommand(base, plan), n_steps):
-            lo = self._bisect(lambda x: CPGCommand(base + x * delta, plan), n_steps)
-            return CPGCommand(base + lo * delta, plan), CommandFit(lo, 1.0, "base" if lo == 0.0 else None)
+        if self.feasible(CPGCommand(base, plan, amplitude=amplitude), n_steps):
+            lo = self._bisect(lambda x: CPGCommand(base + x * delta, plan, amplitude=amplitude), n_steps)
+            return (CPGCommand(base + lo * delta, plan, amplitude=amplitude),
+                    CommandFit(lo, 1.0, "base" if lo == 0.0 else None))
 
         def tilted(scale: float) -> CPGCommand:
             p = base.copy()
             p[1] *= scale  # psi_amp
             p[4] *= scale  # psi_0
-            return CPGCommand(p, plan)
+            return CPGCommand(p, plan, amplitude=amplitude)
 
         if self.feasible(tilted(0.0), n_steps):
             lo = self._bisect(tilted, n_steps)

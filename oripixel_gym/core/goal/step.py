@@ -26,7 +26,7 @@ import numpy as np
 from ..env_api import check_normalized
 from ..trial import Context, context_info, object_left_surface
 from .commands import CommandSchedule
-from .task import ACTION_NAMES, GoalTask, PeriodMotion
+from .task import GoalTask, PeriodMotion
 
 
 @dataclass(frozen=True)
@@ -74,6 +74,7 @@ class GoalEpisode:
         self.context: Context | None = None
         self.start_z = 0.0  # m, the object's height at the episode's start
         self.velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
+        self.held = 0.0  # s the pose has stayed within the success tolerances (with success_hold)
         self.running = False
 
     def begin(self, context: Context, rng: np.random.Generator, options: dict[str, Any]
@@ -85,6 +86,7 @@ class GoalEpisode:
         self.task.draw_goal(rng, context.start_xy, context.start_yaw, options)
         pos, yaw = self.runner.pose()
         self.context, self.start_z, self.velocity, self.running = context, float(pos[2]), np.zeros(3), True
+        self.held = 0.0
         return self.observation(), {**self.task.goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
 
     def end(self) -> None:
@@ -98,9 +100,10 @@ class GoalEpisode:
                                      self.context.friction)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        """One decision period of the normalised ``action`` (:data:`~.task.ACTION_NAMES`): Gymnasium's
+        """One decision period of the normalised ``action`` (:data:`~.task.ACTION_NAMES`, and ``amplitude`` with
+        ``amplitude_action``): Gymnasium's
         ``(observation, reward, terminated, truncated, info)``."""
-        a = check_normalized(action, ACTION_NAMES)
+        a = check_normalized(action, self.task.action_names)
         if not self.running:
             raise RuntimeError("call reset() before step(): every episode starts from a reset, also after the last "
                                "one ended (terminated, truncated or stopped by an error)")
@@ -113,7 +116,8 @@ class GoalEpisode:
             plan, direction, rotation = task.plan(a, schedule.layout, start_pos[:2])
             proposed = task.proposed_params(a)
             n_ticks = runner.ticks_for(task.period(proposed))
-            command, fit = schedule.fit_command(task.base_params, proposed, plan, n_ticks * runner.steps_per_tick)
+            command, fit = schedule.fit_command(task.base_params, proposed, plan, n_ticks * runner.steps_per_tick,
+                                                task.amplitude(a))
             schedule.set_command(command)
             period = runner.run_period(n_ticks)
         pos, yaw = runner.pose()
@@ -121,7 +125,12 @@ class GoalEpisode:
                               period.duration)
         problem = period.problem
         left = problem is None and object_left_surface(task.surface, period.pos)
-        success = problem is None and not left and task.success(motion)
+        hold = task.config.success_hold
+        if hold is None:
+            success = problem is None and not left and task.success(motion)
+        else:
+            self.held = task.held(motion, self.held)
+            success = problem is None and not left and self.held >= hold - 1e-9
         terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.start_z, success,
                                   left or problem is not None, problem is not None)
         self.velocity = motion.velocity()
@@ -137,6 +146,10 @@ class GoalEpisode:
                 "direction": direction, "rotation": rotation, "reward_terms": terms,
                 "mean_active_modules": float(period.active.sum(axis=1).mean()),
                 "context": context_info(self.context), **period.info}
+        if task.config.amplitude_action:
+            info["amplitude"] = command.amplitude
+        if hold is not None:
+            info["held"] = self.held
         if period.trajectory is not None:
             info["trajectory"] = period.trajectory
         observation = self.observation()

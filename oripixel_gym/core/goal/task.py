@@ -27,6 +27,7 @@ from ..objects import SurfaceObject
 from ..tasks import MotionPlan, TwistPlan, make_task
 
 ACTION_NAMES = tuple(f"residual_{name}" for name in PARAM_NAMES) + ("direction", "rotation")
+AMPLITUDE = "amplitude"  # the action's 11th entry with amplitude_action
 OBSERVATION_NAMES = ("goal_dx", "goal_dy", "yaw_error_sin", "yaw_error_cos", "velocity_x", "velocity_y",
                      "yaw_rate", "object_x", "object_y", "phase_sin", "phase_cos", "size_x", "size_y",
                      "size_z", "mass", "friction")
@@ -106,7 +107,9 @@ class GoalTask:
             raise ValueError(f"goal_distance_range = {goal_config.goal_distance_range!r} m reaches beyond the surface: "
                              f"no two points over this {surface.rows} x {surface.cols} surface are more than "
                              f"{reach:.3f} m apart (the largest distance that fits it)")
-        self.action_space, self.observation_space = goal_spaces(surface, goal_config.goal_conditioned)
+        self.action_names = ACTION_NAMES + ((AMPLITUDE,) if goal_config.amplitude_action else ())
+        self.action_space, self.observation_space = goal_spaces(surface, goal_config.goal_conditioned,
+                                                                len(self.action_names))
         self.goal_xy = surface.extent / 2.0
         self.goal_yaw = 0.0
 
@@ -179,6 +182,11 @@ class GoalTask:
         """The CPG parameters (8,) of a normalised action's residual."""
         return residual_params(self.base_params, action[:8], self.config.residual_scale)
 
+    def amplitude(self, action: np.ndarray) -> float:
+        """The amplitude [0, 1] a normalised action asks for: ``(a + 1) / 2`` of its amplitude entry, or 1
+        without ``amplitude_action``."""
+        return (float(action[len(ACTION_NAMES)]) + 1.0) / 2.0 if self.config.amplitude_action else 1.0
+
     def period(self, params: np.ndarray) -> float:
         """The decision period [s]: ``decision_period``, or one cycle at ``params``' frequency."""
         d = self.config.decision_period
@@ -196,10 +204,24 @@ class GoalTask:
     # --- scoring ------------------------------------------------------------------------------------
     def success(self, motion: PeriodMotion) -> bool:
         """Within ``success_distance`` and ``success_yaw`` of the goal at every tick of the period and at its end."""
+        return all(self.inside(motion))
+
+    def inside(self, motion: PeriodMotion) -> list[bool]:
+        """Whether the pose is within ``success_distance`` and ``success_yaw`` of the goal at each tick of the
+        period and at its end."""
         g = self.config
-        inside = [(np.hypot(*(self.goal_xy - p[:2])) <= g.success_distance) and
-                  abs(wrap_angle(self.goal_yaw - y)) <= g.success_yaw for p, y in zip(motion.tick_xy, motion.tick_yaw)]
-        return all(inside)
+        return [(np.hypot(*(self.goal_xy - p[:2])) <= g.success_distance) and
+                abs(wrap_angle(self.goal_yaw - y)) <= g.success_yaw for p, y in zip(motion.tick_xy, motion.tick_yaw)]
+
+    def held(self, motion: PeriodMotion, held_before: float) -> float:
+        """How long [s] the pose has been within both tolerances at every tick up to the period's end, given
+        ``held_before`` [s] up to its start (0 as soon as one tick is outside): the ``success_hold`` test."""
+        tick = motion.duration / (len(motion.tick_xy) - 1)
+        inside = self.inside(motion)
+        held = held_before if inside[0] else 0.0
+        for ok in inside[1:]:
+            held = held + tick if ok else 0.0
+        return held
 
     def reward_terms(self, before: tuple[float, float], after: tuple[float, float], motion: PeriodMotion,
                      start_z: float, success: bool, failed: bool, unhealthy: bool) -> dict[str, float]:
@@ -262,10 +284,11 @@ def goal_arguments(kwargs: dict[str, Any], env_id: str, parts: tuple[str, ...], 
     return GoalConfig(**goal_kwargs), rest
 
 
-def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False) -> tuple[spaces.Box, spaces.Space]:
-    """The action space ``Box(-1, 1, (10,))`` and the observation space ``Box(16,)`` of a goal env on
+def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False, n_actions: int = len(ACTION_NAMES)
+                ) -> tuple[spaces.Box, spaces.Space]:
+    """The action space ``Box(-1, 1, (n_actions,))`` and the observation space ``Box(16,)`` of a goal env on
     ``surface``; ``goal_conditioned``: ``Dict(observation=Box(12,), achieved_goal=Box(4,), desired_goal=Box(4,))``."""
-    action_space = spaces.Box(-1.0, 1.0, (len(ACTION_NAMES),), np.float32)
+    action_space = spaces.Box(-1.0, 1.0, (n_actions,), np.float32)
     span = float(max(surface.extent)) + 1.0
     high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
                     np.float32)
