@@ -1,12 +1,17 @@
 """The ray backend on a two-node Ray cluster (a head and one more node on this machine, 1 CPU each) gives
 what the local backend gives: a sweep's rows, the fidelity gate's trials, the held-out episodes (the
 hybrid model sent to the nodes) and a PPO run's training (--vec ray against --vec subproc); the job pool
-runs a job on each node at once and cancels one not finished; the cluster the commands connect to is
-left running."""
+runs a job on each node at once and cancels one not finished; a Ctrl-C of a sweep on the cluster exits
+130 with its finished trials kept; the cluster the commands connect to is left running."""
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
-import numpy as np
 import pytest
 from small_envs import SMALL_SURFACE
 
@@ -16,6 +21,7 @@ from oripixel_gym.run_folder.journal import read_journal
 from oripixel_gym.run_folder.workers import results_of
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'oripixel-gym[ray]')")
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -73,6 +79,28 @@ def test_a_sweep_on_the_cluster_gives_the_local_rows(cluster, tmp_path, monkeypa
         rows[backend]["summary"] = {k: v for k, v in summary.items() if k != "wall_s"}
     assert len(rows["local"]) == 6 + 1 and all(r.get("healthy", True) for r in rows["local"].values())
     assert rows["ray"] == rows["local"]
+
+
+def test_ctrl_c_of_a_sweep_on_the_cluster_keeps_the_finished_trials_and_leaves_the_cluster_running(cluster, tmp_path):
+    out = tmp_path / "sweep"
+    run = subprocess.Popen([sys.executable, "-m", "oripixel_gym.experiments.sweeps", "friction", "--out", str(out),
+                            "--quick", "--no-progress", "--backend", "ray", "--address", cluster], cwd=REPO,
+                           start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    journal = out / sweeps.RESULTS_FILE
+    try:
+        deadline = time.monotonic() + 120
+        while run.poll() is None and not (journal.exists() and journal.read_text()) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        os.killpg(run.pid, signal.SIGINT)  # as a terminal's Ctrl-C
+        _, err = run.communicate(timeout=60)
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    assert run.returncode == 130 and "Traceback" not in err, err
+    finished = sweeps.read_done(journal)
+    assert 0 < len(finished) < 48 and f"every finished trial is in {journal}" in err
+    with job_pool("ray", 1, cluster) as pool:  # the cluster still runs jobs
+        assert pool.submit(sum, [1, 2]).result() == 3
 
 
 def test_the_fidelity_gate_on_the_cluster_gives_the_local_trials(cluster, tmp_path):

@@ -35,4 +35,12 @@ killed at any moment and resumed without losing or repeating anything (no MuJoCo
     exception (a Ctrl-C) ends the running jobs at once. ``results_of(futures, in_order=False)``: their
     results, those already complete first on a ``KeyboardInterrupt``. ``end_with_parent()``: in any
     worker (``SubprocVecEnv``'s), end it without a word once the process that started it is gone.
+:mod:`.cluster` (where the independent jobs of a run go: ``--backend local|ray``, ``--address``)
+    ``job_pool(backend, workers, address=None)``: a ``WorkerPool``, or a ``RayPool`` whose jobs are Ray
+    tasks on a cluster (``address`` ``"local"``: a private instance, shut down after; ``"auto"``,
+    ``"HOST:PORT"``, ``"ray://HOST:10001"``: a running cluster, left running); both ``submit``, ``share``,
+    ``cancel`` and ``stop``, their futures read by ``results_of``, the results and every file of the
+    run folder in the calling process. ``RayConnection(address, num_cpus)``: the connection of ``RayPool``
+    and of ``oripixel-train``'s Ray actors (Ray imported only then). ``check_backend``, ``add_backend_options``:
+    the options, checked by name.
 """
