@@ -639,6 +639,9 @@ def resolve_base_params(value: Any) -> tuple[float, ...]:
     return tuple(float(v) for v in validate_params(arr, *parameter_bounds(None)))
 
 
+FAULT_KINDS = ("rest", "limp", "both")  # what a dead module does (GoalConfig.fault_kind)
+
+
 @dataclass(frozen=True)
 class GoalConfig:
     """Settings of ``OriPixelGoal-v0`` alone: decision period, CPG modulation, goal, reward and episode end."""
@@ -684,6 +687,14 @@ class GoalConfig:
         None, "success: the object within success_distance and success_yaw at every control tick for this long, "
         "across decisions (default: at every tick of one decision period)", unit="s", kind="period", low=1e-3,
         high=600.0, cli=False)
+    fault_count_range: tuple[int, int] | None = setting(
+        None, "dead modules per episode: a whole number drawn uniformly in [low, high] from the reset seed, then "
+        "which modules (simulation only)", kind="range", low=0, high=2500, cli=False)
+    fault_kind: str = setting("both", "what a dead module does: rest (its servos hold the rest pose), limp (its "
+                                      "servos exert no torque for the episode) or both (each dead module one of the "
+                                      "two, drawn)", kind=str, choices=FAULT_KINDS, cli=False)
+    faults_observed: bool = setting(False, "the observation ends with one entry per module (the modules' index "
+                                           "order), 1 where it is dead, 0 elsewhere", kind=bool, cli=False)
     goal_conditioned: bool = setting(
         False, "Gymnasium-Robotics' goal-conditioned form: a Dict observation (observation, achieved_goal, "
         "desired_goal), the sparse reward of compute_reward (0 within success_distance and success_yaw, -1 "
@@ -695,6 +706,11 @@ class GoalConfig:
         for name in ("goal_distance_range", "goal_yaw_range"):
             if getattr(self, name) is None:
                 raise ValueError(f"{name} must be (low, high), got None")
+        if self.fault_count_range is not None:
+            if any(v != int(v) for v in self.fault_count_range):
+                raise ValueError(f"fault_count_range must be two whole numbers of modules, got "
+                                 f"{self.fault_count_range!r}")
+            object.__setattr__(self, "fault_count_range", tuple(int(v) for v in self.fault_count_range))
         for name in ("decision_period", "success_hold"):
             if getattr(self, name) is not None:
                 meta = {**fields_by_name(GoalConfig)[name].metadata, "kind": float}

@@ -66,7 +66,9 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``Box(16,)`` float32: goal minus object centre x, y [m] (world frame); sin, cos of the yaw
     error (goal yaw - object yaw); object velocity x, y [m/s] and yaw rate [rad/s] over the last
     period; object centre relative to the surface centre x, y [m]; sin, cos of the CPG phase;
-    the context: object size x, y, z [m], mass [kg], friction. Values are clipped into the bounds.
+    the context: object size x, y, z [m], mass [kg], friction. With ``faults_observed=True``,
+    ``Box(16 + rows * cols,)``: then one entry per module (the modules' index order), 1 where it is
+    dead this episode. Values are clipped into the bounds.
     With ``goal_conditioned=True``, Gymnasium-Robotics' form: ``Dict(observation=Box(12,),
     achieved_goal=Box(4,), desired_goal=Box(4,))``, ``observation`` the entries above that do not
     depend on the goal (velocity to friction), the two goals the object's and the goal's pose as
@@ -89,7 +91,12 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     seed: at a distance in ``goal_distance_range`` in a uniformly drawn direction (along the
     task's direction with a translation ``fixed_task``; at the start, turned in the task's sense,
     for ``cw`` / ``ccw``), clipped onto the surface, with yaw ``start_yaw`` plus a draw from
-    ``goal_yaw_range``. Reset options ``goal_xy`` / ``goal_yaw`` set it.
+    ``goal_yaw_range``. Reset options ``goal_xy`` / ``goal_yaw`` set it. With ``fault_count_range``,
+    after the context (before the settle and the goal) a number of dead modules in that range is
+    drawn, then which ones and, with ``fault_kind="both"``, each one's kind: a ``rest`` module's
+    servos hold the rest pose all episode, a ``limp`` one's exert no torque (gain 0, put back at the
+    next reset: only the linkage's hinge springs and dampers hold it, compliant, near the rest pose).
+    The reset's ``info["faults"]`` names them (``rest``, ``limp``: module indices).
 
     ## Episode end
     Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
@@ -111,7 +118,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``goal_yaw_range`` [(-0.2, 0.2) rad], ``success_distance`` [0.01 m], ``success_yaw`` [3 deg],
     ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad], ``tilt_weight`` [0 /rad],
     ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10], ``goal_conditioned``
-    [False], ``amplitude_action`` [False], ``success_hold`` [None s].
+    [False], ``amplitude_action`` [False], ``success_hold`` [None s], ``fault_count_range`` [None],
+    ``fault_kind`` ["both"; rest, limp], ``faults_observed`` [False].
     From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context
@@ -165,9 +173,15 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
         super().reset(seed=seed)
         options = checked_reset_options(options, RESET_OPTIONS)
         context = self.context.draw(self.np_random, self._nominal_start, options)
+        faults = self.task.draw_faults(self.np_random)
+        if faults.limp:
+            self.context.switch.apply(context, faults.limp)
         self.loop.begin(self.simulator.reset_to_settled(context.start_xy, context.start_yaw,
-                                                        self.env_config.trial.settle))
-        return self.episode.begin(context, self.np_random, options)
+                                                        self.env_config.trial.settle), faults)
+        obs, info = self.episode.begin(context, self.np_random, options)
+        if self.goal_config.fault_count_range is not None:
+            info["faults"] = {"rest": list(faults.rest), "limp": list(faults.limp)}
+        return obs, info
 
     def step(self, action):
         return self.episode.step(action)

@@ -84,7 +84,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     streamed poses on one clock, as ``OriPixelReal-v0`` writes them). The goal env's own (``GoalConfig``) with
     ``OriPixelGoal-v0``'s meaning and defaults: ``decision_period``, ``max_time``, ``base_params``,
     ``residual_scale``, ``fixed_task``, ``transition``, ``goal_distance_range``,
-    ``goal_yaw_range``, ``success_distance``, ``success_yaw`` and the reward weights. From
+    ``goal_yaw_range``, ``success_distance``, ``success_yaw``, the reward weights, ``amplitude_action``,
+    ``success_hold`` and ``goal_conditioned`` (``fault_count_range`` is refused: faults are simulated). From
     ``OriPixel-v0``: ``settle``, ``obj``, ``record_trajectory`` (``info["trajectory"]``: the
     streamed poses of the period and the commanded leg angles of every tick), ``rows``, ``cols``,
     ``pitch``, ``friction`` (the observation's context); simulator physics arguments are accepted
@@ -108,6 +109,9 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
                  pose_timeout: float = 10.0, rest_time: float = 0.5, bus_retries: int = 2,
                  control_rate: float = C.HARDWARE_CONTROL_RATE, log_dir: str | Path | None = None, **kwargs):
         self.goal_config, kwargs = goal_arguments(kwargs, ENV_ID, TRIAL_PARTS, NOT_REAL_GOAL_ARGUMENTS)
+        if self.goal_config.fault_count_range is not None:
+            raise ValueError(f"fault_count_range = {self.goal_config.fault_count_range!r}: dead modules are drawn in "
+                             f"simulation only (OriPixelGoal-v0); on the prototype a dead module is a real one")
         self.env_config = EnvConfig.from_kwargs(TRIAL_PARTS, control_rate=control_rate, **kwargs)
         self.task = GoalTask(self.goal_config, self.config)
         self.action_space, self.observation_space = self.task.action_space, self.task.observation_space

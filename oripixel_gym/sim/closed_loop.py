@@ -9,7 +9,9 @@ the object's pose at the tick (the paper's rule, as
 targets at every physics step (:meth:`~oripixel_gym.sim.simulation.SurfaceSimulator.run_ticks`).
 Health (:mod:`oripixel_gym.sim.health`) is measured per period, constraints at every tick. With
 ``record_frames`` it renders a frame every ``1 / frame_rate`` s of the episode and keeps the last
-period's (:attr:`ClosedLoopSurface.frames`), the env's ``rgb_array_list`` rendering.
+period's (:attr:`ClosedLoopSurface.frames`), the env's ``rgb_array_list`` rendering. Dead modules of
+the goal env's faults that hold the rest pose get the rest pose's targets here, and no dead module
+counts as active.
 """
 
 from __future__ import annotations
@@ -18,10 +20,12 @@ from contextlib import nullcontext
 
 import numpy as np
 
+from ..core import constants as C
 from ..core.controller import REST
 from ..core.geometry import LEGS_PER_MODULE, yaw_of
 from ..core.goal.commands import CommandSchedule
 from ..core.goal.step import PeriodResult
+from ..core.goal.task import NO_FAULTS, Faults
 from .health import ConstraintMonitor, TrialHealth, warning_counts, warning_problem
 from .render import Rendering
 from .simulation import SurfaceSimulator, steps_per_tick
@@ -50,18 +54,23 @@ class ClosedLoopSurface:
         self.frame_interval = steps_per_tick(frame_rate, self.dt) * self.dt  # s
         self.start_pos = np.zeros(3)  # m, the object's centre at the episode's start
         self.settle_problem: str | None = None
+        self.rest_modules = np.empty(0, int)  # dead modules holding the rest pose
+        self.dead = np.zeros(sim.layout.n_modules, bool)
 
     def ticks_for(self, period: float) -> int:
         """Whole control ticks closest to ``period`` [s] (at least one)."""
         return max(1, int(round(period / self.tick_time)))
 
-    def begin(self, settle_problem: str | None) -> None:
+    def begin(self, settle_problem: str | None, faults: Faults = NO_FAULTS) -> None:
         """Start an episode from the simulator's current (settled) state; ``settle_problem``: why the
-        settle is not healthy, or None."""
+        settle is not healthy, or None; ``faults``: the dead modules (the ``rest`` ones hold the rest
+        pose here, the limp ones are the model's, :meth:`~.randomization.ContextSimulator.apply`)."""
         self.schedule.begin(self.sim.obj)
         self.start_pos, _ = self.sim.object_pose()
         self.settle_problem = settle_problem
         self.frames = None
+        self.rest_modules = np.array(faults.rest, int)
+        self.dead = faults.mask(self.sim.layout.n_modules) > 0.0
 
     def pose(self) -> tuple[np.ndarray, float]:
         """The object's centre (3,) [m] and yaw [rad] from the pose sensors."""
@@ -89,7 +98,9 @@ class ClosedLoopSurface:
             yaw = yaw_of(quat)
             tick_pos[tick], tick_yaw[tick] = centre, yaw
             controls, roles = targets.module_targets(first, last, centre[:2], yaw)
-            active[tick] = roles != REST
+            active[tick] = (roles != REST) & ~self.dead
+            if len(self.rest_modules):
+                controls[:, self.rest_modules] = C.SETTLE_LEG_ANGLE
             controls = controls.reshape(last - first, -1)
             if controls_log is not None:
                 controls_log[first:last] = controls

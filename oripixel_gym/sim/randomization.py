@@ -18,6 +18,11 @@ then); :func:`apply_servos` writes it into the actuators' gains, force ranges an
 drawn latency needs a model compiled with a command history (``servo_delay > 0``; the history holds
 up to ``MAX_SERVO_DELAY``).
 
+A dead module of the goal env's faults (``fault_kind`` limp) is a limp one: :meth:`ContextSimulator.apply`
+sets its three servos' gains to 0 for the episode (``actuator_gainprm`` and the position term of
+``actuator_biasprm``, so they exert no torque; the joints keep their damping) and puts them back at the
+next apply, before anything else is written; the settle cache key then holds the limp modules too.
+
 :class:`ContextSimulator` binds this to a :class:`~oripixel_gym.sim.simulation.SurfaceSimulator`:
 its settle cache is keyed by the context as well as the start pose (friction, object size and mass
 all change the settled state), and the simulator's ``obj`` and ``config`` follow the context so
@@ -105,6 +110,11 @@ def apply_servos(model: mujoco.MjModel, config: SurfaceConfig, servos: ServoCont
         model.actuator_delay[:] = delays
 
 
+def limp_servos(modules: tuple[int, ...]) -> np.ndarray:
+    """The actuator ids of the modules' servos (module m drives actuators 3 m .. 3 m + 2)."""
+    return (3 * np.asarray(modules, int)[:, None] + np.arange(3)).ravel()
+
+
 def colliding_geoms(model: mujoco.MjModel) -> np.ndarray:
     """Ids of the geoms that collide (the top plates, the object and the floor)."""
     return np.flatnonzero((model.geom_contype != 0) | (model.geom_conaffinity != 0))
@@ -156,13 +166,28 @@ class ContextSimulator:
         cache.context_key = nominal.physics_key()
         sim.settle_cache = cache
         self.current = nominal
+        self.limp: tuple[int, ...] = ()  # the limp modules in place
+        self._limp_gains = np.empty((0, 2))  # their servos' gainprm[0] and biasprm[1] before
 
-    def apply(self, context: Context) -> None:
+    def apply(self, context: Context, limp: tuple[int, ...] = ()) -> None:
+        """Write ``context`` into the model (see the class), with the modules ``limp`` (indices) limp."""
+        model = self.sim.model
+        if self.limp:
+            servos = limp_servos(self.limp)
+            model.actuator_gainprm[servos, 0], model.actuator_biasprm[servos, 1] = self._limp_gains.T
+            self.limp = ()
         if context.physics_key() != self.current.physics_key():
             apply_context(self.sim.model, self.sim.data, context.obj, context.friction)
             if context.servos != self.current.servos:
                 apply_servos(self.sim.model, self.base_config, context.servos)
-        self.sim.settle_cache.context_key = context.physics_key()
+        key = context.physics_key()
+        if limp:
+            servos = limp_servos(limp)
+            self._limp_gains = np.stack([model.actuator_gainprm[servos, 0], model.actuator_biasprm[servos, 1]], axis=1)
+            model.actuator_gainprm[servos, 0] = 0.0
+            model.actuator_biasprm[servos, 1] = 0.0
+            self.limp, key = tuple(limp), (*key, ("limp", tuple(limp)))
+        self.sim.settle_cache.context_key = key
         self.sim.obj = context.obj
         if context.friction != self.sim.config.friction:
             self.sim.config = replace(self.base_config, friction=context.friction)

@@ -60,6 +60,24 @@ def sigma_sign(params: np.ndarray) -> int:
     return +1 if float(np.asarray(params, float)[5]) <= math.pi else -1
 
 
+# --- faulty modules -----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Faults:
+    """The dead modules of an episode (module indices): ``rest`` hold the rest pose, ``limp`` exert no torque."""
+
+    rest: tuple[int, ...] = ()
+    limp: tuple[int, ...] = ()
+
+    def mask(self, n_modules: int) -> np.ndarray:
+        """(n_modules,) 1.0 where a module is dead, 0.0 elsewhere."""
+        mask = np.zeros(n_modules)
+        mask[list(self.rest + self.limp)] = 1.0
+        return mask
+
+
+NO_FAULTS = Faults()
+
+
 # --- the goal task ------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class PeriodMotion:
@@ -107,11 +125,33 @@ class GoalTask:
             raise ValueError(f"goal_distance_range = {goal_config.goal_distance_range!r} m reaches beyond the surface: "
                              f"no two points over this {surface.rows} x {surface.cols} surface are more than "
                              f"{reach:.3f} m apart (the largest distance that fits it)")
+        faults = goal_config.fault_count_range
+        if faults is not None and faults[1] > surface.n_modules:
+            raise ValueError(f"fault_count_range = {faults!r} has more dead modules than this {surface.rows} x "
+                             f"{surface.cols} surface has modules ({surface.n_modules})")
         self.action_names = ACTION_NAMES + ((AMPLITUDE,) if goal_config.amplitude_action else ())
+        n_mask = surface.n_modules if goal_config.faults_observed else 0
+        self.observation_names = OBSERVATION_NAMES + tuple(f"dead_{m}" for m in range(n_mask))
         self.action_space, self.observation_space = goal_spaces(surface, goal_config.goal_conditioned,
-                                                                len(self.action_names))
+                                                                len(self.action_names), n_mask)
         self.goal_xy = surface.extent / 2.0
         self.goal_yaw = 0.0
+        self.faults = NO_FAULTS
+
+    # --- faults ---------------------------------------------------------------------------------------
+    def draw_faults(self, rng: np.random.Generator) -> Faults:
+        """This episode's dead modules from ``rng`` (a count in ``fault_count_range``, the modules, with
+        ``fault_kind="both"`` each one's kind), or none without ``fault_count_range`` (no draw)."""
+        g = self.config
+        if g.fault_count_range is None:
+            self.faults = NO_FAULTS
+            return self.faults
+        count = int(rng.integers(g.fault_count_range[0], g.fault_count_range[1] + 1))
+        modules = [int(m) for m in rng.choice(self.surface.n_modules, count, replace=False)]
+        limp = rng.random(count) < 0.5 if g.fault_kind == "both" else np.full(count, g.fault_kind == "limp")
+        self.faults = Faults(tuple(sorted(m for m, is_limp in zip(modules, limp) if not is_limp)),
+                             tuple(sorted(m for m, is_limp in zip(modules, limp) if is_limp)))
+        return self.faults
 
     # --- goal ---------------------------------------------------------------------------------------
     def draw_goal(self, rng: np.random.Generator, start_xy: tuple[float, float], start_yaw: float,
@@ -151,19 +191,20 @@ class GoalTask:
 
     def observation(self, xy: np.ndarray, yaw: float, velocity: np.ndarray, phase: float, obj: SurfaceObject,
                     friction: float) -> np.ndarray | dict[str, np.ndarray]:
-        """The 16 observation entries (:data:`OBSERVATION_NAMES`), clipped into the space; with
-        ``goal_conditioned`` the Dict of :data:`GOAL_FREE_NAMES` and the object's and the goal's pose
-        (:data:`POSE_GOAL_NAMES`)."""
+        """The 16 observation entries (:data:`OBSERVATION_NAMES`) and with ``faults_observed`` the dead modules'
+        mask, clipped into the space; with ``goal_conditioned`` the Dict of :data:`GOAL_FREE_NAMES` (and the
+        mask) and the object's and the goal's pose (:data:`POSE_GOAL_NAMES`)."""
         error = wrap_angle(self.goal_yaw - yaw)
         centre = self.surface.extent / 2.0
         obs = np.array([*(self.goal_xy - xy[:2]), math.sin(error), math.cos(error), *velocity,
                         *(xy[:2] - centre), math.sin(phase), math.cos(phase), *obj.footprint_xy, obj.height,
                         obj.mass, friction])
+        mask = self.faults.mask(self.surface.n_modules) if self.config.faults_observed else np.empty(0)
         if not self.config.goal_conditioned:
-            return clipped(obs, self.observation_space)
+            return clipped(np.concatenate([obs, mask]) if len(mask) else obs, self.observation_space)
         free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
         space = self.observation_space
-        return {"observation": clipped(obs[free], space["observation"]),
+        return {"observation": clipped(np.concatenate([obs[free], mask]), space["observation"]),
                 "achieved_goal": clipped(pose_goal(xy, yaw), space["achieved_goal"]),
                 "desired_goal": clipped(pose_goal(self.goal_xy, self.goal_yaw), space["desired_goal"])}
 
@@ -284,19 +325,23 @@ def goal_arguments(kwargs: dict[str, Any], env_id: str, parts: tuple[str, ...], 
     return GoalConfig(**goal_kwargs), rest
 
 
-def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False, n_actions: int = len(ACTION_NAMES)
-                ) -> tuple[spaces.Box, spaces.Space]:
-    """The action space ``Box(-1, 1, (n_actions,))`` and the observation space ``Box(16,)`` of a goal env on
-    ``surface``; ``goal_conditioned``: ``Dict(observation=Box(12,), achieved_goal=Box(4,), desired_goal=Box(4,))``."""
+def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False, n_actions: int = len(ACTION_NAMES),
+                n_mask: int = 0) -> tuple[spaces.Box, spaces.Space]:
+    """The action space ``Box(-1, 1, (n_actions,))`` and the observation space ``Box(16 + n_mask,)`` (``n_mask``
+    entries in [0, 1]: the dead modules' mask) of a goal env on ``surface``; ``goal_conditioned``:
+    ``Dict(observation=Box(12 + n_mask,), achieved_goal=Box(4,), desired_goal=Box(4,))``."""
     action_space = spaces.Box(-1.0, 1.0, (n_actions,), np.float32)
     span = float(max(surface.extent)) + 1.0
     high = np.array([span, span, 1, 1, MAX_SPEED, MAX_SPEED, MAX_YAW_RATE, span, span, 1, 1, 5, 5, 5, 100, 10],
                     np.float32)
     low = np.array([-span, -span, -1, -1, -MAX_SPEED, -MAX_SPEED, -MAX_YAW_RATE, -span, -span, -1, -1, 0, 0, 0, 0, 0],
                    np.float32)
+    free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
+    if n_mask:
+        free += list(range(len(low), len(low) + n_mask))
+        low, high = np.concatenate([low, np.zeros(n_mask, np.float32)]), np.concatenate([high, np.ones(n_mask, np.float32)])
     if not goal_conditioned:
         return action_space, spaces.Box(low, high, dtype=np.float32)
-    free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
     pose = spaces.Box(np.array([-span, -span, -1, -1], np.float32), np.array([span, span, 1, 1], np.float32),
                       dtype=np.float32)
     return action_space, spaces.Dict({"observation": spaces.Box(low[free], high[free], dtype=np.float32),
