@@ -2,6 +2,7 @@
 
 import gymnasium as gym
 import mujoco
+import mujoco.rollout
 import numpy as np
 import pytest
 
@@ -9,12 +10,13 @@ import oripixel_gym  # noqa: F401  (registers the envs)
 from oripixel_gym import PUBLISHED_PARAMS
 from oripixel_gym.core import constants as C
 from oripixel_gym.core.config import TRIAL_PARTS, EnvConfig, SurfaceConfig
+from oripixel_gym.core.controller import CPGController
 from oripixel_gym.core.kinematics import canfield_fk_top_pose, canfield_ik
 from oripixel_gym.core.trial import TrialSettings
 from oripixel_gym.experiments import reduced_gate as gate
 from oripixel_gym.sim.evaluation import evaluate_trial
 from oripixel_gym.sim.model import build_model
-from oripixel_gym.sim.reduced import FITTED_RESPONSE, ReducedSimulator, ResponseChunks, leg_fk, plate_poses
+from oripixel_gym.sim.reduced import FITTED_RESPONSE, ReducedSimulator, ResponseSteps, leg_fk, plate_poses
 from oripixel_gym.sim.simulation import SurfaceSimulator
 
 from small_envs import SMALL_SURFACE
@@ -68,23 +70,29 @@ def test_plate_poses_are_the_symmetric_canfield_pose():
     np.testing.assert_allclose(pos - [0.0, 0.0, C.SEAT_SIZE[2]], expected_centre.reshape(n, 3) @ world.T, atol=1e-12)
 
 
-def test_the_response_in_chunks_is_the_step_recurrence_and_holds_its_steady_state():
+def test_the_response_steps_the_recurrence_whatever_the_chunks_and_holds_its_steady_state():
     rng = np.random.default_rng(0)
     start, targets = rng.uniform(0.3, 1.2, (4, 3)), rng.uniform(0.0, 1.7, (5, 4, 3))  # some beyond the servo range
     a, b, c = FITTED_RESPONSE.step_maps(5e-3)
     ry, ru, r = FITTED_RESPONSE.rate_maps()
-    chunks = ResponseChunks(FITTED_RESPONSE, 5e-3, 0.03)
+    steps = ResponseSteps(FITTED_RESPONSE, 5e-3, 0.03)
+    heave, tilt = np.full((3, 3), 1 / 3), np.eye(3) - np.full((3, 3), 1 / 3)
+    decay_h, decay_t = np.exp(-5e-3 / FITTED_RESPONSE.heave_time_constant), np.exp(-5e-3 / FITTED_RESPONSE.tilt_time_constant)
     y, leads = start, []
-    for u in np.clip(targets, *C.SERVO_CTRL_RANGE):
-        y = y @ a.T + u @ b.T + c
-        leads.append(y + 0.03 * (y @ ry.T + u @ ru.T + r))
-    after, lead = chunks.run(start, targets)
+    for u in np.clip(targets, *C.SERVO_CTRL_RANGE):  # per mode: y -> goal + decay (y - goal)
+        goal = FITTED_RESPONSE.steady(u)
+        y = goal + (y - goal) @ (decay_h * heave + decay_t * tilt)
+        rate = (goal - y) @ heave / FITTED_RESPONSE.heave_time_constant + (goal - y) @ tilt / FITTED_RESPONSE.tilt_time_constant
+        leads.append(y + 0.03 * rate)
+    after, lead = steps.run(start, targets)
     np.testing.assert_allclose(after, y, atol=1e-12)
     np.testing.assert_allclose(lead, leads, atol=1e-12)
-    middle, _ = chunks.run(start, targets[:2])
-    np.testing.assert_allclose(chunks.run(middle, targets[2:])[0], y, atol=1e-12)
+    middle, first = steps.run(start, targets[:2])
+    end, rest = steps.run(middle, targets[2:])
+    np.testing.assert_array_equal(end, after)
+    np.testing.assert_array_equal(np.concatenate([first, rest]), lead)
     held = FITTED_RESPONSE.steady(targets[0])
-    np.testing.assert_allclose(chunks.run(held, np.repeat(targets[:1], 3, axis=0))[0], held, atol=1e-12)
+    np.testing.assert_allclose(steps.run(held, np.repeat(targets[:1], 3, axis=0))[0], held, atol=1e-12)
 
 
 def test_a_short_trial_moves_the_object_along_the_task_and_is_deterministic():
@@ -94,6 +102,8 @@ def test_a_short_trial_moves_the_object_along_the_task_and_is_deterministic():
     assert first["healthy"] and first["displacement_x"] > 0.005 and abs(first["displacement_y"]) < 0.2 * first[
         "displacement_x"]
     assert (first["v"], first["displacement_y"], first["max_z"]) == (again["v"], again["displacement_y"], again["max_z"])
+    frames = sim.run_trial(PUBLISHED_PARAMS["fast", "X+"], settings, frame_callback=lambda d: None, frame_rate=70.0)
+    assert frames.trajectory.pos[-1, 0] - frames.start_pos[0] == first["displacement_x"]  # chunks split by frames
     sim.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)  # the response's state is settled too
     np.testing.assert_allclose(sim.data.userdata.reshape(-1, 3), FITTED_RESPONSE.steady(np.full((9, 3), 0.785398)),
                                atol=1e-5)
@@ -147,3 +157,18 @@ def test_the_gate_needs_every_published_case_nine_tenths_of_the_random_ones_and_
     assert not gate.gate_verdict([ok] * 14 + [bad] + random, closed)["passed"]
     assert not gate.gate_verdict([ok] * 15 + [{"kind": "random", "passed": k >= 4} for k in range(30)], closed)["passed"]
     assert not gate.gate_verdict([ok] * 15 + random, {"passed": False})["passed"]
+
+
+def test_rollout_controls_replay_a_trial_in_bare_mujoco():
+    sim, settings = small_trial(duration=0.5)
+    sim.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+    start = np.empty(mujoco.mj_stateSize(sim.model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_getState(sim.model, sim.data, start, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    warmstart = sim.data.qacc_warmstart.copy()
+    params = PUBLISHED_PARAMS["fast", "X+"]
+    record = sim.run_trial(params, settings)
+    sim.reset_to_settled(settings.start_xy, settings.start_yaw, settings.settle)
+    controls = sim.rollout_controls(record.controls(CPGController(params, settings.task, sim.layout, sim.obj), 5e-3))
+    _, sensordata = mujoco.rollout.rollout(sim.model, sim.data, start[None], controls[None],
+                                           control_spec=sim.control_spec, initial_warmstart=warmstart[None])
+    np.testing.assert_array_equal(sensordata[0, :, :3], record.trajectory.pos)

@@ -2,15 +2,16 @@
 MuJoCo, and how envs scale over the cores.
 
     python -m oripixel_gym.experiments.bench [--json] [--duration 5] [--presets paper fast] [--grids 3 5]
-                                             [--repeats 3] [--workers N] [--goal-decisions 20]
+                                             [--repeats 3] [--workers N] [--goal-decisions 20] [--goal-physics fast]
 
 Every timing is the median of ``--repeats`` runs; a ratio is the median of the ratios of runs made
 one right after the other in the same process (so other jobs on the machine slow both alike). Per
 preset and grid (``OriPixel-v0``, object i, fast X+ published set, task x+):
 
 * ``core_ms_per_step``: an episode's CPU time (this process) per physics step, settled state cached;
-* ``bare_ms_per_step``: ``mujoco.rollout`` replaying the episode's servo targets from the same
-  settled state, and ``step_cost``, the env's cost over it;
+* ``bare_ms_per_step``: ``mujoco.rollout`` replaying the episode's controls from the same settled
+  state (its servo targets; under ``reduced`` the plates' mocap poses the servo response makes of them,
+  ``rollout_controls``), and ``step_cost``, the env's cost over it;
 * ``trial_core_s`` and ``trials_per_core_hour``: one trial of ``--duration`` s;
 * ``vector_scaling``: trials per wall second of ``gym.make_vec`` (:class:`~oripixel_gym.envs.vector.NativeVectorEnv`,
   ``--workers`` envs on as many threads) over one env's;
@@ -18,8 +19,8 @@ preset and grid (``OriPixel-v0``, object i, fast X+ published set, task x+):
   against one worker (:func:`batch_scaling`), threads and processes side by side;
 * ``peak_rss_mb``: peak resident memory of a fresh process that built the env and ran one trial.
 
-Then ``OriPixelGoal-v0`` (fast physics, 5 x 5, object i, 0.25 s decisions, seeded random actions,
-:func:`goal_figures`): decisions per core-second and per wall second, its ``step_cost`` over bare
+Then ``OriPixelGoal-v0`` (``--goal-physics``, default fast; 5 x 5, object i, 0.25 s decisions, seeded random
+actions, :func:`goal_figures`): decisions per core-second and per wall second, its ``step_cost`` over bare
 ``mujoco.rollout`` of the same targets, and the vector env's scaling. The 1-minute load average
 before and after is printed with the table: the figures depend on what else the machine runs.
 """
@@ -40,6 +41,7 @@ import mujoco
 import mujoco.rollout
 import numpy as np
 
+from ..core.config import PHYSICS_PRESETS
 from ..core.controller import CPGController
 from ..core.published import PUBLISHED_PARAMS, PUBLISHED_TASK
 from ..sim.evaluation import BatchEvaluator
@@ -62,11 +64,12 @@ def rollout_start(sim) -> tuple[np.ndarray, np.ndarray]:
 
 
 def bare_core_s(sim, start: tuple[np.ndarray, np.ndarray], controls: np.ndarray) -> float:
-    """CPU seconds of ``mujoco.rollout`` over ``controls`` (n, nu) from ``start`` (:func:`rollout_start`);
-    the simulator's data is left at the end."""
+    """CPU seconds of ``mujoco.rollout`` over ``controls`` (the simulator's :meth:`rollout_controls` of the
+    servo targets) from ``start`` (:func:`rollout_start`); the simulator's data is left at the end."""
     state, warmstart = start
     t0 = time.process_time()
-    mujoco.rollout.rollout(sim.model, sim.data, state[None], controls[None], initial_warmstart=warmstart[None])
+    mujoco.rollout.rollout(sim.model, sim.data, state[None], controls[None], control_spec=sim.control_spec,
+                           initial_warmstart=warmstart[None])
     return time.process_time() - t0
 
 
@@ -139,6 +142,8 @@ def measure(physics: str, grid: int, duration: float, workers: int, repeats: int
     record = sim.run_trial(PARAMS, base.settings)  # settle, warm up, and the servo targets of the trial
     controls = record.controls(CPGController(PARAMS, base.settings.task, sim.layout, sim.obj), sim.model.opt.timestep)
     n_steps = len(controls)
+    env.reset(seed=0)
+    controls = sim.rollout_controls(controls)  # from the settled state
     trial, bare = [], []
     for _ in range(repeats):
         env.reset(seed=0)
@@ -188,6 +193,8 @@ def goal_figures(physics: str = "fast", period: float | None = 0.25, decisions: 
     controls = np.concatenate(controls)
     env = gym.make("OriPixelGoal-v0", **kwargs)
     sim = env.unwrapped.simulator
+    env.reset(seed=seed)
+    physics_steps, controls = len(controls), sim.rollout_controls(controls)  # from the settled state
     core, wall, bare = [], [], []
     for _ in range(repeats):
         env.reset(seed=seed)
@@ -200,10 +207,10 @@ def goal_figures(physics: str = "fast", period: float | None = 0.25, decisions: 
     env.close()
     n = len(actions)
     figures = {"physics": physics, "decision_period": period, "grid": f"{rows}x{rows}", "obj": obj, "decisions": n,
-               "physics_steps": len(controls), "decisions_per_core_s": n / statistics.median(core),
+               "physics_steps": physics_steps, "decisions_per_core_s": n / statistics.median(core),
                "decisions_per_s": n / statistics.median(wall), "sim_s_per_wall_s": simulated / statistics.median(wall),
                "step_cost": statistics.median(c / b for c, b in zip(core, bare)),
-               "bare_ms_per_step": statistics.median(bare) * 1e3 / len(controls), "first_reset_s": first_reset_s}
+               "bare_ms_per_step": statistics.median(bare) * 1e3 / physics_steps, "first_reset_s": first_reset_s}
     if workers > 1:
         figures["vector_scaling"] = vector_scaling("OriPixelGoal-v0", kwargs, actions[0], workers, n, repeats)
         figures["workers"] = workers
@@ -236,7 +243,9 @@ def main(argv: list[str] | None = None) -> int:
                                                  "OriPixelGoal-v0.")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     parser.add_argument("--duration", type=float, default=5.0, help="trial length [s] (default 5)")
-    parser.add_argument("--presets", nargs="+", default=["paper", "fast"], choices=["paper", "fast"])
+    parser.add_argument("--presets", nargs="+", default=["paper", "fast"], choices=tuple(PHYSICS_PRESETS))
+    parser.add_argument("--goal-physics", default="fast", choices=tuple(PHYSICS_PRESETS),
+                        help="physics preset of the goal env's figures (default fast)")
     parser.add_argument("--grids", nargs="+", type=int, default=[3, 5], help="grid sizes N (N x N modules)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="envs / workers for the scaling figures (default: all cores)")
@@ -248,7 +257,7 @@ def main(argv: list[str] | None = None) -> int:
     load_before = os.getloadavg()[0]
     rows = [measure(physics, grid, args.duration, args.workers, args.repeats)
             for physics in args.presets for grid in args.grids]
-    goal = goal_figures(decisions=args.goal_decisions, repeats=args.repeats, workers=args.workers) \
+    goal = goal_figures(args.goal_physics, decisions=args.goal_decisions, repeats=args.repeats, workers=args.workers) \
         if args.goal_decisions else None
     load = (load_before, os.getloadavg()[0])
     if args.json:

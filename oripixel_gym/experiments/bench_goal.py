@@ -20,12 +20,14 @@ import os
 
 import oripixel_gym  # noqa: F401  (registers the envs)
 
+from ..core.config import PHYSICS_PRESETS
+
 from .bench import goal_figures
 
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--physics", nargs="+", default=["paper", "fast"], choices=["paper", "fast"])
+    parser.add_argument("--physics", nargs="+", default=["paper", "fast"], choices=tuple(PHYSICS_PRESETS))
     parser.add_argument("--period", nargs="+", default=["default", "0.25"],
                         help="decision periods [s]; 'default': one CPG cycle")
     parser.add_argument("--decisions", type=int, default=20, help="decisions of the episode (fewer if it ends)")

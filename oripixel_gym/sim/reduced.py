@@ -103,52 +103,26 @@ class ServoResponse:
                 np.full(3, self.heave_offset / th))
 
 
-class ResponseChunks:
-    """:class:`ServoResponse` over chunks of physics steps of ``dt`` [s], in closed form: from the angles
-    before a chunk and its targets, the angles after it and the angles ``lead`` s ahead along the
-    response at each of its steps (each a linear map of the two, built once per chunk length)."""
+class ResponseSteps:
+    """:class:`ServoResponse` stepped at physics steps of ``dt`` [s]: from the angles before some steps and
+    their targets, the angles after them and, at each step, the angles ``lead`` s ahead along the response.
+    One step at a time, so a run split into chunks anywhere gives the same numbers bit for bit."""
 
     def __init__(self, response: ServoResponse, dt: float, lead: float):
-        self.a, self.b, self.c = response.step_maps(dt)
+        a, b, c = response.step_maps(dt)
         ry, ru, r = response.rate_maps()
-        self.lead_y, self.lead_u, self.lead_c = np.eye(3) + lead * ry, lead * ru, lead * r
-        self._maps: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-
-    def maps(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(P, Q, s)`` (3, 3 + 3n), (3n, 3 + 3n), (3 + 3n,) of a chunk of ``n`` steps: for angles y0 (M, 3)
-        and targets U (M, 3n) (step-major), ``y0 @ P + U @ Q + s`` is the angles after the chunk (M, 3)
-        followed by the lead angles of every step (M, 3n)."""
-        if n not in self._maps:
-            a, b, c = self.a, self.b, self.c
-            powers = [np.eye(3)]
-            for _ in range(n):
-                powers.append(a @ powers[-1])
-            state_y = [powers[k + 1] for k in range(n)]  # y_k = A^(k+1) y0 + sum_j A^(k-j) (B u_j + c)
-            state_u = [[powers[k - j] @ b if j <= k else np.zeros((3, 3)) for j in range(n)] for k in range(n)]
-            state_c = [sum(powers[k - j] @ c for j in range(k + 1)) for k in range(n)]
-            p = np.zeros((3, 3 + 3 * n))
-            q = np.zeros((3 * n, 3 + 3 * n))
-            s = np.zeros(3 + 3 * n)
-            p[:, :3], s[:3] = state_y[-1].T, state_c[-1]
-            for j in range(n):
-                q[3 * j:3 * j + 3, :3] = state_u[-1][j].T
-            for k in range(n):
-                out = slice(3 + 3 * k, 6 + 3 * k)
-                p[:, out] = (self.lead_y @ state_y[k]).T
-                s[out] = self.lead_y @ state_c[k] + self.lead_c
-                for j in range(n):
-                    q[3 * j:3 * j + 3, out] = (self.lead_y @ state_u[k][j] + (self.lead_u if j == k else 0.0)).T
-            self._maps[n] = (p, q, s)
-        return self._maps[n]
+        self.a, self.b, self.c = a.T, b.T, c  # transposed: applied to row vectors of angles
+        self.lead_y, self.lead_u, self.lead_c = (np.eye(3) + lead * ry).T, (lead * ru).T, lead * r
 
     def run(self, angles: np.ndarray, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """From ``angles`` (M, 3) [rad] under ``targets`` (n, M, 3) [rad]: the angles after the chunk (M, 3) and
-        the lead angles (n, M, 3) [rad] of its steps."""
-        n, m = targets.shape[0], targets.shape[1]
-        p, q, s = self.maps(n)
-        u = np.clip(targets, *C.SERVO_CTRL_RANGE).transpose(1, 0, 2).reshape(m, 3 * n)
-        out = angles @ p + u @ q + s
-        return out[:, :3], out[:, 3:].reshape(m, n, 3).transpose(1, 0, 2)
+        """From ``angles`` (M, 3) [rad] under ``targets`` (n, M, 3) [rad]: the angles after the steps (M, 3) and
+        the lead angles (n, M, 3) [rad] of each step."""
+        u = np.clip(targets, *C.SERVO_CTRL_RANGE)
+        lead = np.empty(u.shape)
+        for k in range(len(u)):
+            angles = angles @ self.a + u[k] @ self.b + self.c
+            lead[k] = angles @ self.lead_y + u[k] @ self.lead_u + self.lead_c
+        return angles, lead
 
 
 # Fitted by `python -m oripixel_gym.experiments.reduced_fit` (its defaults: physics="fast", ideal actuation, the five
@@ -257,7 +231,7 @@ class ReducedSimulator(SurfaceSimulator):
         if mocap != list(range(m.nmocap)):
             raise RuntimeError(f"the plates' mocap targets are not in module order: {mocap}")
         self._plate_joints = [m.joint(p + "plate_free").id for p in names]
-        self._chunks = ResponseChunks(self.response, m.opt.timestep, WELD_LEAD)
+        self._steps = ResponseSteps(self.response, m.opt.timestep, WELD_LEAD)
 
     def _hold_servos(self, angle: float) -> None:
         """Every leg at the angle ``angle`` [rad] held for ever reaches, each plate at its pose there, at rest."""
@@ -271,12 +245,23 @@ class ReducedSimulator(SurfaceSimulator):
             d.qpos[adr:adr + 3], d.qpos[adr + 3:adr + 7] = d.mocap_pos[k], d.mocap_quat[k]
             d.qvel[dof:dof + 6] = 0.0
 
+    def _mocap_controls(self, angles: np.ndarray, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """From modelled leg angles ``angles`` (M, 3) [rad] under servo targets ``targets`` (n, nu) [rad]: the
+        mocap poses (n, 7 nmocap) of the steps and the leg angles (M, 3) after them."""
+        n, n_modules = len(targets), self.layout.n_modules
+        after, lead = self._steps.run(angles, targets.reshape(n, n_modules, 3))
+        return plate_poses(lead, self.layout.module_xy), after
+
+    def rollout_controls(self, targets: np.ndarray) -> np.ndarray:
+        """The plates' mocap poses (n, 7 nmocap) for the servo targets (n, nu) [rad] from the servo response's
+        state now (left as it is)."""
+        return self._mocap_controls(self.data.userdata.reshape(self.layout.n_modules, 3), targets)[0]
+
     def _step_controls(self, controls: np.ndarray, start_state: np.ndarray, sensordata: np.ndarray,
                        states: np.ndarray | None) -> None:
         """The steps of servo targets ``controls`` (n, nu) [rad]: the plates' mocap poses through the servo
         response (its state in ``userdata`` advanced), then the steps."""
         d = self.data
-        n, n_modules = len(controls), self.layout.n_modules
-        after, lead = self._chunks.run(d.userdata.reshape(n_modules, 3), controls.reshape(n, n_modules, 3))
-        super()._step_controls(plate_poses(lead, self.layout.module_xy), start_state, sensordata, states)
+        poses, after = self._mocap_controls(d.userdata.reshape(self.layout.n_modules, 3), controls)
+        super()._step_controls(poses, start_state, sensordata, states)
         d.userdata[:] = after.ravel()

@@ -199,6 +199,11 @@ class SurfaceSimulator:
         self.data.ctrl[:] = angle
         hold_command_history(self.model, self.data, angle)
 
+    def rollout_controls(self, targets: np.ndarray) -> np.ndarray:
+        """The controls (:attr:`control_spec`, (n, ncontrol)) ``mujoco.rollout`` steps this model with for the
+        servo targets ``targets`` (n, nu) [rad] from the state now (left as it is): the targets themselves."""
+        return targets
+
     # --- settling --------------------------------------------------------------------------------
     def _settle(self, start_xy: tuple[float, float], start_yaw: float, settle_duration: float) -> SettledState:
         m, d = self.model, self.data
