@@ -8,10 +8,10 @@ body (the full model's plate geom, mass and contact), welded to a mocap target, 
 plate is a dynamic body, so it carries the object by friction as the full model's plates do (a
 mocap plate would touch the object with zero velocity). 25 plates and the object are 156 DoF.
 
-A physics step's controls are the same 75 servo targets [rad] as the full model's (``nu`` leg
+A physics step's controls are the same 75 servo targets [rad] as the full model's (three leg
 angles per module, module ``k``'s servos ``3 k + leg``), so the envs, the closed loop and
-:class:`~oripixel_gym.sim.evaluation.BatchEvaluator` run it unchanged. Every chunk of targets goes
-through
+:class:`~oripixel_gym.sim.evaluation.BatchEvaluator` run it unchanged. Every chunk of targets goes,
+one physics step at a time (:class:`ResponseSteps`), through
 
 1. the servo response (:class:`ServoResponse`): the angle the full model's B joint reaches,
    modelled as a first-order lag per mode of the module, heave (the mean of its three legs) and
@@ -24,13 +24,14 @@ through
    mirror image of the base through the plane of the three knees, the pose of
    :func:`~oripixel_gym.core.kinematics.canfield_fk_top_pose`), the full model's plate pose to
    within 0.35 mm over a published trial;
-3. each plate's mocap target, set ``WELD_LEAD`` s ahead along the response, so the weld's own lag
-   (``WELD_SOLREF``) is taken out, then one ``mujoco.rollout`` over the chunk with the mocap poses as its
-   controls (``control_spec`` ``mjSTATE_MOCAP_POS | mjSTATE_MOCAP_QUAT``).
+3. each plate's mocap target, the pose ``WELD_LEAD`` s ahead along the response (the weld,
+   ``WELD_SOLREF``, trails its target), then one ``mujoco.rollout`` over the chunk with the mocap poses
+   as its controls (``control_spec`` ``mjSTATE_MOCAP_POS | mjSTATE_MOCAP_QUAT``;
+   :meth:`ReducedSimulator.rollout_controls` gives them for any targets).
 
 The response was fitted under the defaults it models and no others: ``physics="reduced"`` refuses
 another actuation, servo setting, linkage stiffness or damping, ``plate_on_leg`` and the servo
-context ranges (:class:`~oripixel_gym.core.config.SurfaceConfig`). The fidelity gate against the full
+context ranges (:mod:`oripixel_gym.core.config`). The fidelity gate against the full
 model, stated before it was run, is in :mod:`oripixel_gym.experiments.reduced_gate`.
 """
 
@@ -131,7 +132,7 @@ FITTED_RESPONSE = ServoResponse(heave_time_constant=0.2776, heave_gain=0.4517, h
                                 tilt_time_constant=0.2174, tilt_gain=0.5352)
 
 
-_HALF_SQRT3 = math.sqrt(3.0) / 2.0  # sin of the legs' azimuths 120 and 240 deg, in size
+_HALF_SQRT3 = math.sqrt(3.0) / 2.0  # |sin| of the legs' azimuths, 120 and 240 deg
 
 
 def mid_plane(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -246,20 +247,20 @@ class ReducedSimulator(SurfaceSimulator):
             d.qvel[dof:dof + 6] = 0.0
 
     def _mocap_controls(self, angles: np.ndarray, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """From modelled leg angles ``angles`` (M, 3) [rad] under servo targets ``targets`` (n, nu) [rad]: the
+        """From modelled leg angles ``angles`` (M, 3) [rad] under servo targets ``targets`` (n, 3 M) [rad]: the
         mocap poses (n, 7 nmocap) of the steps and the leg angles (M, 3) after them."""
         n, n_modules = len(targets), self.layout.n_modules
         after, lead = self._steps.run(angles, targets.reshape(n, n_modules, 3))
         return plate_poses(lead, self.layout.module_xy), after
 
     def rollout_controls(self, targets: np.ndarray) -> np.ndarray:
-        """The plates' mocap poses (n, 7 nmocap) for the servo targets (n, nu) [rad] from the servo response's
+        """The plates' mocap poses (n, 7 nmocap) for the servo targets (n, 3 M) [rad] from the servo response's
         state now (left as it is)."""
         return self._mocap_controls(self.data.userdata.reshape(self.layout.n_modules, 3), targets)[0]
 
     def _step_controls(self, controls: np.ndarray, start_state: np.ndarray, sensordata: np.ndarray,
                        states: np.ndarray | None) -> None:
-        """The steps of servo targets ``controls`` (n, nu) [rad]: the plates' mocap poses through the servo
+        """The steps of servo targets ``controls`` (n, 3 M) [rad]: the plates' mocap poses through the servo
         response (its state in ``userdata`` advanced), then the steps."""
         d = self.data
         poses, after = self._mocap_controls(d.userdata.reshape(self.layout.n_modules, 3), controls)
