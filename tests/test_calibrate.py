@@ -100,6 +100,11 @@ def test_the_command_line_resumes_and_refuses_changes(calibrated, capsys):
     assert "already holds a calibration" in capsys.readouterr().err
 
 
+def test_the_reduced_model_is_refused_by_name(tmp_path):
+    with pytest.raises(ValueError, match=r"physics='reduced' has no servos to replay"):
+        CalibrationConfig(logs=(str(tmp_path),), settings={"physics": "reduced"})
+
+
 def test_a_file_that_is_not_a_log_is_named(tmp_path):
     bad = tmp_path / "episode_0000.npz"
     np.savez(bad, start=np.zeros(3))

@@ -70,3 +70,5 @@ def test_the_robot_api_checks_pose_rate_and_fault_ids_before_building_the_model(
         VirtualOriPixel(pose_rate=0, **SMALL_SURFACE)
     with pytest.raises(ValueError, match=r"--silent 99: servo id 99 is not on the bus \(its ids: 1\.\.27\)"):
         VirtualOriPixel(faults=Faults(silent={99: None}), pose_to=None, **SMALL_SURFACE)
+    with pytest.raises(ValueError, match=r"physics='reduced' has no servo joints to read back"):
+        VirtualOriPixel(pose_to=None, **{**SMALL_SURFACE, "physics": "reduced"})

@@ -120,7 +120,9 @@ class CalibrationConfig:
         if not isinstance(self.settings.get("obj", ""), str):  # an object itself: its dict, for run.json
             obj = resolve_object(self.settings["obj"]).to_dict()
             object.__setattr__(self, "settings", {**self.settings, "obj": obj})
-        EnvConfig.from_kwargs(TRIAL_PARTS, **self.settings)  # ValueError naming a bad setting
+        if EnvConfig.from_kwargs(TRIAL_PARTS, **self.settings).surface.physics == "reduced":  # or a bad setting
+            raise ValueError("physics='reduced' has no servos to replay the recorded commands on and no servo "
+                             "settings to fit: calibrate with physics 'paper' or 'fast'")
         for name, value, low, high in (("settle", self.settle, 0.0, 60.0), ("iterations", self.iterations, 1, 10**4),
                                        ("popsize", self.popsize, 2, 1000), ("seed", self.seed, 0, 2**31 - 2),
                                        ("step", self.step, 1e-4, 0.25), ("refine", self.refine, 0, 100)):

@@ -40,6 +40,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..calibration.fit import FIT_PARAMETERS
+from ..core.config import TRIAL_PARTS, EnvConfig
 from ..run_folder.files import read_json, write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
@@ -104,10 +105,9 @@ def settings_at(fit: tuple[str, ...], u: np.ndarray) -> dict[str, Any]:
 
 
 def start_point(fit: tuple[str, ...]) -> np.ndarray:
-    """The box point of the xl320 preset's values."""
-    from ..core.config import ACTUATION_PRESETS
-    preset = ACTUATION_PRESETS[BASE_SETTINGS["actuation"]]
-    return np.array([FIT_PARAMETERS[n].coordinate(getattr(preset, n)) for n in fit])
+    """The box point of the base simulation's values (the xl320 preset's and the surface's defaults)."""
+    surface = EnvConfig.from_kwargs(TRIAL_PARTS, **BASE_SETTINGS).surface
+    return np.array([FIT_PARAMETERS[n].coordinate(getattr(surface, n)) for n in fit])
 
 
 class TrialCache:

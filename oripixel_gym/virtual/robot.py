@@ -91,6 +91,9 @@ class VirtualOriPixel:
         self.pose_to, self.pose_rate = pose_to, check_pose_rate(pose_rate)
         env_config = EnvConfig.from_kwargs(TRIAL_PARTS, **env_kwargs)
         self.config, self.obj = env_config.surface, env_config.trial.obj
+        if self.config.physics == "reduced":
+            raise ValueError("physics='reduced' has no servo joints to read back: the virtual Ori-Pixel runs "
+                             "physics 'paper' or 'fast'")
         self.settings = TrialSettings.from_config(env_config)
         self.calibration = resolve_calibration(calibration, self.config.rows, self.config.cols)
         self.ids = [int(i) for i in self.calibration.ids]
