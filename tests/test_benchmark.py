@@ -80,3 +80,25 @@ def test_docs_benchmark_maps_every_rung_id():
     text = (Path(__file__).resolve().parents[1] / "docs" / "benchmark.md").read_text()
     missing = [env_id for r in RUNGS for env_id in r.env_ids if f"`{env_id}` |" not in text]
     assert not missing, f"docs/benchmark.md's ladder lacks {missing}"
+
+
+def test_the_prototype_preset_lays_the_xl320_and_its_spreads_over_any_rung():
+    from oripixel_gym.benchmark import precision, prototype
+
+    for r, base in ((rung("reach-prototype"), reach.default_config()),
+                    (rung("precision-prototype"), precision.default_config())):
+        assert gym.spec(r.env_id).kwargs == {**base, **prototype.PROTOTYPE_ACTUATION}
+    env = gym.make("OriPixelReachPrototype-v0", rows=3, cols=3, obj="ii", settle=0.2)
+    ranges = prototype.PROTOTYPE_ACTUATION
+    drawn = []
+    for seed in (0, 1):
+        _, info = env.reset(seed=seed)
+        servos = info["context"]["servos"]
+        assert ranges["servo_kp_scale_range"][0] <= servos["kp_scale"] <= ranges["servo_kp_scale_range"][1]
+        assert ranges["servo_delay_range"][0] <= servos["delay"] <= ranges["servo_delay_range"][1]
+        assert ranges["servo_kp_spread_range"][0] <= servos["kp_spread"] <= ranges["servo_kp_spread_range"][1]
+        drawn.append(env.unwrapped.model.actuator_gainprm[:, 0].copy())
+        *_, info = env.step(np.zeros(10, np.float32))
+        assert info["healthy"]
+    assert not np.array_equal(drawn[0], drawn[1])  # each episode its own gains, per servo
+    env.close()
