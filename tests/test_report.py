@@ -40,7 +40,7 @@ class FakeRunner:
     def __call__(self, spec):
         self.calls.append(spec)
         mode, axis, sign = spec["mode"], spec["task"][0], 1.0 if spec["task"][1] == "+" else -1.0
-        v = self.speed[mode, axis] * 1e-3
+        v = self.speed[mode, axis] * 1e-3 * spec.get("settings", {}).get("servo_kp", 1.0)  # a stiffer servo: faster
         d = np.zeros(2)
         d["xy".index(axis)] = sign * v * report.TRIAL_DURATION
         if spec["leg_order"] == "authors" and axis == "x" and self.mirror:
@@ -104,6 +104,27 @@ def test_the_page_has_a_row_per_claim_and_its_figures(tmp_path):
         assert (tmp_path / "out" / name).exists() and f"]({name})" in page
     assert "| fast-x+ | 24.00 mm/s | hebo seed 0 | 30.00 mm/s | 25.00 mm/s | yes |" in page
     assert table_row(page, "pure rotation cw")[2] == "0.06 rad/s"  # the best run (hebo), paper re-score
+
+
+def test_the_fitted_simulation_is_shown_beside_the_default_one(tmp_path):
+    write_inputs(tmp_path / "runs")
+    fitted = tmp_path / "fit.json"
+    fitted.write_text(json.dumps({"settings": {"servo_kp": 2.0}}))
+    runner = FakeRunner()
+    page = build(tmp_path, runner, fitted=fitted)
+    assert "## The fitted simulation" in page and "`servo_kp=2.0`" in page
+    assert table_row(page, "fast mode speed along Y (mean of y+ and y-) (fitted simulation)")[2:5] == [
+        "60 mm/s", "+30 mm/s (+100%)", "**no**"]
+    assert table_row(page, "fast mode speed along Y (mean of y+ and y-)")[2] == "30 mm/s"  # the default's row kept
+    assert "| fast mode speed along Y (mean of y+ and y-) | 30 mm/s | 30 mm/s (+0%) | 60 mm/s (+100%) |" in page
+    assert sum(c.get("settings") == {"servo_kp": 2.0} for c in runner.calls) == 8 + 7  # published sets, objects
+    assert "run `oripixel-sweep friction --settings" in page
+    fr = sweep_rows(sweeps.friction_cases(quick=True), lambda c: 0.005 if c["friction"] < 0.2 else 0.02)
+    (tmp_path / "runs" / "sweep-friction-fitted").mkdir()
+    (tmp_path / "runs" / "sweep-friction-fitted" / "summary.json").write_text(json.dumps(sweeps.friction_summary(fr)))
+    page = build(tmp_path, runner, fitted=fitted)
+    assert "the speed is stable from friction 0.20 (median over the cases); paper 0.3" in page
+    assert "## The fitted simulation" not in build(tmp_path, runner)  # without a fitted file: no section
 
 
 def test_missing_inputs_give_not_available_rows_naming_the_command(tmp_path):

@@ -831,9 +831,10 @@ def fitted_section(default: dict[tuple[str, str], dict], fitted: dict[tuple[str,
     """The published sets under the default and the fitted simulation (``settings`` from ``path``), side by
     side against the prototype; the rigid objects and (if swept) the friction threshold under both."""
     source = f"this report: published sets, object i, physics paper, 5 s, settings of `{path.name}`"
+    shown = path.relative_to(Path.cwd()) if path.is_absolute() and path.is_relative_to(Path.cwd()) else path
     rows = headline_rows(fitted, source, " (fitted simulation)")
     base = {r.claim: r for r in headline_rows(default, HEADLINE_SOURCE)}
-    lines = [f"The default simulation against the one `{path}` holds: " + ", ".join(f"`{k}={v}`" for k, v in
+    lines = [f"The default simulation against the one `{shown}` holds: " + ", ".join(f"`{k}={v}`" for k, v in
              settings.items()) + " (fitted to the prototype's figures by "
              "`python -m oripixel_gym.experiments.prototype_fit`, or to recorded episodes by `oripixel-calibrate`). "
              "Same trials as the first section.", "",
@@ -851,7 +852,7 @@ def fitted_section(default: dict[tuple[str, str], dict], fitted: dict[tuple[str,
         lines.append(f"| {key[0]} | {key[1]} | {cells[0]} | {cells[1]} |")
     if friction is None:
         lines += ["", f"Friction threshold of the fitted simulation: not available: run `oripixel-sweep friction "
-                  f"--settings {path} --out runs/sweep-friction-fitted`."]
+                  f"--settings {shown} --out runs/sweep-friction-fitted`."]
     else:
         summary, folder = friction
         if "problem" in summary:
