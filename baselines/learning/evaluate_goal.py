@@ -1,8 +1,8 @@
 """``oripixel-evaluate-goal``: the hybrid agent and the two baselines on one fixed, seeded held-out set.
 
-    oripixel-evaluate-goal --out runs/eval [--model runs/hybrid/final.zip] [--controllers hybrid open-loop scripted]
-                           [--objects i ii iv] [--episodes 20] [--env NAME=VALUE ...] [--video] [--workers N]
-                           [--backend ray --address auto]
+    oripixel-evaluate-goal --out runs/eval [--model runs/hybrid/final.zip | AGENT]
+                           [--controllers hybrid open-loop scripted] [--objects i ii iv] [--episodes 20]
+                           [--env NAME=VALUE ...] [--video] [--workers N] [--backend ray --address auto]
 
 The held-out set (:mod:`baselines.learning.rollouts`): Table II objects i, ii and iv (sizes and
 masses outside what ``oripixel-train`` draws, see docs/learning.md#the-training-distribution),
@@ -43,6 +43,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from baselines.agents import resolve_model
 from oripixel_gym.core.objects import OBJECTS
 from oripixel_gym.run_folder.cluster import add_backend_options, check_backend
 from oripixel_gym.run_folder.files import RunFolderError, write_json_atomic, write_text_atomic
@@ -73,7 +74,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="oripixel-evaluate-goal", description=__doc__.split("\n\n")[0])
     p.add_argument("--out", required=True, help="results folder (reused: episodes already there are skipped)")
     p.add_argument("--model", help="a model saved by oripixel-train (final.zip or a checkpoint; train.json beside "
-                                   "it or one folder up); needed for the hybrid controller")
+                                   "it or one folder up) or the name of a shipped agent (baselines/agents); needed "
+                                   "for the hybrid controller")
     p.add_argument("--controllers", nargs="+", choices=CONTROLLERS, default=list(CONTROLLERS))
     p.add_argument("--objects", nargs="+", default=list(HELD_OUT_OBJECTS), choices=list(OBJECTS),
                    help="Table II objects (default: i ii iv)")
@@ -108,9 +110,10 @@ def checked_inputs(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
         parser.error(f"--env: {exc}")
     if not args.model:
         return None
-    if not Path(args.model).is_file():
-        parser.error(f"--model: no file {args.model}")
-    model_path = str(Path(args.model).resolve())
+    try:
+        model_path = str(Path(resolve_model(args.model)).resolve())
+    except ValueError as exc:
+        parser.error(f"--model: {exc}")
     try:
         check_hybrid_model(model_path, *spaces)
     except FileNotFoundError as exc:

@@ -5,9 +5,9 @@ One module per rung (MuJoCo Playground's style): its docstring says what the run
 hard; ``default_config()`` returns the ``OriPixelGoal-v0`` keyword arguments of its setting, beside its
 env id, ``max_episode_steps``, ``reward_threshold`` (None where no return means solved) and held-out
 set (:class:`~.rung.HeldOutSet`). Each rung is registered twice: as itself and in Gymnasium-Robotics'
-goal-conditioned form (``...Dict-v0``: Dict observation, ``compute_reward``; for HER). :data:`RUNGS` lists them in ladder order; ``import oripixel_gym``
-registers every rung (:func:`register_rungs`). The baselines' rows are ``oripixel-benchmark``'s
-(docs/benchmark.md).
+goal-conditioned form (``...Dict-v0``: Dict observation, ``compute_reward``; for HER). :data:`RUNGS`
+lists them in ladder order; ``import oripixel_gym`` registers every rung (:func:`register_rungs`). The
+baselines' rows are ``oripixel-benchmark``'s (docs/benchmark.md).
 """
 
 from __future__ import annotations

@@ -124,10 +124,11 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context
     ranges, every physics argument (``physics="fast"`` is about 4-6x cheaper), ``render_mode``
-    ("rgb_array", "human" or "rgb_array_list": :meth:`render` returns the frames of the last period, one
-    every ``1 / metadata["render_fps"]`` s of the episode, ``render_fps`` the 30 Hz rounded to whole
-    physics steps; after a reset, the frame of the settled state), ``width``, ``height``. ``task``, ``mode``, ``weights``, ``duration``
-    and ``normalize_actions`` are not arguments here (the action is always normalised).
+    ("rgb_array", "human" or "rgb_array_list": :meth:`render` returns the frames of the last period,
+    one every ``1 / metadata["render_fps"]`` s of the episode, ``render_fps`` the 30 Hz rounded to
+    whole physics steps; after a reset, the frame of the settled state), ``width``, ``height``.
+    ``task``, ``mode``, ``weights``, ``duration`` and ``normalize_actions`` are not arguments here
+    (the action is always normalised).
 
     ## Info
     JSON-friendly (but ``trajectory``): ``distance`` [m], ``yaw_error`` [rad], ``is_success``,

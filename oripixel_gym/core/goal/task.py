@@ -214,7 +214,8 @@ class GoalTask:
         ``success_yaw`` of the desired one, -1 elsewhere (float32; ``info`` is not read)."""
         a, g = np.asarray(achieved_goal, np.float64), np.asarray(desired_goal, np.float64)
         distance = np.hypot(a[..., 0] - g[..., 0], a[..., 1] - g[..., 1])
-        yaw_error = np.arctan2(a[..., 3] * g[..., 2] - a[..., 2] * g[..., 3], a[..., 2] * g[..., 2] + a[..., 3] * g[..., 3])
+        yaw_error = np.arctan2(a[..., 3] * g[..., 2] - a[..., 2] * g[..., 3],
+                               a[..., 2] * g[..., 2] + a[..., 3] * g[..., 3])
         inside = (distance <= self.config.success_distance) & (np.abs(yaw_error) <= self.config.success_yaw)
         return np.where(inside, 0.0, -1.0).astype(np.float32)
 
@@ -339,7 +340,8 @@ def goal_spaces(surface: SurfaceConfig, goal_conditioned: bool = False, n_action
     free = [OBSERVATION_NAMES.index(name) for name in GOAL_FREE_NAMES]
     if n_mask:
         free += list(range(len(low), len(low) + n_mask))
-        low, high = np.concatenate([low, np.zeros(n_mask, np.float32)]), np.concatenate([high, np.ones(n_mask, np.float32)])
+        low = np.concatenate([low, np.zeros(n_mask, np.float32)])
+        high = np.concatenate([high, np.ones(n_mask, np.float32)])
     if not goal_conditioned:
         return action_space, spaces.Box(low, high, dtype=np.float32)
     pose = spaces.Box(np.array([-span, -span, -1, -1], np.float32), np.array([span, span, 1, 1], np.float32),

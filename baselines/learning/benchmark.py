@@ -1,0 +1,272 @@
+"""``oripixel-benchmark``: one baseline on one rung of the benchmark, over the rung's held-out set, as one row of
+the table of docs/benchmark.md.
+
+    oripixel-benchmark --rung reach --baseline scripted --out runs/bench/reach-scripted [--workers N]
+    oripixel-benchmark --rung reach --baseline runs/hybrid/final.zip --out runs/bench/reach-ppo
+    oripixel-benchmark --rung reach --baseline NAME --out runs/bench/reach-NAME        # a shipped agent
+    oripixel-benchmark --table runs/bench/*/ [--write docs/benchmark.md]
+
+``--rung``: a rung of :data:`oripixel_gym.benchmark.RUNGS` (its name or env id). ``--baseline``:
+``open-loop``, ``scripted`` (the controllers of :mod:`baselines.learning.controllers`, extended to the
+rung: with the amplitude entry the scripted one stops on the goal), a model saved by ``oripixel-train``
+(``train.json`` beside it or one folder up) or the name of a shipped agent (:mod:`baselines.agents`). The
+episodes are the rung's held-out set (its objects, episodes per object and seeds,
+:class:`~oripixel_gym.benchmark.rung.HeldOutSet`), run as ``oripixel-evaluate-goal`` runs them
+(:mod:`baselines.learning.rollouts`: worker processes, one record per episode).
+
+Writes into ``--out``: ``run.json`` (the rung, the baseline and its model's SHA-256: running the same
+command again continues the run, a different rung or baseline is refused, exit 2), ``episodes.jsonl``
+(one line per episode as it ends; a rerun runs only what is missing, heals a line a kill cut short and
+refuses a damaged one naming the file and line, exit 2), ``summary.json`` and ``table.md`` (per object,
+:mod:`baselines.learning.summary`) and ``row.json``: the row (success rate, final position and yaw
+error, time to goal, the smoothness terms, falls off the surface; for a learned baseline its training
+decisions and wall time; the evaluation's wall time, workers and the machine's load). One run at a time
+writes ``--out`` (``run.lock``); Ctrl-C exits 130 with every finished episode kept.
+
+``--table`` prints the rows of the given run folders (``row.json``) or rows files as the markdown table;
+with ``--write PAGE`` the rows are merged into ``PAGE``'s rows file (``benchmark_rows.json`` beside it; a
+row replaces the one of the same rung and baseline) and the table of all of them is written below
+``PAGE``'s marker line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from baselines.agents import resolve_model, shipped_agents
+from oripixel_gym.benchmark import HELD_OUT_SEED, RUNGS, Rung, rung
+from oripixel_gym.core.config import SERVO_RANGES
+from oripixel_gym.core.jsonable import jsonable
+from oripixel_gym.run_folder.files import RunFolderError, read_json, write_json_atomic, write_text_atomic
+from oripixel_gym.run_folder.lock import run_locked
+from oripixel_gym.run_folder.options import run_settings
+
+from .rollouts import (
+    EPISODES_FILE,
+    HELD_OUT_ENV,
+    check_env_settings,
+    check_hybrid_model,
+    episode_jobs,
+    episode_key,
+    open_episode_journal,
+    open_loop_calibrations,
+    run_jobs,
+    train_json_beside,
+)
+from .summary import summarize, table_markdown
+
+CONTROLLER_BASELINES = ("open-loop", "scripted")
+ROWS_FILE = "benchmark_rows.json"
+MARKER = "<!-- The table below is written by `oripixel-benchmark --table ROWS --write PAGE`; do not edit it. -->"
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="oripixel-benchmark", description=__doc__.split("\n\n")[0], allow_abbrev=False)
+    p.add_argument("--rung", help=f"the rung: {', '.join(r.name for r in RUNGS)} (or its env id)")
+    p.add_argument("--baseline", help="open-loop, scripted, a model saved by oripixel-train or a shipped agent's name")
+    p.add_argument("--out", help="run folder (running the same command again continues it)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    p.add_argument("--episodes", type=int, help="episodes per object, the first of the held-out set's (default: all "
+                                                "of them; fewer for a quick look: the row says how many)")
+    p.add_argument("--table", nargs="+", metavar="ROWS", help="run folders (row.json) or rows files to tabulate")
+    p.add_argument("--write", metavar="PAGE", help="with --table: merge the rows into PAGE's rows file and write the "
+                                                   "table below PAGE's marker")
+    return p
+
+
+# --- one row ----------------------------------------------------------------------------------------------
+def rung_env(r: Rung) -> dict[str, Any]:
+    """The rung's held-out arguments but the object, laid over every argument the held-out machinery defaults."""
+    from oripixel_gym.envs import goal_default_config
+
+    defaults = goal_default_config()
+    config = {name: value for name, value in r.held_out_env(r.held_out.objects[0]).items() if name != "obj"}
+    return {**{name: defaults[name] for name in HELD_OUT_ENV}, **config}
+
+
+def calibration_env(env: dict[str, Any]) -> dict[str, Any]:
+    """``env`` at its nominal surface for the open-loop calibration: no drawn faults nor servos."""
+    return {**env, "fault_count_range": None, **dict.fromkeys(SERVO_RANGES)}
+
+
+def file_sha256(path: str) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def training_budget(baseline: str, model_path: str) -> dict[str, Any]:
+    """The training decisions and wall time [s] of a learned baseline: a shipped agent's index entry, or the
+    model's own decision count with the wall time at it in its run's monitor (None where there is none)."""
+    agents = shipped_agents()
+    if baseline in agents and not Path(baseline).is_file():
+        entry = agents[baseline]
+        return {"algo": entry["algo"], "decisions": entry["decisions"], "wall_s": entry["wall_s"],
+                "machine": entry["machine"], "agent": baseline}
+    from .hybrid import load_agent
+
+    settings = read_json(train_json_beside(model_path))
+    decisions = int(load_agent(model_path, settings["algo"]).num_timesteps)
+    wall = None
+    for monitor in sorted((train_json_beside(model_path).parent / "monitor").glob("*.monitor.csv")):
+        for line in monitor.read_text().splitlines()[2:]:
+            fields = line.split(",")
+            if len(fields) == 5 and fields[4].isdigit() and int(fields[4]) <= decisions:
+                wall = max(wall or 0.0, float(fields[2]))
+    return {"algo": settings["algo"], "decisions": decisions, "wall_s": wall, "machine": None, "agent": None}
+
+
+def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tuple[Rung, str | None]:
+    """The rung and the model path (None for a hand-written controller) of a run command line, every input
+    checked before any worker starts (a parser error, exit 2, naming the option otherwise)."""
+    if not (args.rung and args.baseline and args.out) or args.write:
+        parser.error("a run needs --rung, --baseline and --out (--write goes with --table)")
+    if args.workers < 1 or (args.episodes is not None and args.episodes < 1):
+        parser.error("--workers and --episodes must be positive integers")
+    try:
+        r = rung(args.rung)
+    except KeyError as exc:
+        parser.error(f"--rung: {exc.args[0]}")
+    if r.held_out.seed != HELD_OUT_SEED:
+        parser.error(f"--rung {r.name}: its held-out seeds start at {r.held_out.seed}, the episode records' at "
+                     f"{HELD_OUT_SEED}")
+    env = rung_env(r)
+    spaces = check_env_settings(list(r.held_out.objects), env, 0)
+    if args.baseline in CONTROLLER_BASELINES:
+        return r, None
+    try:
+        model_path = str(Path(resolve_model(args.baseline)).resolve())
+        check_hybrid_model(model_path, *spaces)
+    except (ValueError, FileNotFoundError, RunFolderError) as exc:
+        parser.error(f"--baseline: {exc}")
+    return r, model_path
+
+
+def run_row(args: argparse.Namespace, r: Rung, model_path: str | None) -> dict[str, Any]:
+    """Run the held-out episodes ``out``'s journal lacks and write the results; returns the row."""
+    out = Path(args.out)
+    controller = "hybrid" if model_path else args.baseline
+    episodes_per_object = args.episodes or r.held_out.episodes
+    settings = {"rung": r.name, "env_id": r.env_id, "baseline": args.baseline, "episodes": episodes_per_object,
+                "model_sha256": file_sha256(model_path) if model_path else None}
+    try:
+        run_settings(out / "run.json", settings, settings)
+    except ValueError as exc:
+        raise RunFolderError(str(exc)) from None
+    env = rung_env(r)
+    objects, episodes = list(r.held_out.objects), range(episodes_per_object)
+    load_before = os.getloadavg()
+    with open_episode_journal(out) as journal:
+        calibrations = (open_loop_calibrations(objects, calibration_env(env)) if controller == "open-loop" else {})
+        jobs = episode_jobs([controller], objects, episodes, journal)
+        start = time.perf_counter()
+        for record in run_jobs(jobs, env, model_path, calibrations, args.workers):
+            journal.append(record)
+        wall = time.perf_counter() - start
+        by_key = {episode_key(record): record for record in journal.records}
+    records = [by_key[(controller, obj, e)] for obj in objects for e in episodes]
+    summary = summarize(records)
+    write_json_atomic(out / "summary.json", jsonable({"summary": summary, "env": env, "calibration": calibrations,
+                                                      "model": model_path}))
+    write_text_atomic(out / "table.md", table_markdown(summary))
+    row = {"rung": r.name, "env_id": r.env_id, "baseline": args.baseline, **summary[controller]["all"],
+        "successes": sum(rec["success"] for rec in records),
+        "training": training_budget(args.baseline, model_path) if model_path else None,
+        "evaluation": {"episodes_run": sum(len(eps) for _, _, eps in jobs), "wall_s": round(wall, 1),
+                       "workers": args.workers, "cpus": os.cpu_count(), "load_before": load_before,
+                       "load_after": os.getloadavg(), "command": " ".join(["oripixel-benchmark", *sys.argv[1:]])}}
+    write_json_atomic(out / "row.json", jsonable(row))
+    return row
+
+
+# --- the table --------------------------------------------------------------------------------------------
+def read_rows(sources: list[str]) -> list[dict[str, Any]]:
+    """The rows of run folders (their ``row.json``), ``row.json`` files and rows files (a JSON list)."""
+    rows = []
+    for source in sources:
+        path = Path(source)
+        path = path / "row.json" if path.is_dir() else path
+        data = read_json(path)
+        rows += data if isinstance(data, list) else [data]
+    return rows
+
+
+def row_order(row: dict[str, Any]) -> tuple:
+    rungs = [r.name for r in RUNGS]
+    baseline = row["baseline"]
+    kind = CONTROLLER_BASELINES.index(baseline) if baseline in CONTROLLER_BASELINES else len(CONTROLLER_BASELINES)
+    return rungs.index(row["rung"]) if row["rung"] in rungs else len(rungs), kind, baseline
+
+
+def _fmt(value: Any, digits: int) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def table(rows: list[dict[str, Any]]) -> str:
+    """The markdown table of ``rows`` (rung order, then open loop, scripted, the learned ones)."""
+    lines = ["| rung | baseline | episodes | success | final error mean / median [mm] | yaw error [deg] "
+             "| time to goal [s] | z std [mm] | roll/pitch std [rad] | off the surface | training decisions "
+             "| training wall [h] | evaluation wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for row in sorted(rows, key=row_order):
+        training = row.get("training") or {}
+        wall = training.get("wall_s")
+        lines.append(
+            f"| {row['rung']} | {row['baseline']} | {row['episodes']} | {row['successes']}/{row['episodes']} "
+            f"({row['success_rate']:.0%}) | {_fmt(row['mean_final_distance_mm'], 1)} / "
+            f"{_fmt(row['median_final_distance_mm'], 1)} | {_fmt(row['mean_final_yaw_error_deg'], 2)} | "
+            f"{_fmt(row['mean_time_to_goal_s'], 2)} | {_fmt(row['mean_z_std_mm'], 2)} | "
+            f"{_fmt(row['mean_tilt_std_rad'], 4)} | {row['left_surface']} | {training.get('decisions', '-')} | "
+            f"{_fmt(None if wall is None else wall / 3600.0, 2)} | {_fmt(row['evaluation']['wall_s'], 0)} |")
+    return "\n".join(lines) + "\n"
+
+
+def write_page(page: Path, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Merge ``rows`` into the rows file beside ``page`` and write their table below the page's marker."""
+    text = page.read_text()
+    if MARKER not in text:
+        raise RunFolderError(f"{page} has no marker line {MARKER!r} to write the table below")
+    stored_path = page.parent / ROWS_FILE
+    stored = read_rows([str(stored_path)]) if stored_path.exists() else []
+    merged = {(row["rung"], row["baseline"]): row for row in [*stored, *rows]}
+    all_rows = sorted(merged.values(), key=row_order)
+    write_json_atomic(stored_path, all_rows)
+    write_text_atomic(page, f"{text.partition(MARKER)[0]}{MARKER}\n\n{table(all_rows)}")
+    return all_rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.table:
+        if args.rung or args.baseline or args.out:
+            parser.error("--table tabulates rows; --rung, --baseline and --out run one")
+        try:
+            rows = read_rows(args.table)
+            if args.write:
+                rows = write_page(Path(args.write), rows)
+        except (RunFolderError, KeyError, TypeError) as exc:
+            print(f"oripixel-benchmark: error: {exc}", file=sys.stderr)
+            return 2
+        print(table(rows), end="")
+        return 0
+    r, model_path = checked_run(parser, args)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    def body() -> None:
+        row = run_row(args, r, model_path)
+        print(table([row]), end="")
+        print(f"{row['evaluation']['episodes_run']} episodes run in {row['evaluation']['wall_s']:.0f} s; "
+              f"{out / 'row.json'}")
+
+    status, _ = run_locked("oripixel-benchmark", out, body, "episode", out / EPISODES_FILE)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
