@@ -19,7 +19,8 @@ command again continues the run, a different rung or baseline is refused, exit 2
 (one line per episode as it ends; a rerun runs only what is missing, heals a line a kill cut short and
 refuses a damaged one naming the file and line, exit 2), ``summary.json`` and ``table.md`` (per object,
 :mod:`baselines.learning.summary`) and ``row.json``: the row (success rate, final position and yaw
-error, time to goal, the smoothness terms, falls off the surface; for a learned baseline its training
+error, time to goal, on a path of waypoints the fraction reached and the tracking error, the smoothness
+terms, falls off the surface; for a learned baseline its training
 decisions and wall time; the evaluation's wall time, workers and the machine's load). One run at a time
 writes ``--out`` (``run.lock``); Ctrl-C exits 130 with every finished episode kept.
 
@@ -206,12 +207,19 @@ def _fmt(value: Any, digits: int) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 
+def path_cell(row: dict[str, Any]) -> str:
+    """The mean fraction of waypoints reached and the mean tracking error of a path rung's row, else -."""
+    if row.get("mean_completion") is None:
+        return "-"
+    return f"{row['mean_completion']:.0%} / {row['mean_tracking_error_mm']:.1f}"
+
+
 def table(rows: list[dict[str, Any]]) -> str:
     """The markdown table of ``rows`` (rung order, then open loop, scripted, the learned ones)."""
     lines = ["| rung | baseline | episodes | success | final error mean / median [mm] | yaw error [deg] "
-             "| time to goal [s] | z std [mm] | roll/pitch std [rad] | off the surface | training decisions "
-             "| training wall [h] | evaluation wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| time to goal [s] | waypoints reached / tracking error [mm] | z std [mm] | roll/pitch std [rad] "
+             "| off the surface | training decisions | training wall [h] | evaluation wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in sorted(rows, key=row_order):
         training = row.get("training") or {}
         wall = training.get("wall_s")
@@ -219,7 +227,7 @@ def table(rows: list[dict[str, Any]]) -> str:
             f"| {row['rung']} | {row['baseline']} | {row['episodes']} | {row['successes']}/{row['episodes']} "
             f"({row['success_rate']:.0%}) | {_fmt(row['mean_final_distance_mm'], 1)} / "
             f"{_fmt(row['median_final_distance_mm'], 1)} | {_fmt(row['mean_final_yaw_error_deg'], 2)} | "
-            f"{_fmt(row['mean_time_to_goal_s'], 2)} | {_fmt(row['mean_z_std_mm'], 2)} | "
+            f"{_fmt(row['mean_time_to_goal_s'], 2)} | {path_cell(row)} | {_fmt(row['mean_z_std_mm'], 2)} | "
             f"{_fmt(row['mean_tilt_std_rad'], 4)} | {row['left_surface']} | {training.get('decisions', '-')} | "
             f"{_fmt(None if wall is None else wall / 3600.0, 2)} | {_fmt(row['evaluation']['wall_s'], 0)} |")
     return "\n".join(lines) + "\n"

@@ -97,7 +97,8 @@ def episode_record(controller: str, obj: str, episode: int, seed: int, result: d
                    trajectory: list[dict[str, np.ndarray]], goal: dict[str, float]) -> dict[str, Any]:
     """One line of ``episodes.jsonl`` from an episode of :func:`~oripixel_gym.core.goal.rollout.run_goal_episode`."""
     info = {**result["reset_info"], **(result["infos"][-1] if result["infos"] else {})}
-    reached = info["distance"] <= goal["success_distance"] and abs(info["yaw_error"]) <= goal["success_yaw"]
+    reached = (info["distance"] <= goal["success_distance"] and abs(info["yaw_error"]) <= goal["success_yaw"]
+               and info.get("final_waypoint", True))
     success = bool(info.get("is_success", False) or (result["stopped"] and reached))
     record = {"controller": controller, "object": obj, "episode": episode, "seed": seed, "success": success,
               "final_distance_mm": info["distance"] * 1e3, "final_yaw_error_deg": math.degrees(abs(info["yaw_error"])),
@@ -110,6 +111,8 @@ def episode_record(controller: str, obj: str, episode: int, seed: int, result: d
               "path_yaw": np.asarray(result["object_yaw"]).round(5).tolist()}
     if trajectory:
         record.update(smoothness(trajectory))
+    if "completion" in info:  # a path of waypoints
+        record.update(completion=info["completion"], tracking_error_mm=info["tracking_error"] * 1e3)
     return record
 
 

@@ -23,6 +23,10 @@ def summarize(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
                "mean_time_to_goal_s": float(np.mean(times)) if times else None,
                "left_surface": int(sum(r["object_left_surface"] for r in rs)),
                "unhealthy": int(sum(not r["healthy"] for r in rs))}
+        for name in ("completion", "tracking_error_mm"):  # on a path of waypoints
+            values = [r[name] for r in rs if name in r]
+            if values:
+                row[f"mean_{name}"] = float(np.mean(values))
         for name in ("z_std_mm", "tilt_std_rad", "max_tilt_rad"):
             values = [r[name] for r in rs if name in r]
             row[f"mean_{name}"] = float(np.mean(values)) if values else None

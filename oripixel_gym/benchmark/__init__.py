@@ -14,10 +14,10 @@ from __future__ import annotations
 
 from gymnasium.envs.registration import register, registry
 
-from . import faulty_modules, precision, prototype, reach
+from . import faulty_modules, precision, prototype, reach, waypoints
 from .rung import HELD_OUT_SEED, HeldOutSet, Rung
 
-RUNGS: tuple[Rung, ...] = (reach.RUNG, precision.RUNG, faulty_modules.RUNG, faulty_modules.HIDDEN_RUNG,
+RUNGS: tuple[Rung, ...] = (reach.RUNG, precision.RUNG, waypoints.RUNG, faulty_modules.RUNG, faulty_modules.HIDDEN_RUNG,
                            prototype.REACH_RUNG, prototype.PRECISION_RUNG)
 
 __all__ = ["HELD_OUT_SEED", "HeldOutSet", "RUNGS", "Rung", "register_rungs", "rung"]

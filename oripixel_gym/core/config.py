@@ -687,6 +687,10 @@ class GoalConfig:
         None, "success: the object within success_distance and success_yaw at every control tick for this long, "
         "across decisions (default: at every tick of one decision period)", unit="s", kind="period", low=1e-3,
         high=600.0, cli=False)
+    waypoints: int | None = setting(
+        None, "the goal is a path of this many waypoints, each drawn from the one before as a single goal is from the "
+        "start; the object's centre passing within success_distance of one makes the next the goal, success is the "
+        "last one's (default: one goal)", kind="optional_int", low=1, high=100, cli=False)
     fault_count_range: tuple[int, int] | None = setting(
         None, "dead modules per episode: a whole number drawn uniformly in [low, high] from the reset seed, then "
         "which modules (simulation only)", kind="range", low=0, high=2500, cli=False)
@@ -711,9 +715,9 @@ class GoalConfig:
                 raise ValueError(f"fault_count_range must be two whole numbers of modules, got "
                                  f"{self.fault_count_range!r}")
             object.__setattr__(self, "fault_count_range", tuple(int(v) for v in self.fault_count_range))
-        for name in ("decision_period", "success_hold"):
+        for name, kind in (("decision_period", float), ("success_hold", float), ("waypoints", int)):
             if getattr(self, name) is not None:
-                meta = {**fields_by_name(GoalConfig)[name].metadata, "kind": float}
+                meta = {**fields_by_name(GoalConfig)[name].metadata, "kind": kind}
                 object.__setattr__(self, name, check_field(name, getattr(self, name), meta))
         if self.fixed_task is not None:
             object.__setattr__(self, "fixed_task", make_task(self.fixed_task).name)

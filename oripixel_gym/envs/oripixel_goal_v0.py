@@ -91,7 +91,10 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     seed: at a distance in ``goal_distance_range`` in a uniformly drawn direction (along the
     task's direction with a translation ``fixed_task``; at the start, turned in the task's sense,
     for ``cw`` / ``ccw``), clipped onto the surface, with yaw ``start_yaw`` plus a draw from
-    ``goal_yaw_range``. Reset options ``goal_xy`` / ``goal_yaw`` set it. With ``fault_count_range``,
+    ``goal_yaw_range``. Reset options ``goal_xy`` / ``goal_yaw`` set it. With ``waypoints`` the goal
+    is a path: that goal is its first waypoint, and each next one is drawn (three more draws) around
+    the one before as the first is around the start, its yaw around the start's; the observation's
+    goal is the waypoint to reach now. With ``fault_count_range``,
     after the context (before the settle and the goal) a number of dead modules in that range is
     drawn, then which ones and, with ``fault_kind="both"``, each one's kind: a ``rest`` module's
     servos hold the rest pose all episode, a ``limp`` one's exert no torque (gain 0, put back at the
@@ -102,7 +105,8 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     Terminated: success (the object within ``success_distance`` of the goal and ``success_yaw``
     of its yaw at every control tick of a whole period, ``info["is_success"]``; with ``success_hold``
     at every tick of the last ``success_hold`` seconds, across periods, ``info["held"]`` the time
-    held so far), the object
+    held so far; on a path of ``waypoints``, at the last one: the object's centre passing within
+    ``success_distance`` of a waypoint at a tick makes the next one the goal), the object
     leaving the surface, or unhealthy physics (``info["healthy"] = False`` and
     ``info["unhealthy_reason"]``); with ``goal_conditioned`` success does not end the episode (as
     Gymnasium-Robotics' envs). Truncated: ``max_time`` seconds of CPG. A step after the end
@@ -119,7 +123,7 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``position_weight`` [100 /m], ``yaw_weight`` [10 /rad], ``tilt_weight`` [0 /rad],
     ``z_weight`` [0 /m], ``success_reward`` [10], ``failure_penalty`` [10], ``goal_conditioned``
     [False], ``amplitude_action`` [False], ``success_hold`` [None s], ``fault_count_range`` [None],
-    ``fault_kind`` ["both"; rest, limp], ``faults_observed`` [False].
+    ``fault_kind`` ["both"; rest, limp], ``faults_observed`` [False], ``waypoints`` [None].
     From ``OriPixel-v0`` (same meaning and defaults): ``settle``, ``obj``, ``start_xy``,
     ``start_yaw``, ``start_noise``, ``control_rate``, ``record_trajectory`` (``info["trajectory"]``:
     object pose and servo targets every physics step of the period, numpy arrays), the context
@@ -136,7 +140,11 @@ class OriPixelGoalEnv(GoalOfTask, SimulatedEnv):
     ``period`` [s], ``params`` (the CPG parameters run), ``residual_fraction``,
     ``inclination_scale``, ``clipped``, ``fallback``, ``direction`` [rad], ``rotation``,
     ``reward_terms``, ``object_xy``, ``object_yaw``, ``goal_xy``, ``goal_yaw``,
-    ``mean_active_modules``, ``context``.
+    ``mean_active_modules``, ``context``; with ``amplitude_action`` also ``amplitude`` (the command's, in
+    [0, 1]), with ``success_hold`` ``held`` [s]; on a path of ``waypoints`` also ``waypoint`` (the goal's
+    index), ``final_waypoint``, ``waypoints_reached``, ``completion`` (their fraction) and
+    ``tracking_error`` [m] (the mean distance of the object's centre at the control ticks from the
+    path's segment to the goal, over the episode so far).
 
     ## Version History
     * v0: initial version.

@@ -111,8 +111,8 @@ def valid_values(name: str, default: Any, meta: dict[str, Any]) -> str:
     bounds = f"[{number(lo)}, {number(hi)}]"
     if kind is bool:
         return "True, False"
-    if kind in (int, float, "period"):
-        return bounds + (" or None" if kind == "period" else "")
+    if kind in (int, float, "period", "optional_int"):
+        return bounds + (" or None" if kind in ("period", "optional_int") else "")
     if kind == "range":
         return ("" if default is not None else "None or ") + f"(low, high), low <= high, within {bounds}"
     if kind == "preset":

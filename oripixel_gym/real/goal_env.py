@@ -85,7 +85,8 @@ class OriPixelRealGoalEnv(GoalOfTask, HardwareEnv):
     ``OriPixelGoal-v0``'s meaning and defaults: ``decision_period``, ``max_time``, ``base_params``,
     ``residual_scale``, ``fixed_task``, ``transition``, ``goal_distance_range``,
     ``goal_yaw_range``, ``success_distance``, ``success_yaw``, the reward weights, ``amplitude_action``,
-    ``success_hold`` and ``goal_conditioned`` (``fault_count_range`` is refused: faults are simulated). From
+    ``success_hold``, ``waypoints`` and ``goal_conditioned`` (``fault_count_range`` is refused: faults are
+    simulated). From
     ``OriPixel-v0``: ``settle``, ``obj``, ``record_trajectory`` (``info["trajectory"]``: the
     streamed poses of the period and the commanded leg angles of every tick), ``rows``, ``cols``,
     ``pitch``, ``friction`` (the observation's context); simulator physics arguments are accepted

@@ -7,7 +7,9 @@ the command into the IK workspace over them and sets it on the schedule
 (:class:`~.task.PeriodMotion`) finds whether it left the surface or succeeded, the reward terms,
 the velocity of the next observation, the episode's end and ``info``. In the goal-conditioned form
 (``goal_conditioned``) the reward is :meth:`~.task.GoalTask.compute_reward` of the observation's own
-achieved and desired goal, and success does not end the episode.
+achieved and desired goal, and success does not end the episode. On a path of ``waypoints`` the
+progress is towards the waypoint that was the goal when the step began, success is the last
+waypoint's, and a waypoint passed in the period makes the next one the goal of the observation.
 
 The envs differ only in their :class:`PeriodRunner`: how a period runs (MuJoCo physics steps,
 :class:`~oripixel_gym.sim.closed_loop.ClosedLoopSurface`, or the hardware's control ticks,
@@ -75,6 +77,7 @@ class GoalEpisode:
         self.start_z = 0.0  # m, the object's height at the episode's start
         self.velocity = np.zeros(3)  # vx, vy [m/s], yaw rate [rad/s] over the last period
         self.held = 0.0  # s the pose has stayed within the success tolerances (with success_hold)
+        self.tracking: list[np.ndarray] = []  # m, the tracking errors of the periods so far (with waypoints)
         self.running = False
 
     def begin(self, context: Context, rng: np.random.Generator, options: dict[str, Any]
@@ -86,7 +89,7 @@ class GoalEpisode:
         self.task.draw_goal(rng, context.start_xy, context.start_yaw, options)
         pos, yaw = self.runner.pose()
         self.context, self.start_z, self.velocity, self.running = context, float(pos[2]), np.zeros(3), True
-        self.held = 0.0
+        self.held, self.tracking = 0.0, []
         return self.observation(), {**self.task.goal_info(pos, yaw), "context": context_info(context), "time": 0.0}
 
     def end(self) -> None:
@@ -127,12 +130,16 @@ class GoalEpisode:
         left = problem is None and object_left_surface(task.surface, period.pos)
         hold = task.config.success_hold
         if hold is None:
-            success = problem is None and not left and task.success(motion)
+            success = problem is None and not left and task.final_waypoint and task.success(motion)
         else:
             self.held = task.held(motion, self.held)
-            success = problem is None and not left and self.held >= hold - 1e-9
+            success = problem is None and not left and task.final_waypoint and self.held >= hold - 1e-9
         terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.start_z, success,
                                   left or problem is not None, problem is not None)
+        if task.path is not None:
+            self.tracking.append(task.tracking_errors(motion))
+            if problem is None and not left and task.pass_waypoint(motion):
+                self.held = 0.0
         self.velocity = motion.velocity()
         goal_conditioned = task.config.goal_conditioned
         terminated = bool((success and not goal_conditioned) or left or problem is not None)
@@ -150,6 +157,11 @@ class GoalEpisode:
             info["amplitude"] = command.amplitude
         if hold is not None:
             info["held"] = self.held
+        if task.path is not None:
+            reached = task.waypoint + bool(success)
+            info.update(waypoint=task.waypoint, final_waypoint=task.final_waypoint, waypoints_reached=reached,
+                        completion=reached / len(task.path),
+                        tracking_error=float(np.concatenate(self.tracking).mean()))
         if period.trajectory is not None:
             info["trajectory"] = period.trajectory
         observation = self.observation()

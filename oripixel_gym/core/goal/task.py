@@ -136,6 +136,9 @@ class GoalTask:
                                                                 len(self.action_names), n_mask)
         self.goal_xy = surface.extent / 2.0
         self.goal_yaw = 0.0
+        self.path: np.ndarray | None = None  # (waypoints, 3): x, y [m], yaw [rad] of each waypoint
+        self.waypoint = 0  # the waypoint that is the goal now
+        self.segment_start = self.goal_xy  # m, where the path's segment to the goal starts
         self.faults = NO_FAULTS
 
     # --- faults ---------------------------------------------------------------------------------------
@@ -157,8 +160,22 @@ class GoalTask:
     def draw_goal(self, rng: np.random.Generator, start_xy: tuple[float, float], start_yaw: float,
                   options: dict[str, Any]) -> None:
         """Set the goal from three draws of ``rng`` (distance, direction, yaw) around the start, or
-        from the reset ``options`` ``goal_xy`` / ``goal_yaw``."""
-        u = rng.random(3)  # always three draws: distance, direction, yaw
+        from the reset ``options`` ``goal_xy`` / ``goal_yaw``; with ``waypoints``, the path: the first
+        waypoint is that goal, each next one three more draws around the one before (the yaw around
+        the start's)."""
+        self.goal_xy, self.goal_yaw = self._drawn_goal(rng.random(3), start_xy, start_yaw)
+        self._options_goal(options)
+        self.waypoint, self.segment_start = 0, np.asarray(start_xy, float)
+        self.path = None
+        if self.config.waypoints is not None:
+            path = [(*self.goal_xy, self.goal_yaw)]
+            for _ in range(self.config.waypoints - 1):
+                xy, yaw = self._drawn_goal(rng.random(3), np.array(path[-1][:2]), start_yaw)
+                path.append((*xy, yaw))
+            self.path = np.array(path)
+
+    def _drawn_goal(self, u: np.ndarray, start_xy: np.ndarray, start_yaw: float) -> tuple[np.ndarray, float]:
+        """The goal of the uniforms ``u`` (distance, direction, yaw) around ``start_xy`` [m], ``start_yaw`` [rad]."""
         g = self.config
         distance = g.goal_distance_range[0] + u[0] * (g.goal_distance_range[1] - g.goal_distance_range[0])
         yaw_offset = g.goal_yaw_range[0] + u[2] * (g.goal_yaw_range[1] - g.goal_yaw_range[0])
@@ -169,8 +186,10 @@ class GoalTask:
         elif task is not None:
             angle = math.atan2(task.direction[1], task.direction[0])
         goal = np.asarray(start_xy) + distance * np.array([math.cos(angle), math.sin(angle)])
-        self.goal_xy = np.clip(goal, 0.0, self.surface.extent)
-        self.goal_yaw = wrap_angle(start_yaw + yaw_offset)
+        return np.clip(goal, 0.0, self.surface.extent), wrap_angle(start_yaw + yaw_offset)
+
+    def _options_goal(self, options: dict[str, Any]) -> None:
+        """The reset ``options`` ``goal_xy`` / ``goal_yaw`` over the drawn goal."""
         if "goal_xy" in options:
             self.goal_xy = np.array(validate_start_xy(options["goal_xy"], self.surface, "goal_xy"))
         if "goal_yaw" in options:
@@ -178,6 +197,32 @@ class GoalTask:
             if not math.isfinite(value):
                 raise ValueError(f"goal_yaw must be a finite angle in rad, got {options['goal_yaw']!r}")
             self.goal_yaw = wrap_angle(value)
+
+    # --- the path of waypoints ---------------------------------------------------------------------------
+    @property
+    def final_waypoint(self) -> bool:
+        """True if the goal is the last waypoint (or the only goal)."""
+        return self.path is None or self.waypoint == len(self.path) - 1
+
+    def pass_waypoint(self, motion: PeriodMotion) -> bool:
+        """Make the next waypoint the goal if the object's centre came within ``success_distance`` of this one
+        at a tick of the period (not the last one: that is the success test's); whether it did."""
+        if self.final_waypoint:
+            return False
+        if not (np.hypot(*(motion.tick_xy - self.goal_xy).T) <= self.config.success_distance).any():
+            return False
+        self.segment_start = self.goal_xy
+        self.waypoint += 1
+        self.goal_xy, self.goal_yaw = self.path[self.waypoint, :2].copy(), float(self.path[self.waypoint, 2])
+        return True
+
+    def tracking_errors(self, motion: PeriodMotion) -> np.ndarray:
+        """Distance [m] of the object's centre at each tick of the period (and its end) from the path's segment
+        to the goal (from the waypoint before, or the start)."""
+        a, b, points = self.segment_start, self.goal_xy, motion.tick_xy[1:]
+        length2 = float(np.dot(b - a, b - a))
+        t = np.clip((points - a) @ (b - a) / length2, 0.0, 1.0) if length2 > 0.0 else np.zeros(len(points))
+        return np.hypot(*(points - (a + t[:, None] * (b - a))).T)
 
     def errors(self, xy: np.ndarray, yaw: float) -> tuple[float, float]:
         """Distance [m] to the goal and yaw error [rad] (goal - object, wrapped)."""
