@@ -64,3 +64,9 @@ def test_a_shipped_agent_by_name_gets_its_training_budget_and_the_table_goes_int
     assert run("--table", str(tmp_path / "scripted.json"), "--write", str(page)) == 0
     assert [r["successes"] for r in json.loads((tmp_path / benchmark.ROWS_FILE).read_text())] == [1, row["successes"]]
 
+
+
+def test_a_table_of_a_folder_without_its_row_is_refused_by_name(tmp_path, capsys):
+    (tmp_path / "unfinished").mkdir()
+    assert run("--table", str(tmp_path / "unfinished")) == 2
+    assert f"no file {tmp_path / 'unfinished' / 'row.json'}" in capsys.readouterr().err

@@ -191,6 +191,8 @@ def read_rows(sources: list[str]) -> list[dict[str, Any]]:
     for source in sources:
         path = Path(source)
         path = path / "row.json" if path.is_dir() else path
+        if not path.is_file():
+            raise RunFolderError(f"no file {path} (a run folder whose run has not ended?)")
         data = read_json(path)
         rows += data if isinstance(data, list) else [data]
     return rows
