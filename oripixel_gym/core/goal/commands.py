@@ -233,7 +233,7 @@ class CommandSchedule:
         if self.feasible(tilted(0.0), n_steps):
             lo = self._bisect(tilted, n_steps)
             return tilted(lo), CommandFit(0.0, lo, "inclination")
-        return CPGCommand(base, plan, rest=True), CommandFit(0.0, 0.0, "rest")
+        return CPGCommand(base, plan, rest=True, amplitude=amplitude), CommandFit(0.0, 0.0, "rest")
 
     def _bisect(self, command_at: Callable[[float], CPGCommand], n_steps: int) -> float:
         """The largest x in [0, 1] found in :data:`N_BISECTION` halvings with ``command_at(x)`` feasible
