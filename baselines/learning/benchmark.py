@@ -48,6 +48,7 @@ from oripixel_gym.run_folder.files import RunFolderError, read_json, write_json_
 from oripixel_gym.run_folder.lock import run_locked
 from oripixel_gym.run_folder.options import run_settings
 
+from .env_settings import DEFAULT_RUNG
 from .rollouts import (
     EPISODES_FILE,
     HELD_OUT_ENV,
@@ -101,13 +102,14 @@ def file_sha256(path: str) -> str:
 
 
 def training_budget(baseline: str, model_path: str) -> dict[str, Any]:
-    """The training decisions and wall time [s] of a learned baseline: a shipped agent's index entry, or the
-    model's own decision count with the wall time at it in its run's monitor (None where there is none)."""
+    """The rung a learned baseline was trained on, its training decisions and wall time [s]: a shipped agent's
+    index entry, or the model's ``train.json`` (a run from before ``--rung``: reach) and its own decision count
+    with the wall time at it in its run's monitor (None where there is none)."""
     agents = shipped_agents()
     if baseline in agents and not Path(baseline).is_file():
         entry = agents[baseline]
-        return {"algo": entry["algo"], "decisions": entry["decisions"], "wall_s": entry["wall_s"],
-                "machine": entry["machine"], "agent": baseline}
+        return {"algo": entry["algo"], "rung": entry["rung"], "decisions": entry["decisions"],
+                "wall_s": entry["wall_s"], "machine": entry["machine"], "agent": baseline}
     from .hybrid import load_agent
 
     settings = read_json(train_json_beside(model_path))
@@ -118,7 +120,8 @@ def training_budget(baseline: str, model_path: str) -> dict[str, Any]:
             fields = line.split(",")
             if len(fields) == 5 and fields[4].isdigit() and int(fields[4]) <= decisions:
                 wall = max(wall or 0.0, float(fields[2]))
-    return {"algo": settings["algo"], "decisions": decisions, "wall_s": wall, "machine": None, "agent": None}
+    return {"algo": settings["algo"], "rung": settings.get("rung", DEFAULT_RUNG), "decisions": decisions,
+            "wall_s": wall, "machine": None, "agent": None}
 
 
 def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tuple[Rung, str | None]:

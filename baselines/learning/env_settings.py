@@ -1,5 +1,6 @@
-"""The goal env setting the hybrid agent is trained and evaluated on (the benchmark's first rung,
-``OriPixelReach-v0``), and ``NAME=VALUE`` parsing (``--env``, ``--set``)."""
+"""The goal env settings the hybrid agent is trained on: by default the benchmark's first rung
+(``OriPixelReach-v0``, :data:`TRAINING_ENV`), or any rung's benchmark setting (:func:`training_env`,
+``oripixel-train --rung``); and ``NAME=VALUE`` parsing (``--env``, ``--set``)."""
 
 from __future__ import annotations
 
@@ -7,13 +8,25 @@ import argparse
 import json
 from typing import Any
 
-from oripixel_gym.benchmark import reach
+from oripixel_gym.benchmark import RUNGS, reach
 
 # The training distribution: the benchmark's first rung, OriPixelReach-v0 (oripixel_gym.benchmark.reach): a
 # 250 x 250 mm, 200 g box (not a Table II object), its footprint scaled by 0.6-1.4 per axis and its mass drawn in
 # 0.1-0.4 kg; friction, start and goal as the rung draws them.
 TRAINING_BOX = reach.TRAINING_BOX
 TRAINING_ENV: dict[str, Any] = reach.default_config()
+DEFAULT_RUNG = reach.RUNG.name
+RUNG_NAMES = tuple(r.name for r in RUNGS)
+
+
+def training_env(rung_name: str = DEFAULT_RUNG) -> dict[str, Any]:
+    """The ``OriPixelGoal-v0`` arguments of the rung named ``rung_name`` (one of :data:`RUNG_NAMES`): its
+    benchmark setting, ``default_config()`` (a fresh dict; ``reach``'s is :data:`TRAINING_ENV`);
+    ``ValueError`` naming the rungs otherwise."""
+    for r in RUNGS:
+        if r.name == rung_name:
+            return r.default_config()
+    raise ValueError(f"--rung {rung_name!r} is not a rung; the rungs are {', '.join(RUNG_NAMES)}")
 
 
 def parse_assignment(text: str, option: str) -> tuple[str, Any]:

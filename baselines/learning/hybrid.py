@@ -6,13 +6,20 @@ published set, plus the direction of travel and a rotation command). This module
 learning half:
 
 * :class:`ResidualPrior` (residual RL): the policy's action corrects a hand-written controller
-  (:class:`baselines.learning.controllers.ScriptedController`): ``direction = prior + direction_gain * a``
-  (wrapped onto [-1, 1]), ``rotation = clip(prior + rotation_gain * a)``, the CPG residuals are the
+  (:class:`baselines.learning.controllers.ScriptedController`, made for the env's goal settings by
+  :meth:`~baselines.learning.controllers.ScriptedController.for_goal`): ``direction = prior +
+  direction_gain * a`` (wrapped onto [-1, 1]), ``rotation = clip(prior + rotation_gain * a)``, with
+  ``amplitude_action`` also ``amplitude = clip(prior + amplitude_gain * a)``; the CPG residuals are the
   policy's own. With ``prior="none"`` the policy drives the env's action directly.
 * :class:`ScaledObservation`: the observation divided by fixed scales (no running statistics, so a
   policy runs unchanged on the hardware twin, ``OriPixelRealGoal-v0``).
 * :func:`make_hybrid_env` builds one wrapped env; :func:`make_agent` the SAC or PPO learner (its
   hyperparameters are data: :mod:`baselines.learning.hyperparams`).
+
+The action and observation sizes are the wrapped env's: 10 action entries, or 11 with
+``amplitude_action`` (a rung such as ``OriPixelPrecision-v0``); 16 observation entries, or 16 plus one
+per module with ``faults_observed`` (``OriPixelFaultyModules-v0``: 41 on 5 x 5), whose dead-module mask
+is already in [0, 1] and is not scaled. The goal-conditioned Dict form (``...Dict-v0``) is not taken.
 
 The same wrappers are applied at evaluation (``oripixel-evaluate-goal``) and on the hardware, so
 a saved SB3 model plus its ``train.json`` (the prior, gains and env arguments) is the whole agent.
@@ -29,9 +36,10 @@ import numpy as np
 from gymnasium import spaces
 
 import oripixel_gym  # noqa: F401  (registers the envs)
+from oripixel_gym.core.config import GoalConfig
 from oripixel_gym.core.goal.task import OBSERVATION_NAMES
 
-from .controllers import DIRECTION, ROTATION, ScriptedController
+from .controllers import ACTION_SIZE, DIRECTION, ROTATION, ScriptedController
 
 ALGORITHMS = ("sac", "ppo")
 PRIORS = ("scripted", "none")
@@ -42,6 +50,16 @@ OBSERVATION_SCALES = {"goal_dx": 0.1, "goal_dy": 0.1, "yaw_error_sin": 1.0, "yaw
 OBSERVATION_SCALE = np.array([OBSERVATION_SCALES[name] for name in OBSERVATION_NAMES], np.float32)
 
 
+def observation_scale(size: int) -> np.ndarray:
+    """The divisors of an observation of ``size`` entries: :data:`OBSERVATION_SCALE` for the first 16
+    (:data:`~oripixel_gym.core.goal.task.OBSERVATION_NAMES`), 1 for the rest (the dead-module mask of
+    ``faults_observed``, in [0, 1]); ``ValueError`` for fewer than 16."""
+    if size < len(OBSERVATION_SCALE):
+        raise ValueError(f"a goal env observation has at least {len(OBSERVATION_SCALE)} entries "
+                         f"({', '.join(OBSERVATION_NAMES)}), got {size}")
+    return np.concatenate([OBSERVATION_SCALE, np.ones(size - len(OBSERVATION_SCALE), np.float32)])
+
+
 @dataclass(frozen=True)
 class HybridConfig:
     """How the learned policy is combined with the CPG (stored in ``train.json``)."""
@@ -49,11 +67,12 @@ class HybridConfig:
     prior: str = "scripted"  # "scripted" (residual RL on ScriptedController) or "none" (the policy acts alone)
     direction_gain: float = 0.25  # policy's +-1 turns the prior's heading by +-0.25 pi rad
     rotation_gain: float = 0.5  # policy's +-1 shifts the prior's rotation command by +-0.5
+    amplitude_gain: float = 0.5  # policy's +-1 shifts the prior's amplitude entry by +-0.5 (amplitude_action only)
 
     def __post_init__(self):
         if self.prior not in PRIORS:
             raise ValueError(f"prior must be one of {PRIORS}, got {self.prior!r}")
-        for name in ("direction_gain", "rotation_gain"):
+        for name in ("direction_gain", "rotation_gain", "amplitude_gain"):
             value = getattr(self, name)
             if not (np.isfinite(value) and 0.0 <= value <= 2.0):
                 raise ValueError(f"{name} = {value!r} is outside its valid range [0, 2]")
@@ -64,39 +83,61 @@ class HybridConfig:
 
 def combine_actions(prior_action: np.ndarray, policy_action: np.ndarray, config: HybridConfig) -> np.ndarray:
     """The env's action: the policy's CPG residuals, the prior's heading turned by ``direction_gain``
-    times the policy's (wrapped onto [-1, 1]) and its rotation shifted by ``rotation_gain`` times the policy's."""
+    times the policy's (wrapped onto [-1, 1]), its rotation shifted by ``rotation_gain`` times the policy's
+    and, with the amplitude entry (11 entries), its amplitude shifted by ``amplitude_gain`` times the
+    policy's (clipped onto [-1, 1]); ``ValueError`` if the two actions differ in size."""
     a = np.clip(np.asarray(policy_action, np.float32), -1.0, 1.0)
     out = np.asarray(prior_action, np.float32).copy()
+    if a.shape != out.shape or len(out) not in (ACTION_SIZE, ACTION_SIZE + 1):
+        raise ValueError(f"the policy's action has shape {a.shape} and the prior's {out.shape}: both must be "
+                         f"({ACTION_SIZE},), or ({ACTION_SIZE + 1},) with the amplitude entry")
     out[:DIRECTION] = a[:DIRECTION]
     out[DIRECTION] = (out[DIRECTION] + config.direction_gain * a[DIRECTION] + 1.0) % 2.0 - 1.0
     out[ROTATION] = np.clip(out[ROTATION] + config.rotation_gain * a[ROTATION], -1.0, 1.0)
+    if len(out) > ACTION_SIZE:
+        out[ACTION_SIZE] = np.clip(out[ACTION_SIZE] + config.amplitude_gain * a[ACTION_SIZE], -1.0, 1.0)
     return out
 
 
 def scale_observation(obs: np.ndarray) -> np.ndarray:
-    """A goal-env observation divided by :data:`OBSERVATION_SCALE` (float32)."""
-    return (np.asarray(obs, np.float32) / OBSERVATION_SCALE).astype(np.float32)
+    """A goal-env observation divided by :func:`observation_scale` of its size (float32)."""
+    obs = np.asarray(obs, np.float32)
+    return (obs / observation_scale(obs.shape[-1])).astype(np.float32)
+
+
+def prior_for(env: gym.Env) -> ScriptedController:
+    """The prior of ``env``: :meth:`ScriptedController.for_goal` of its goal settings (``goal_config``; an env
+    without them gets the plain controller)."""
+    goal = getattr(env.unwrapped, "goal_config", None)
+    return ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
 
 
 class ScaledObservation(gym.ObservationWrapper):
-    """The observation divided by :data:`OBSERVATION_SCALE` (every entry of order 1)."""
+    """The observation divided by :func:`observation_scale` (every entry of order 1); ``ValueError`` for an
+    observation that is not a flat ``Box`` (the goal-conditioned Dict form)."""
 
     def __init__(self, env: gym.Env):
         super().__init__(env)
-        low, high = env.observation_space.low / OBSERVATION_SCALE, env.observation_space.high / OBSERVATION_SCALE
-        self.observation_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        space = env.observation_space
+        if not isinstance(space, spaces.Box) or len(space.shape) != 1:
+            raise ValueError(f"the hybrid agent takes a goal env's flat Box observation, not {space} (use a rung's "
+                             f"own env id, not its goal-conditioned ...Dict-v0 form: goal_conditioned=False)")
+        scale = observation_scale(space.shape[0])
+        self.observation_space = spaces.Box((space.low / scale).astype(np.float32),
+                                            (space.high / scale).astype(np.float32), dtype=np.float32)
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
         return scale_observation(observation)
 
 
 class ResidualPrior(gym.Wrapper):
-    """The policy's action as a correction of :class:`ScriptedController`'s action on the raw observation."""
+    """The policy's action as a correction of the prior's action on the raw observation; the prior is
+    :func:`prior_for` the env unless given."""
 
     def __init__(self, env: gym.Env, config: HybridConfig, prior: ScriptedController | None = None):
         super().__init__(env)
         self.config = config
-        self.prior = prior or ScriptedController()
+        self.prior = prior or prior_for(env)
         self._obs: np.ndarray | None = None
 
     def reset(self, **kwargs):
@@ -120,11 +161,12 @@ class ResidualPrior(gym.Wrapper):
 class HybridPolicy:
     """A trained agent as ``policy(obs) -> action`` on the raw observation and action of
     ``OriPixelGoal-v0`` / ``OriPixelRealGoal-v0`` (what :func:`wrap_hybrid` does around the env,
-    done around the model instead); deterministic."""
+    done around the model instead); deterministic. ``goal``: the env's goal settings, which make the
+    prior (:meth:`ScriptedController.for_goal`; None: the plain controller, an env without the amplitude entry)."""
 
-    def __init__(self, model, config: HybridConfig):
+    def __init__(self, model, config: HybridConfig, goal: GoalConfig | None = None):
         self.model, self.config = model, config
-        self.prior = ScriptedController()
+        self.prior = ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         action, _ = self.model.predict(scale_observation(obs), deterministic=True)

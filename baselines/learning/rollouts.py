@@ -129,7 +129,8 @@ def make_controller(controller: str, model_path: str | None, calibration: dict[s
                     goal: GoalConfig | None = None) -> GoalController | HybridPolicy:
     """One of :data:`CONTROLLERS`: the open-loop one runs on ``calibration``, the hybrid one is the model at
     ``model_path`` with the settings of its ``train.json``; ``goal``: the env's goal settings (with
-    ``amplitude_action`` the scripted and open-loop controllers use the amplitude entry)."""
+    ``amplitude_action`` the scripted and open-loop controllers and the hybrid agent's prior use the amplitude
+    entry)."""
     if controller == "scripted":
         return ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
     if controller == "open-loop":
@@ -137,7 +138,7 @@ def make_controller(controller: str, model_path: str | None, calibration: dict[s
                                   max(1, int(min(max_time / decision_period, 10_000))),
                                   amplitude=goal is not None and goal.amplitude_action)
     settings = json.loads(train_json_beside(model_path).read_text())
-    return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]))
+    return HybridPolicy(load_agent(model_path, settings["algo"]), HybridConfig(**settings["hybrid"]), goal)
 
 
 def open_loop_calibrations(objects: list[str], env_overrides: dict[str, Any]) -> dict[str, dict[str, float]]:

@@ -1,7 +1,7 @@
 """``oripixel-train``: train the hybrid agent (SAC or PPO over the CPG of ``OriPixelGoal-v0``).
 
     oripixel-train --out runs/hybrid [--algo sac] [--timesteps 100000] [--n-envs N] [--vec native|subproc|ray]
-                   [--address auto] [--seed 0]
+                   [--address auto] [--seed 0] [--rung reach]
                    [--prior scripted|none] [--env NAME=VALUE ...] [--hyperparams FILE] [--set NAME=VALUE ...]
                    [--checkpoint-every 5000] [--resume]
 
@@ -18,9 +18,17 @@ every ``--checkpoint-every`` decisions, the SAC replay buffer with the newest on
 ``learning_curve.png`` / ``.csv`` at the end. The files a resume reads are written atomically and
 fsync'd, and one process at a time writes a run folder (``run.lock``: a second one exits with status 2).
 
-``--resume`` continues from the newest checkpoint that loads, with the stored settings: an option may be
-repeated but not changed, except ``--timesteps``, ``--n-envs``, ``--vec``, ``--checkpoint-every`` and
-``--no-progress``.
+``--rung NAME`` trains on a rung of the benchmark (:data:`oripixel_gym.benchmark.RUNGS`, by name:
+``reach``, the default, ``precision``, ``waypoints``, ``faulty-modules``, ...): its benchmark setting,
+the ``default_config()`` of its registered env id, is the training distribution, and the hybrid agent
+takes its action and observation sizes and its prior from that env (:mod:`baselines.learning.hybrid`:
+the amplitude entry of ``precision``, the dead-module mask of ``faulty-modules``). The rung is stored in
+``train.json``; ``oripixel-benchmark --rung NAME --baseline RUN/final.zip`` scores the model on its
+held-out set.
+
+``--resume`` continues from the newest checkpoint that loads, with the stored settings (the rung
+included; a run from before ``--rung`` is ``reach``'s): an option may be repeated but not changed,
+except ``--timesteps``, ``--n-envs``, ``--vec``, ``--checkpoint-every`` and ``--no-progress``.
 A damaged checkpoint (or, with SAC, one whose replay buffer is damaged or missing) is set aside as
 ``<name>.damaged`` and the one before it used, said on stderr. The run keeps only what the model kept:
 episodes that ended after that checkpoint leave ``monitor/`` and ``progress.csv``. The resumed envs are
@@ -35,7 +43,8 @@ between physics steps does not) or in Ray actors on the cluster at ``--address``
 ``--backend ray``, :mod:`oripixel_gym.run_folder.cluster`, given anew on each resume); all three give the
 same envs the same calls. ``--env`` passes any
 ``OriPixelGoal-v0`` argument (JSON values: ``--env obj='"ii"'``, ``--env friction_range='[0.3, 0.7]'``);
-they are laid over :data:`TRAINING_ENV`, the training distribution (docs/learning.md#the-training-distribution).
+they are laid over the rung's setting (``reach``'s is ``baselines.learning.env_settings.TRAINING_ENV``,
+the training distribution: docs/learning.md#the-training-distribution).
 """
 
 from __future__ import annotations
@@ -64,13 +73,13 @@ from oripixel_gym.run_folder.lock import RunLock, RunLockedError
 from oripixel_gym.run_folder.options import argument_parser, conflicts_message, given_options, option_conflicts
 from oripixel_gym.run_folder.workers import end_with_parent
 
-from .env_settings import TRAINING_ENV, parse_assignment, parse_env_argument
+from .env_settings import DEFAULT_RUNG, RUNG_NAMES, parse_assignment, parse_env_argument, training_env
 from .hybrid import ALGORITHMS, PRIORS, HybridConfig, load_agent, make_agent, make_hybrid_env
 from .hyperparams import default_hyperparams, default_path, effective_hyperparams
 
 CHECKPOINT_PREFIX = "hybrid"
 CHECKPOINT_RE = re.compile(rf"{CHECKPOINT_PREFIX}_(\d+)_steps\.zip$")
-HYBRID_OPTIONS = ("prior", "direction_gain", "rotation_gain")
+HYBRID_OPTIONS = ("prior", "direction_gain", "rotation_gain", "amplitude_gain")
 # Settings that may differ on --resume (how, not what, is run).
 EXECUTION_OPTIONS = ("timesteps", "n_envs", "vec", "checkpoint_every", "progress")
 MONITOR_FIELDS = ("r", "l", "t", "is_success", "decisions")
@@ -92,14 +101,19 @@ def build_parser() -> argparse.ArgumentParser:
                                      "started here by 'ray start', else a private instance")
     p.add_argument("--seed", type=int, default=0, help=f"seed of the learner in [0, {SEED_LIMIT}); env i is seeded "
                                                        "seed + i (default: 0)")
+    p.add_argument("--rung", choices=RUNG_NAMES, default=DEFAULT_RUNG,
+                   help=f"the benchmark rung whose setting is the training distribution (default: {DEFAULT_RUNG})")
     p.add_argument("--prior", choices=PRIORS, default="scripted",
                    help="scripted: the policy corrects ScriptedController (residual RL); none: it acts alone")
     p.add_argument("--direction-gain", type=float, default=HybridConfig.direction_gain,
                    help="heading correction [pi rad] per unit of policy action (prior scripted)")
     p.add_argument("--rotation-gain", type=float, default=HybridConfig.rotation_gain,
                    help="rotation-command correction per unit of policy action (prior scripted)")
+    p.add_argument("--amplitude-gain", type=float, default=HybridConfig.amplitude_gain,
+                   help="amplitude-entry correction per unit of policy action (prior scripted, a rung with the "
+                        "amplitude entry)")
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
-                   help="an OriPixelGoal-v0 argument over the training distribution (repeatable)")
+                   help="an OriPixelGoal-v0 argument over the rung's setting (repeatable)")
     p.add_argument("--hyperparams", metavar="FILE",
                    help="YAML file of SB3 hyperparameters replacing the algorithm's shipped one "
                         "(baselines/learning/hyperparams/<algo>.yaml; a key left out takes SB3's default)")
@@ -136,9 +150,10 @@ def new_run_settings(args: argparse.Namespace) -> dict[str, Any]:
     them, so a bad env argument or a hyperparameter SB3 refuses fails here, named (``ValueError``)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    settings = {"algo": args.algo, "seed": args.seed,
-                "hybrid": HybridConfig(args.prior, args.direction_gain, args.rotation_gain).to_dict(),
-                "env": {**TRAINING_ENV, **dict(args.env)},
+    settings = {"algo": args.algo, "seed": args.seed, "rung": args.rung,
+                "hybrid": HybridConfig(args.prior, args.direction_gain, args.rotation_gain,
+                                       args.amplitude_gain).to_dict(),
+                "env": {**training_env(args.rung), **dict(args.env)},
                 "hyperparams": effective_hyperparams(args.algo, args.hyperparams, args.sets),
                 **{name: getattr(args, name) for name in EXECUTION_OPTIONS}}
     env = make_hybrid_env(settings["env"], settings["hybrid"])
@@ -157,7 +172,7 @@ def new_run_settings(args: argparse.Namespace) -> dict[str, Any]:
 def resume_conflicts(stored: dict[str, Any], given: dict[str, Any]) -> list[str]:
     """The options ``given`` (parsed values, by destination) that would change what the run in
     ``train.json`` ``stored`` learns, each as ``--name VALUE (the run has STORED)``."""
-    conflicts = option_conflicts({k: given[k] for k in ("algo", "seed") if k in given}, stored)
+    conflicts = option_conflicts({k: given[k] for k in ("algo", "seed", "rung") if k in given}, stored)
     conflicts += option_conflicts({k: given[k] for k in HYBRID_OPTIONS if k in given}, stored["hybrid"])
     for name, value in given.get("env", []):
         if name not in stored["env"] or jsonable(value) != stored["env"][name]:
@@ -185,6 +200,8 @@ def resumed_settings(out: Path, given: dict[str, Any]) -> dict[str, Any]:
     if missing:
         raise RunFolderError(f"{path}: not the train.json of an oripixel-train run (no {', '.join(missing)})")
     stored.setdefault("hyperparams", default_hyperparams(stored["algo"]))  # a run from before they were stored
+    stored.setdefault("rung", DEFAULT_RUNG)  # a run from before --rung trained on reach's setting
+    stored["hybrid"] = HybridConfig(**stored["hybrid"]).to_dict()  # a gain added since takes its default
     conflicts = resume_conflicts(stored, given)
     if conflicts:
         raise ValueError(conflicts_message(out, conflicts))
