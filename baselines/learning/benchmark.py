@@ -5,6 +5,8 @@ the table of docs/benchmark.md.
     oripixel-benchmark --rung reach --baseline runs/hybrid/final.zip --out runs/bench/reach-ppo
     oripixel-benchmark --rung reach --baseline NAME --out runs/bench/reach-NAME        # a shipped agent
     oripixel-benchmark --table runs/bench/*/ [--write docs/benchmark.md]
+    oripixel-benchmark --rung reach --baseline scripted --minari oripixel/reach/scripted-v0 --out DATASETS
+                       (--episodes N [--seed 0] | --object i [--episodes N]) [--workers N]
 
 ``--rung``: a rung of :data:`oripixel_gym.benchmark.RUNGS` (its name or env id). ``--baseline``:
 ``open-loop``, ``scripted`` (the controllers of :mod:`baselines.learning.controllers`, extended to the
@@ -24,6 +26,14 @@ terms, falls off the surface; for a learned baseline its training
 decisions and wall time; the evaluation's wall time, workers and the machine's load). One run at a time
 writes ``--out`` (``run.lock``); Ctrl-C exits 130 with every finished episode kept.
 
+``--minari DATASET_ID`` records the baseline's episodes as a Minari dataset for offline RL instead
+(:mod:`baselines.learning.minari_export`, the ``minari`` extra): ``--episodes N`` episodes of the rung's own
+setting (its registered env, the training distribution) reset with seeds ``--seed`` (default 0) on, or
+with ``--object OBJ`` the rung's held-out episodes of that Table II object (all of them, or the first
+``--episodes``); the dataset goes below ``--out`` (default: ``$MINARI_DATASETS_PATH``; one of them must name
+a folder), as ``<folder>/<DATASET_ID>/``, with the env's spec, so that ``minari.load_dataset(DATASET_ID)
+.recover_environment()`` builds the env it ran on. An existing dataset is never overwritten (exit 2).
+
 ``--table`` prints the rows of the given run folders (``row.json``) or rows files as the markdown table;
 with ``--write PAGE`` the rows are merged into ``PAGE``'s rows file (``benchmark_rows.json`` beside it; a
 row replaces the one of the same rung and baseline) and the table of all of them is written below
@@ -39,6 +49,8 @@ import sys
 import time
 from pathlib import Path
 from typing import Any
+
+import gymnasium as gym
 
 from baselines.agents import resolve_model, shipped_agents
 from oripixel_gym.benchmark import HELD_OUT_SEED, RUNGS, Rung, rung
@@ -72,10 +84,16 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="oripixel-benchmark", description=__doc__.split("\n\n")[0], allow_abbrev=False)
     p.add_argument("--rung", help=f"the rung: {', '.join(r.name for r in RUNGS)} (or its env id)")
     p.add_argument("--baseline", help="open-loop, scripted, a model saved by oripixel-train or a shipped agent's name")
-    p.add_argument("--out", help="run folder (running the same command again continues it)")
+    p.add_argument("--out", help="run folder (running the same command again continues it); with --minari the "
+                                 "datasets folder (default: $MINARI_DATASETS_PATH)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
     p.add_argument("--episodes", type=int, help="episodes per object, the first of the held-out set's (default: all "
                                                 "of them; fewer for a quick look: the row says how many)")
+    p.add_argument("--minari", metavar="DATASET_ID", help="record the episodes as the Minari dataset of this id "
+                                                         "((namespace/)name-v<version>) below --out")
+    p.add_argument("--seed", type=int,
+                   help="with --minari: the first reset seed of the rung's own setting (default: 0)")
+    p.add_argument("--object", help="with --minari: record the held-out episodes of this Table II object instead")
     p.add_argument("--table", nargs="+", metavar="ROWS", help="run folders (row.json) or rows files to tabulate")
     p.add_argument("--write", metavar="PAGE", help="with --table: merge the rows into PAGE's rows file and write the "
                                                    "table below PAGE's marker")
@@ -138,16 +156,78 @@ def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tu
     if r.held_out.seed != HELD_OUT_SEED:
         parser.error(f"--rung {r.name}: its held-out seeds start at {r.held_out.seed}, the episode records' at "
                      f"{HELD_OUT_SEED}")
-    env = rung_env(r)
-    spaces = check_env_settings(list(r.held_out.objects), env, 0)
-    if args.baseline in CONTROLLER_BASELINES:
-        return r, None
+    if args.seed is not None or args.object:
+        parser.error("--seed and --object go with --minari")
+    spaces = check_env_settings(list(r.held_out.objects), rung_env(r), 0)
+    return r, checked_model(parser, args.baseline, spaces)
+
+
+def checked_model(parser: argparse.ArgumentParser, baseline: str, spaces: tuple) -> str | None:
+    """The model path of a learned ``baseline`` checked against the env's (observation, action) ``spaces``
+    (None for a hand-written controller); a parser error naming ``--baseline`` otherwise."""
+    if baseline in CONTROLLER_BASELINES:
+        return None
     try:
-        model_path = str(Path(resolve_model(args.baseline)).resolve())
+        model_path = str(Path(resolve_model(baseline)).resolve())
         check_hybrid_model(model_path, *spaces)
     except (ValueError, FileNotFoundError, RunFolderError) as exc:
         parser.error(f"--baseline: {exc}")
-    return r, model_path
+    return model_path
+
+
+def checked_export(parser: argparse.ArgumentParser,
+                   args: argparse.Namespace) -> tuple[Rung, str | None, str, list[int]]:
+    """The rung, the model path, the datasets folder and the reset seeds of a ``--minari`` command line, every
+    input checked before any episode runs (a parser error, exit 2, naming the option otherwise)."""
+    from . import minari_export
+
+    if not (args.rung and args.baseline) or args.table or args.write:
+        parser.error("--minari needs --rung and --baseline (and goes without --table and --write)")
+    datasets = args.out or os.environ.get(minari_export.DATASETS_PATH_VARIABLE)
+    if not datasets:
+        parser.error(f"--minari writes below the folder --out names, or ${minari_export.DATASETS_PATH_VARIABLE}: "
+                     f"name one")
+    if args.workers < 1:
+        parser.error("--workers must be a positive integer")
+    try:
+        minari_export.import_minari()
+        minari_export.check_dataset_id(args.minari, datasets)
+        r = rung(args.rung)
+        episodes = args.episodes or (r.held_out.episodes if args.object else None)
+        if episodes is None:
+            raise ValueError("--minari needs --episodes N (the rung's own setting) or --object OBJ (its held-out "
+                             "episodes)")
+        seeds = minari_export.export_seeds(r, episodes, 0 if args.seed is None else args.seed, args.object)
+        if args.object and args.seed is not None:
+            raise ValueError("--seed goes without --object: the held-out episodes have their own seeds")
+    except KeyError as exc:
+        parser.error(f"--rung: {exc.args[0]}")
+    except (ImportError, ValueError) as exc:
+        parser.error(str(exc))
+    env = gym.make(r.env_id, **minari_export.export_env(r, args.object))
+    try:
+        env.reset(seed=seeds[0])
+        spaces = env.observation_space, env.action_space
+    finally:
+        env.close()
+    return r, checked_model(parser, args.baseline, spaces), datasets, seeds
+
+
+def export(args: argparse.Namespace, r: Rung, model_path: str | None, datasets: str, seeds: list[int]) -> int:
+    """Record the episodes of a checked ``--minari`` command line as its dataset; the exit status (130 on a
+    Ctrl-C, nothing written)."""
+    from .minari_export import export_dataset
+
+    start = time.perf_counter()
+    try:
+        dataset = export_dataset(args.minari, datasets, r, "hybrid" if model_path else args.baseline, model_path,
+                                 seeds, args.object, args.workers, baseline=args.baseline)
+    except KeyboardInterrupt:
+        print("oripixel-benchmark: interrupted: no dataset written", file=sys.stderr)
+        return 130
+    print(f"{dataset.total_episodes} episodes, {dataset.total_steps} decisions in "
+          f"{time.perf_counter() - start:.0f} s: Minari dataset {args.minari} in {Path(datasets) / args.minari}")
+    return 0
 
 
 def run_row(args: argparse.Namespace, r: Rung, model_path: str | None) -> dict[str, Any]:
@@ -255,6 +335,8 @@ def write_page(page: Path, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.minari:
+        return export(args, *checked_export(parser, args))
     if args.table:
         if args.rung or args.baseline or args.out:
             parser.error("--table tabulates rows; --rung, --baseline and --out run one")
