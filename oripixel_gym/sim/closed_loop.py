@@ -55,7 +55,7 @@ class ClosedLoopSurface:
         self.start_pos = np.zeros(3)  # m, the object's centre at the episode's start
         self.settle_problem: str | None = None
         self.rest_modules = np.empty(0, int)  # dead modules holding the rest pose
-        self.dead = np.zeros(sim.layout.n_modules, bool)
+        self.alive = np.ones(sim.layout.n_modules, bool)  # modules not dead
 
     def ticks_for(self, period: float) -> int:
         """Whole control ticks closest to ``period`` [s] (at least one)."""
@@ -70,7 +70,7 @@ class ClosedLoopSurface:
         self.settle_problem = settle_problem
         self.frames = None
         self.rest_modules = np.array(faults.rest, int)
-        self.dead = faults.mask(self.sim.layout.n_modules) > 0.0
+        self.alive = faults.mask(self.sim.layout.n_modules) == 0.0
 
     def pose(self) -> tuple[np.ndarray, float]:
         """The object's centre (3,) [m] and yaw [rad] from the pose sensors."""
@@ -98,7 +98,7 @@ class ClosedLoopSurface:
             yaw = yaw_of(quat)
             tick_pos[tick], tick_yaw[tick] = centre, yaw
             controls, roles = targets.module_targets(first, last, centre[:2], yaw)
-            active[tick] = (roles != REST) & ~self.dead
+            np.logical_and(roles != REST, self.alive, out=active[tick])
             if len(self.rest_modules):
                 controls[:, self.rest_modules] = C.SETTLE_LEG_ANGLE
             controls = controls.reshape(last - first, -1)

@@ -118,7 +118,7 @@ class ResponseSteps:
     def run(self, angles: np.ndarray, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """From ``angles`` (M, 3) [rad] under ``targets`` (n, M, 3) [rad]: the angles after the steps (M, 3) and
         the lead angles (n, M, 3) [rad] of each step."""
-        u = np.clip(targets, *C.SERVO_CTRL_RANGE)
+        u = np.minimum(np.maximum(targets, C.SERVO_CTRL_RANGE[0]), C.SERVO_CTRL_RANGE[1])  # np.clip's, cheaper
         lead = np.empty(u.shape)
         for k in range(len(u)):
             angles = angles @ self.a + u[k] @ self.b + self.c

@@ -34,7 +34,7 @@ from ..controller import REST, CPGController, SurfaceLayout, module_targets
 from ..cpg import CPGParams, cpg_height_inclination, group_phases
 from ..kinematics import canfield_ik
 from ..objects import SurfaceObject
-from ..tasks import MotionPlan, Task, TranslationPlan, TwistPlan
+from ..tasks import NO_ROLE, MotionPlan, Task, TranslationPlan, TwistPlan
 
 TWO_PI = 2.0 * math.pi
 N_BISECTION = 8  # halvings of the residual (and of the inclination) when a command leaves the workspace
@@ -79,6 +79,106 @@ class CommandFit:
         return self.residual_fraction < 1.0 or self.fallback is not None
 
 
+class RoleAssignment:
+    """``plan.assign_roles`` of the modules of ``layout`` for the object's centre, bit for bit, at a fraction of
+    its cost per control tick.
+
+    A plan that does not look at the centre (:class:`~oripixel_gym.core.tasks.TranslationPlan`, a
+    :class:`~oripixel_gym.core.tasks.TwistPlan` without rotation) is asked once, any plan but a twisting one at
+    every call. A twisting plan's rule (every module the role of its group nearest in angle to its push, no
+    tangent inside ``dead_band``, at rest below ``min_drive``) is computed here from the plan's constants in a
+    few array operations, and the plan's own :meth:`~oripixel_gym.core.tasks.TwistPlan.assign_roles` decides
+    instead wherever a module lies within :data:`ROLE_ROUNDING` of a decision (its distance from the centre
+    at ``dead_band``, its push's length at ``min_drive``, the gaps to its two nearest roles equal): both
+    computations agree to rounding errors far below that. After such a computation it keeps how far the
+    centre may move before any role can change (:meth:`_free_move`); a centre that moved less has the same
+    roles.
+    """
+
+    def __init__(self, plan: MotionPlan, layout: SurfaceLayout):
+        self.plan, self.layout = plan, layout
+        self._fixed: np.ndarray | None = None  # the roles of a plan that does not look at the centre
+        self._twist: tuple | None = None  # a twisting plan's constants, made at the first call
+        self._xy = (math.nan, math.nan)  # m, the centre of the last computation
+        self._roles = np.empty(0, int)
+        self._free = 0.0  # m
+
+    def __call__(self, centre_xy: np.ndarray) -> np.ndarray:
+        """Role index (M,) of every module (``NO_ROLE``: at rest) for the object at ``centre_xy`` [m] (do not
+        modify)."""
+        plan = self.plan
+        if self._fixed is not None:
+            return self._fixed
+        if math.hypot(centre_xy[0] - self._xy[0], centre_xy[1] - self._xy[1]) < self._free:
+            return self._roles
+        if type(plan) is TranslationPlan or (type(plan) is TwistPlan and plan.rotation == 0.0):
+            self._fixed = plan.assign_roles(self.layout.grid_index, self.layout.module_xy, centre_xy)
+            return self._fixed
+        if type(plan) is not TwistPlan:
+            return plan.assign_roles(self.layout.grid_index, self.layout.module_xy, centre_xy)
+        if self._twist is None:
+            self._twist = self._twist_constants()
+        z, push, role_angles, other_group, has_role = self._twist
+        r = z - complex(centre_xy[0], centre_xy[1])
+        dist = np.abs(r)
+        turn = plan.rotation / np.maximum(dist, 1e-12)
+        turn[dist < plan.dead_band] = 0.0
+        d = push + r * 1j * turn
+        length = np.abs(d)
+        off = np.abs(np.arctan2(d.imag, d.real)[:, None] - role_angles)
+        gap = np.minimum(off, TWO_PI - off) + other_group
+        drive = length >= plan.min_drive
+        separation = np.full(len(z), math.inf)
+        if len(role_angles) > 1:
+            nearest = np.partition(gap, 1, axis=1)
+            separation = nearest[:, 1] - nearest[:, 0]
+        sure = ((np.abs(dist - plan.dead_band) > ROLE_ROUNDING) & (np.abs(length - plan.min_drive) > ROLE_ROUNDING)
+                & ((separation > ROLE_ROUNDING) | ~drive))
+        self._xy = (float(centre_xy[0]), float(centre_xy[1]))
+        if np.count_nonzero(sure) < len(sure):
+            self._roles, self._free = plan.assign_roles(self.layout.grid_index, self.layout.module_xy, centre_xy), 0.0
+        else:
+            self._roles = np.where(drive & has_role, gap.argmin(axis=1), NO_ROLE)
+            self._free = self._free_move(dist, length, drive, separation)
+        return self._roles
+
+    def _free_move(self, dist: np.ndarray, length: np.ndarray, drive: np.ndarray, separation: np.ndarray) -> float:
+        """How far [m] the centre may move while every module keeps its role, from each module's distance to the
+        centre (M,) [m], its push's length (M,), whether it drives (M,) and the separation (M,) [rad] of the gaps
+        to its two nearest roles (all more than :data:`ROLE_ROUNDING` from a decision).
+
+        With the centre moved by m, a module at distance r stays on its side of ``dead_band`` while m < |r -
+        dead_band|. Outside it the direction to the centre turns by beta <= asin(m / r), the unit tangent moves
+        by 2 sin(beta / 2) and the push by e <= |rotation| 2 sin(beta / 2) (inside, the push is fixed). Whether
+        the module drives holds while e < ||d| - min_drive|; the push's direction turns by at most asin(e / |d|)
+        and each gap to a role by no more, so the nearest role holds while that is below half the separation:
+        e < |d| sin(separation / 2). Every margin is cut by :data:`ROLE_ROUNDING`.
+        """
+        plan = self.plan
+        margin = np.abs(length - plan.min_drive) - ROLE_ROUNDING
+        margin = np.where(drive, np.minimum(margin, length * np.sin(np.minimum(separation - ROLE_ROUNDING, math.pi) / 2.0)),
+                          margin)
+        beta = 2.0 * np.arcsin(np.minimum(margin / (2.0 * abs(plan.rotation)), 1.0))
+        move = np.where(dist >= plan.dead_band, dist * np.sin(np.minimum(beta, math.pi / 2.0)), math.inf)
+        least = float(np.minimum(move, np.abs(dist - plan.dead_band) - ROLE_ROUNDING).min())
+        return least if least > 0.0 else 0.0
+
+    def _twist_constants(self) -> tuple:
+        """The modules' centres as complex numbers [m], the translation part of every push (complex), the role
+        angles [rad], a penalty [rad] (M, n_roles) that puts every role of another group than the module's
+        behind its own group's (0 for its group's, 4 pi for the others) and whether its group has a role (M,)."""
+        plan, layout = self.plan, self.layout
+        z = layout.module_xy[:, 0] + 1j * layout.module_xy[:, 1]
+        share = 1.0 - abs(plan.rotation)
+        push = complex(share * math.cos(plan.direction), share * math.sin(plan.direction))
+        groups = layout.grid_index.sum(axis=1) % 2
+        same = np.array([role.group for role in plan.roles])[None, :] == groups[:, None]
+        return z, push, np.asarray(plan.role_angles, float), np.where(same, 0.0, 4.0 * math.pi), same.any(axis=1)
+
+
+ROLE_ROUNDING = 1e-9  # m, rad and push lengths: far above the rounding errors of either computation
+
+
 class Segment:
     """One command running from step ``anchor_step`` (steps of ``dt`` [s]) at CPG phase ``anchor_phase`` [rad]."""
 
@@ -90,6 +190,9 @@ class Segment:
         self._group_phase = group_phases(command.params, roles) + self.anchor_phase
         self._azimuth = np.array([r.azimuth for r in roles])
         self._last_targets: tuple[int, int, np.ndarray] | None = None  # the workspace check's, for the period
+        self.roles = RoleAssignment(command.plan, controller.layout)
+        # the last activation and plan roles asked for, and the module roles made of them
+        self._module_roles: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def phase(self, k: int) -> float:
         """Group-0 phase [rad] (not wrapped) at step ``k``."""
@@ -117,8 +220,11 @@ class Segment:
         n_modules = self.controller.layout.n_modules
         if self.command.rest:
             return np.full((len(targets), n_modules, 3), C.SETTLE_LEG_ANGLE), np.full(n_modules, REST)
-        roles = self.controller.module_roles(centre_xy, yaw)
-        return module_targets(targets, roles), roles
+        active, plan_roles = self.controller.activation(centre_xy, yaw), self.roles(centre_xy)
+        last = self._module_roles
+        if last is None or last[0] is not active or last[1] is not plan_roles:  # either one computed anew
+            last = self._module_roles = (active, plan_roles, np.where(active, plan_roles, REST))
+        return module_targets(targets, last[2]), last[2]
 
 
 def hold_last_finite(x: np.ndarray) -> np.ndarray:
