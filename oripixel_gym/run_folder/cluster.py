@@ -18,7 +18,8 @@ optimiser's evaluations) is run by a *job pool*, :func:`job_pool`, used as a con
 The backends (``--backend``, :data:`BACKENDS`):
 
 - ``local`` (default): a :class:`~oripixel_gym.run_folder.workers.WorkerPool` of ``workers`` processes;
-- ``ray``: a :class:`RayPool`, each job a Ray task of 1 CPU, on the cluster at ``address``
+- ``ray``: a :class:`RayPool`, each job a Ray task of 1 CPU spread over the nodes (Ray's ``"SPREAD"``
+  strategy: a job is CPU-bound, so a free CPU on another node beats a busy one here), on the cluster at ``address``
   (``--address``): ``"local"`` starts a private Ray instance of ``workers`` CPUs on this machine and
   shuts it down afterwards; ``"auto"`` (the cluster this machine is a node of), ``"HOST:PORT"`` (the
   head node's GCS port, 6379 unless ``ray start --port`` said otherwise) or ``"ray://HOST:10001"`` (Ray
@@ -146,7 +147,7 @@ class RayPool:
     def __init__(self, workers: int, address: str | None = None):
         self._connection = RayConnection(address, workers)
         self._ray = self._connection.ray
-        self._task = self._ray.remote(num_cpus=1)(_run)
+        self._task = self._ray.remote(num_cpus=1, scheduling_strategy="SPREAD")(_run)
         self._refs: dict[Future, Any] = {}  # the Ray task of each future not finished
 
     def submit(self, fn: Callable, /, *args: Any, **kwargs: Any) -> Future:
