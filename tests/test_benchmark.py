@@ -79,6 +79,7 @@ def test_docs_benchmark_maps_every_rung_id():
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "benchmark.md").read_text()
     missing = [env_id for r in RUNGS for env_id in r.env_ids if f"`{env_id}` |" not in text]
+    missing += [env_id for r in RUNGS for env_id in r.real_env_ids if f"`{env_id}`" not in text]
     assert not missing, f"docs/benchmark.md's ladder lacks {missing}"
 
 
@@ -102,3 +103,37 @@ def test_the_prototype_preset_lays_the_xl320_and_its_spreads_over_any_rung():
         assert info["healthy"]
     assert not np.array_equal(drawn[0], drawn[1])  # each episode its own gains, per servo
     env.close()
+
+
+def test_reach_precision_and_waypoints_run_on_the_hardware_path_under_their_goal_settings():
+    from oripixel_gym.core.config import GOAL_SETTINGS
+    from oripixel_gym.virtual.replay import running_virtual_robot
+
+    registered = {env_id for env_id in gym.registry if env_id.startswith("OriPixelReal")}
+    real_ids = {env_id for r in RUNGS for env_id in r.real_env_ids}
+    assert real_ids == {f"OriPixelReal{task}{form}-v0" for task in ("Reach", "Precision", "Waypoints")
+                        for form in ("", "Dict")} and real_ids <= registered
+    for r in RUNGS:
+        for env_id in r.real_env_ids:
+            spec = gym.spec(env_id)
+            assert spec.entry_point == "oripixel_gym.real.goal_env:OriPixelRealGoalEnv"
+            goal = {k: v for k, v in r.default_config().items() if k in GOAL_SETTINGS}
+            assert spec.kwargs == {**goal, **({"goal_conditioned": True} if "Dict" in env_id else {})}
+            assert spec.max_episode_steps == r.max_episode_steps
+            assert rung(env_id) is r
+    assert rung("faulty-modules").real_env_ids == () == rung("reach-prototype").real_env_ids
+
+    small = dict(rows=3, cols=3, obj="ii", settle=0.3)
+    with running_virtual_robot(start_xy=(0.12, 0.12), **small) as (_, path, pose_url):
+        env = gym.make("OriPixelRealPrecisionDict-v0", port=path, pose_source=pose_url, **small)
+        try:
+            assert env.action_space.shape == (11,) and set(env.observation_space) == {
+                "observation", "achieved_goal", "desired_goal"}
+            obs, _ = env.reset(seed=3)
+            stand_still = np.zeros(11, np.float32)
+            stand_still[10] = -1.0  # the amplitude entry: the surface holds the rest pose
+            obs, reward, terminated, truncated, info = env.step(stand_still)
+        finally:
+            env.close()
+    assert info["amplitude"] == 0.0 and "held" in info and not terminated
+    assert reward == env.unwrapped.task.compute_reward(obs["achieved_goal"], obs["desired_goal"], info)

@@ -66,7 +66,7 @@ def test_the_readme_maps_every_env_and_command():
     """The benchmark's rungs are mapped in docs/benchmark.md instead (tests/test_benchmark.py), which the README links."""
     script_modules = {value.split(":")[0] for value in docs_reference.console_scripts().values()}
     tools = [module for module in docs_reference.tool_modules() if module not in script_modules]
-    rungs = {env_id for r in RUNGS for env_id in r.env_ids}
+    rungs = {env_id for r in RUNGS for env_id in r.env_ids + r.real_env_ids}
     text = README.read_text()
     envs = [env_id for env_id in env_ids() if env_id not in rungs]
     missing = [name for name in [*envs, *console_scripts(), *tools] if f"| `{name}` |" not in text]

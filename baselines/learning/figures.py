@@ -79,8 +79,8 @@ def write_video(path: Path, model_path: str, obj: str, seed: int, env_overrides:
     """An mp4 of one hybrid episode (one frame per decision, played at real time)."""
     import imageio.v2 as imageio
 
-    policy = make_controller("hybrid", model_path, None, 0.0)
     env = gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, render_mode="rgb_array"))
+    policy = make_controller("hybrid", model_path, None, 0.0, goal=env.unwrapped.goal_config)
     frames = []
     obs, _ = env.reset(seed=seed)
     frames.append(env.render())

@@ -27,6 +27,7 @@ def virtual_comparison(model_path: str, obj: str, episode: int, env_overrides: d
     kwargs = held_out_env_kwargs(obj, env_overrides)
     probe = gym.make("OriPixelGoal-v0", **kwargs)
     _, info = probe.reset(seed=seed)
+    goal_config = probe.unwrapped.goal_config
     probe.close()
     context = info["context"]
     fixed = {**{k: v for k, v in kwargs.items() if k not in CONTEXT_RANGES}, "friction": context["friction"],
@@ -34,8 +35,8 @@ def virtual_comparison(model_path: str, obj: str, episode: int, env_overrides: d
     goal = {"goal_xy": tuple(info["goal_xy"]), "goal_yaw": info["goal_yaw"]}
     period = fixed["decision_period"]
     start = time.perf_counter()
-    both = sim_and_virtual_episode(make_controller("hybrid", model_path, None, period), seed, fixed, goal,
-                                   max_steps=int(round(fixed["max_time"] / period)))
+    policy = make_controller("hybrid", model_path, None, period, goal=goal_config)
+    both = sim_and_virtual_episode(policy, seed, fixed, goal, max_steps=int(round(fixed["max_time"] / period)))
     wall = time.perf_counter() - start
     summary = {"object": obj, "episode": episode, "seed": seed, "goal_xy": goal["goal_xy"],
                "goal_yaw": goal["goal_yaw"], "friction": context["friction"], "wall_s": wall}

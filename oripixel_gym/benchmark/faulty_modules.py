@@ -14,6 +14,9 @@ Why it is hard: the paper's CPG drives every module under the object the same wa
 under its footprint drags (a stuck plate) or drops (a limp one) one corner of the push and the object
 turns and drifts off the commanded direction; the scripted controller re-aims every decision but does
 not know which modules to avoid.
+
+Not on the hardware path: the dead modules are drawn in simulation; on the prototype a dead module is a
+real one, and ``OriPixelRealReach-v0`` runs reach's task over it.
 """
 
 from __future__ import annotations

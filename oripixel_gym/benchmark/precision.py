@@ -16,6 +16,9 @@ stopping is not instant (from full amplitude the object coasts a few millimetres
 back to the rest pose), so a controller has to slow down in time and stop on the goal, with yaw and
 position coupled in every push. The scripted controller (``ScriptedController.for_goal``) slows down in
 proportion to the error and stands still once within half the tolerances.
+
+On the prototype: ``OriPixelRealPrecision-v0`` (and ``...Dict-v0``), the goal settings above on the
+hardware path; the hold is measured at the 20 Hz control ticks there.
 """
 
 from __future__ import annotations
@@ -38,4 +41,5 @@ def default_config() -> dict[str, Any]:
             "success_hold": 1.0, "amplitude_action": True}
 
 
-RUNG = Rung("precision", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT)
+RUNG = Rung("precision", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT,
+            on_hardware=True)

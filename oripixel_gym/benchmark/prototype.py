@@ -16,6 +16,9 @@ Why it is hard: the CPG's phase relations between the modules' legs are what wal
 per-servo latencies of tens of milliseconds and gains that differ by tens of percent distort them
 differently every episode, while the policy sees only the object's motion; the torque limit saturates
 the servos under load.
+
+On the prototype itself the actuation is the real one: ``OriPixelRealReach-v0`` and
+``OriPixelRealPrecision-v0`` are these tasks there.
 """
 
 from __future__ import annotations

@@ -15,6 +15,9 @@ scripted controller, which heads for the goal and turns in proportion to the yaw
 gets there, and whether it generalises to objects it never saw (iv). ``reward_threshold`` is not
 set: the dense return scales with the drawn goal distance, so no return says "solved"; the success
 rate on the held-out set does.
+
+On the prototype: ``OriPixelRealReach-v0`` (and ``OriPixelRealReachDict-v0``), the goal settings above
+on the hardware path; the object's size, mass and friction are then the real ones (``obj``, ``friction``).
 """
 
 from __future__ import annotations
@@ -45,4 +48,5 @@ def default_config() -> dict[str, Any]:
     }
 
 
-RUNG = Rung("reach", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT)
+RUNG = Rung("reach", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT,
+            on_hardware=True)

@@ -7,9 +7,11 @@ import inspect
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from ..core.config import GOAL_SETTINGS
 from ..core.objects import OBJECTS
 
 GOAL_ENTRY_POINT = "oripixel_gym.envs.oripixel_goal_v0:OriPixelGoalEnv"
+REAL_GOAL_ENTRY_POINT = "oripixel_gym.real.goal_env:OriPixelRealGoalEnv"
 HELD_OUT_SEED = 10_000  # training resets are seeded from small numbers; none reaches this range
 
 
@@ -53,6 +55,13 @@ class Rung:
     paragraph of the rung module's docstring. Every rung is also registered in Gymnasium-Robotics'
     goal-conditioned form as :attr:`dict_env_id` (``goal_conditioned=True``: Dict observation,
     ``compute_reward``, success does not end the episode), for relabelling learners (HER).
+
+    ``on_hardware``: the task makes physical sense on the prototype, so the rung is also registered on
+    the hardware path (``OriPixelRealGoal-v0``) as :attr:`real_env_ids` (``OriPixelRealReach-v0`` and
+    ``OriPixelRealReachDict-v0``) with the goal settings of its setting only (decision period, episode
+    length, goal draw, tolerances, action entries, waypoints): the physics, the object's draws and the
+    start are the prototype's, the object on it is the ``obj`` argument, ``port`` and ``pose_source``
+    are the user's.
     """
 
     name: str
@@ -63,6 +72,7 @@ class Rung:
     reward_threshold: float | None
     held_out: HeldOutSet
     entry_point: str = GOAL_ENTRY_POINT
+    on_hardware: bool = False
 
     @property
     def dict_env_id(self) -> str:
@@ -72,14 +82,31 @@ class Rung:
 
     @property
     def env_ids(self) -> tuple[str, ...]:
-        """The ids registered for this rung: its own and its goal-conditioned form's."""
+        """The simulated ids registered for this rung: its own and its goal-conditioned form's."""
         return self.env_id, self.dict_env_id
 
+    @property
+    def real_env_ids(self) -> tuple[str, ...]:
+        """The hardware ids of the rung (``on_hardware``; none otherwise): its own and its goal-conditioned
+        form's, ``OriPixel...`` as ``OriPixelReal...``."""
+        if not self.on_hardware:
+            return ()
+        return tuple(env_id.replace("OriPixel", "OriPixelReal", 1) for env_id in self.env_ids)
+
+    def entry_point_of(self, env_id: str) -> str:
+        """The entry point registered for ``env_id`` (one of :attr:`env_ids` or :attr:`real_env_ids`)."""
+        return REAL_GOAL_ENTRY_POINT if env_id in self.real_env_ids else self.entry_point
+
     def config_of(self, env_id: str) -> dict[str, Any]:
-        """The keyword arguments registered for ``env_id`` (one of :attr:`env_ids`)."""
-        if env_id not in self.env_ids:
-            raise KeyError(f"{env_id!r} is not an id of rung {self.name} ({', '.join(self.env_ids)})")
-        return {**self.default_config(), **({"goal_conditioned": True} if env_id == self.dict_env_id else {})}
+        """The keyword arguments registered for ``env_id`` (one of :attr:`env_ids` or :attr:`real_env_ids`)."""
+        ids = self.env_ids + self.real_env_ids
+        if env_id not in ids:
+            raise KeyError(f"{env_id!r} is not an id of rung {self.name} ({', '.join(ids)})")
+        config = self.default_config()
+        if env_id in self.real_env_ids:
+            config = {name: value for name, value in config.items() if name in GOAL_SETTINGS}
+        goal_conditioned = env_id in (self.dict_env_id, *self.real_env_ids[1:])
+        return {**config, **({"goal_conditioned": True} if goal_conditioned else {})}
 
     def held_out_env(self, obj: str) -> dict[str, Any]:
         """The keyword arguments of object ``obj``'s held-out episodes (over the rung's)."""

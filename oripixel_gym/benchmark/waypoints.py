@@ -16,6 +16,9 @@ Why it is hard: over a long path the failures of a single reach add up (five goa
 reach has one), near the edges the footprint covers fewer modules and the object must not leave the
 surface, and a controller that sees only the next waypoint cannot plan the turn towards the one
 after it.
+
+On the prototype: ``OriPixelRealWaypoints-v0`` (and ``...Dict-v0``), the goal settings above on the
+hardware path.
 """
 
 from __future__ import annotations
@@ -39,4 +42,5 @@ def default_config() -> dict[str, Any]:
             "max_time": MAX_TIME}
 
 
-RUNG = Rung("waypoints", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT)
+RUNG = Rung("waypoints", ENV_ID, summary_of(__doc__), default_config, MAX_EPISODE_STEPS, REWARD_THRESHOLD, HELD_OUT,
+            on_hardware=True)
