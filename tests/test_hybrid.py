@@ -325,8 +325,15 @@ def test_hybrid_policy_is_the_wrapped_env_around_the_model():
 
 
 def test_virtual_comparison_runs_one_held_out_episode_in_both(tmp_path, monkeypatch):
-    monkeypatch.setattr(virtual_comparison, "make_controller", lambda *args: ScriptedController().act)
+    goals = []
+
+    def make_controller(*args, goal=None):
+        goals.append(goal)
+        return ScriptedController().act
+
+    monkeypatch.setattr(virtual_comparison, "make_controller", make_controller)
     summary = virtual_comparison.virtual_comparison("unused.zip", "ii", 1, {"max_time": 0.5, "settle": 0.2}, tmp_path)
+    assert len(goals) == 1 and goals[0].max_time == 0.5  # the agent gets the env's goal settings
     assert summary["seed"] == rollouts.episode_seed("ii", 1) == 11001
     sim, virtual = summary["sim"], summary["virtual"]
     assert sim["decisions"] == virtual["decisions"] == 2
