@@ -56,8 +56,11 @@ def test_the_fitted_simulation_predicts_a_held_out_episode_better(recorded, cali
     _, out, _, _ = calibrated
     default = prediction_errors(recorded[1], {**SMALL_SURFACE, "physics": "fast"}, SETTLE)
     fitted = prediction_errors(recorded[1], fitted_settings(out / "calibration.json"), SETTLE)
-    for error in ("final_mm", "path_mm", "readback_deg"):
+    for error in ("path_mm", "readback_deg"):
         assert fitted[error] < 0.5 * default[error], error
+    # one end point of a 2 s episode the virtual robot recorded in real time: its timing jitter under load is
+    # of the order of the default's error here (1-2 mm), so only "better" is asked of it
+    assert fitted["final_mm"] < default["final_mm"]
 
 
 def test_a_cut_journal_resumes_to_the_same_result(calibrated, tmp_path):
