@@ -93,6 +93,11 @@ class Rung:
             return ()
         return tuple(env_id.replace("OriPixel", "OriPixelReal", 1) for env_id in self.env_ids)
 
+    @property
+    def real_dict_env_id(self) -> str | None:
+        """The hardware id of the goal-conditioned form (None without ``on_hardware``)."""
+        return self.real_env_ids[1] if self.on_hardware else None
+
     def entry_point_of(self, env_id: str) -> str:
         """The entry point registered for ``env_id`` (one of :attr:`env_ids` or :attr:`real_env_ids`)."""
         return REAL_GOAL_ENTRY_POINT if env_id in self.real_env_ids else self.entry_point
@@ -105,7 +110,7 @@ class Rung:
         config = self.default_config()
         if env_id in self.real_env_ids:
             config = {name: value for name, value in config.items() if name in GOAL_SETTINGS}
-        goal_conditioned = env_id in (self.dict_env_id, *self.real_env_ids[1:])
+        goal_conditioned = env_id in (self.dict_env_id, self.real_dict_env_id)
         return {**config, **({"goal_conditioned": True} if goal_conditioned else {})}
 
     def held_out_env(self, obj: str) -> dict[str, Any]:
