@@ -32,7 +32,11 @@ def test_a_row_is_the_rungs_held_out_episodes_and_a_rerun_runs_none(tmp_path, ca
 
 @pytest.mark.parametrize("argv, named", [(["--rung", "flying", "--baseline", "scripted"], "no rung 'flying'"),
                                          (["--rung", "reach", "--baseline", "nobody"], "no shipped agent of that name"),
-                                         (["--rung", "reach"], "a run needs --rung, --baseline and --out")])
+                                         (["--rung", "reach"], "a run needs --rung, --baseline and --out"),
+                                         (["--rung", "reach", "--baseline", "scripted", "--backend", "local",
+                                           "--address", "auto"], "--address is only used by the ray backend"),
+                                         (["--rung", "reach", "--baseline", "scripted", "--backend", "dask"],
+                                          "invalid choice: 'dask'")])
 def test_bad_inputs_are_refused_by_name(tmp_path, capsys, argv, named):
     with pytest.raises(SystemExit) as exit_:
         run(*argv, *(["--out", str(tmp_path / "x")] if "--baseline" in argv else []))

@@ -1,10 +1,11 @@
 """The ray backend on a two-node Ray cluster (a head and one more node on this machine, 1 CPU each) gives
-what the local backend gives: a sweep's rows, the fidelity gate's trials, the held-out episodes (the
+what the local backend gives: a sweep's rows, the fidelity gates' trials, the held-out episodes (the
 hybrid model sent to the nodes) and a PPO run's training (--vec ray against --vec subproc); the job pool
 runs a job on each node at once and cancels one not finished; a Ctrl-C of a sweep on the cluster exits
 130 with its finished trials kept; the cluster the commands connect to is left running."""
 
 import json
+import shutil
 import os
 import signal
 import subprocess
@@ -174,3 +175,50 @@ def test_ppo_on_ray_actors_learns_what_it_learns_on_subprocess_workers(cluster, 
     assert weights["ray"].keys() == weights["subproc"].keys()
     assert all(torch.equal(weights["ray"][k], weights["subproc"][k]) for k in weights["subproc"])
     assert not ray.is_initialized()
+
+
+def test_the_reduced_models_gate_on_the_cluster_gives_the_local_trials_and_episodes(cluster, tmp_path):
+    from oripixel_gym.experiments import reduced_gate
+
+    check = ["--random", "1", "--episodes", "1", "--duration", "0.3", "--grid", "3", "--objects", "ii"]
+    journals = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        out = tmp_path / backend
+        assert reduced_gate.main(["--out", str(out), *check, *options]) == 0
+        journals[backend] = [sorted((json.dumps({k: v for k, v in row.items() if k not in ("cpu_s", "wall_s")}, sort_keys=True)
+                                     for row in read_journal(out / name, key)))
+                             for name, key in ((reduced_gate.TRIALS_FILE, reduced_gate.trial_key),
+                                               (reduced_gate.EPISODES_FILE, reduced_gate.episode_key))]
+    assert [len(rows) for rows in journals["local"]] == [12, 2]  # 5 published sets + 1 random, 2 models; 1 episode each
+    assert journals["ray"] == journals["local"]
+
+
+def test_a_validation_curve_on_the_cluster_gives_the_local_episodes(cluster, tmp_path):
+    from baselines.learning import train, validation_curve
+
+    run = tmp_path / "run"
+    assert train.main(["--out", str(run), *TRAINING, "--timesteps", "64", "--checkpoint-every", "32"]) == 0
+    small = ["--checkpoints", "2", "--episodes", "1", "--objects", "ii", "--env", "max_time=1.0", "--env",
+             "settle=0.2", "--env", f"rows={SMALL_SURFACE['rows']}", "--env", f"cols={SMALL_SURFACE['cols']}"]
+    episodes = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        shutil.rmtree(run / validation_curve.VALIDATION_FOLDER, ignore_errors=True)
+        assert validation_curve.main(["--run", str(run), *small, *options]) == 0
+        lines = (run / validation_curve.VALIDATION_FOLDER / "episodes.jsonl").read_text().splitlines()
+        episodes[backend] = sorted(lines)
+    assert len(episodes["local"]) == 3  # two checkpoints and the scripted controller, one episode each
+    assert episodes["ray"] == episodes["local"]
+
+
+def test_a_prototype_fit_on_the_cluster_finds_the_local_fit(cluster, tmp_path):
+    from oripixel_gym.experiments import prototype_fit
+
+    fit = ["--fit", "servo_kp", "servo_force_limit", "--iterations", "1", "--popsize", "2", "--no-progress"]
+    found = {}
+    for backend, options in (("local", ["--workers", "2"]), ("ray", ["--backend", "ray", "--address", cluster])):
+        out = tmp_path / backend
+        assert prototype_fit.main(["--out", str(out), *fit, *options]) == 0
+        result = json.loads((out / "prototype_fit.json").read_text())
+        found[backend] = {k: v for k, v in result.items() if k != "command"}
+    assert found["local"]["evaluations"] == 3 and found["local"]["trials"] == 24  # 8 figures' trials per candidate
+    assert found["ray"] == found["local"]

@@ -80,3 +80,16 @@ def test_one_real_candidate_runs_in_the_simulation(tmp_path):
     spec = dict(pf.candidate_specs(settings)["fast", "y+"], duration=0.5)
     figures = report.run_trial(spec)
     assert figures["healthy"] and figures["feasible"] and figures["v"] > 0  # the Y- set drives +y
+
+
+@pytest.mark.parametrize("options, named", [
+    (["--fit", "servo_kp"], "--fit must name at least 2 different settings"),
+    (["--fit", "servo_kp", "servo_kp"], "--fit must name at least 2 different settings"),
+    (["--workers", "0"], "--workers must be at least 1, got 0"),
+    (["--backend", "local", "--address", "auto"], "--address is only used by the ray backend"),
+])
+def test_bad_options_are_refused_by_name_before_anything_runs(tmp_path, capsys, options, named):
+    with pytest.raises(SystemExit) as exit_info:
+        pf.main(["--out", str(tmp_path / "fit"), *options])
+    assert exit_info.value.code == 2 and named in capsys.readouterr().err
+    assert not (tmp_path / "fit").exists()

@@ -14,7 +14,8 @@ rung: with the amplitude entry the scripted one stops on the goal), a model save
 (``train.json`` beside it or one folder up) or the name of a shipped agent (:mod:`baselines.agents`). The
 episodes are the rung's held-out set (its objects, episodes per object and seeds,
 :class:`~oripixel_gym.benchmark.rung.HeldOutSet`), run as ``oripixel-evaluate-goal`` runs them
-(:mod:`baselines.learning.rollouts`: worker processes, one record per episode).
+(:mod:`baselines.learning.rollouts`: worker processes, or with ``--backend ray --address ...`` Ray tasks on a
+cluster, one record per episode).
 
 Writes into ``--out``: ``run.json`` (the rung, the baseline and its model's SHA-256: running the same
 command again continues the run, a different rung or baseline is refused, exit 2), ``episodes.jsonl``
@@ -56,6 +57,7 @@ from baselines.agents import resolve_model, shipped_agents
 from oripixel_gym.benchmark import HELD_OUT_SEED, RUNGS, Rung, rung
 from oripixel_gym.core.config import SERVO_RANGES
 from oripixel_gym.core.jsonable import jsonable
+from oripixel_gym.run_folder.cluster import add_backend_options, check_backend
 from oripixel_gym.run_folder.files import RunFolderError, read_json, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.lock import run_locked
 from oripixel_gym.run_folder.options import run_settings
@@ -87,6 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="run folder (running the same command again continues it); with --minari the "
                                  "datasets folder (default: $MINARI_DATASETS_PATH)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    add_backend_options(p)
     p.add_argument("--episodes", type=int, help="episodes per object, the first of the held-out set's (default: all "
                                                 "of them; fewer for a quick look: the row says how many)")
     p.add_argument("--minari", metavar="DATASET_ID", help="record the episodes as the Minari dataset of this id "
@@ -150,6 +153,10 @@ def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tu
     if args.workers < 1 or (args.episodes is not None and args.episodes < 1):
         parser.error("--workers and --episodes must be positive integers")
     try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
+    try:
         r = rung(args.rung)
     except KeyError as exc:
         parser.error(f"--rung: {exc.args[0]}")
@@ -189,6 +196,8 @@ def checked_export(parser: argparse.ArgumentParser,
                      f"name one")
     if args.workers < 1:
         parser.error("--workers must be a positive integer")
+    if args.backend != "local" or args.address is not None:
+        parser.error("--minari records its episodes on this machine: --backend and --address go with a run")
     try:
         minari_export.import_minari()
         minari_export.check_dataset_id(args.minari, datasets)
@@ -248,7 +257,7 @@ def run_row(args: argparse.Namespace, r: Rung, model_path: str | None) -> dict[s
         calibrations = (open_loop_calibrations(objects, calibration_env(env)) if controller == "open-loop" else {})
         jobs = episode_jobs([controller], objects, episodes, journal)
         start = time.perf_counter()
-        for record in run_jobs(jobs, env, model_path, calibrations, args.workers):
+        for record in run_jobs(jobs, env, model_path, calibrations, args.workers, args.backend, args.address):
             journal.append(record)
         wall = time.perf_counter() - start
         by_key = {episode_key(record): record for record in journal.records}

@@ -2,7 +2,7 @@
 
     python -m baselines.learning.validation_curve --run runs/hybrid-ppo [--checkpoints 5] [--episodes 6]
                                          [--objects i ii iv] [--first-episode 100] [--env NAME=VALUE ...]
-                                         [--workers N]
+                                         [--workers N] [--backend ray --address auto]
 
 Each of ``--checkpoints`` checkpoints spread evenly over the run (the newest always among them)
 runs the held-out episodes ``--first-episode`` .. ``+ --episodes`` of each object with the
@@ -25,7 +25,9 @@ locks ``RUN/run.lock``), and Ctrl-C ends the running jobs at once and exits with
 finished job kept. Before any worker starts, the env arguments, the training monitor and each
 checkpoint still to evaluate (loaded once as the algorithm of ``train.json``, its spaces against
 the env's) are checked; a bad one, a damaged file or a folder in use is an error naming it, exit
-status 2.
+status 2. The jobs run on ``--workers`` local processes, or with ``--backend ray --address ...`` as Ray
+tasks on a cluster (:mod:`oripixel_gym.run_folder.cluster`; every node reads the checkpoints at the paths
+this machine has); this process writes every file.
 """
 
 from __future__ import annotations
@@ -40,17 +42,19 @@ from typing import Any
 import numpy as np
 
 from oripixel_gym.core.objects import OBJECTS
+from oripixel_gym.run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
 from oripixel_gym.run_folder.files import atomic_write, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal, JournalError
 from oripixel_gym.run_folder.lock import run_locked
 from oripixel_gym.run_folder.options import argument_parser, given_options, run_settings
-from oripixel_gym.run_folder.workers import WorkerPool, results_of
+from oripixel_gym.run_folder.workers import results_of
 
 from .env_settings import parse_env_argument
 from .rollouts import (
     EPISODES_FILE,
     EPISODES_PER_JOB,
     HELD_OUT_OBJECTS,
+    ModelFiles,
     check_env_settings,
     check_hybrid_model,
     check_record,
@@ -145,7 +149,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Table II objects (default: i ii iv)")
     p.add_argument("--env", type=parse_env_argument, action="append", default=[], metavar="NAME=VALUE",
                    help="an OriPixelGoal-v0 argument over the held-out set's (repeatable)")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    add_backend_options(p)
     return p
 
 
@@ -177,19 +182,26 @@ def checked_jobs(parser: argparse.ArgumentParser, argv: list[str], args: argpars
 
 
 def evaluate_job(controller: str, checkpoint: Checkpoint | None, obj: str, episodes: list[int],
-                 env: dict[str, Any]) -> list[dict[str, Any]]:
-    """The records of one job (in a worker): the episodes of ``controller`` (at ``checkpoint``) on ``obj``."""
-    records = evaluate_object(controller, obj, episodes, env, None if checkpoint is None else str(checkpoint[2]), None)
+                 env: dict[str, Any], model: ModelFiles | None) -> list[dict[str, Any]]:
+    """The records of one job (in a worker, perhaps on another machine): the episodes of ``controller`` (at
+    ``checkpoint``, whose file and ``train.json`` are ``model``) on ``obj``."""
+    records = evaluate_object(controller, obj, episodes, env, None if model is None else model.path(), None)
     return [{**record, **checkpoint_fields(checkpoint)} for record in records]
 
 
-def run_jobs(jobs: list[Job], env: dict[str, Any], workers: int, journal: Journal) -> None:
-    """Run ``jobs`` on ``workers`` processes, appending each job's records as it ends."""
+def run_jobs(jobs: list[Job], env: dict[str, Any], workers: int, journal: Journal, backend: str = DEFAULT_BACKEND,
+             address: str | None = None) -> None:
+    """Run ``jobs`` on ``backend``'s job pool (``workers`` local processes, or Ray tasks on the cluster at
+    ``address``), appending each job's records as it ends."""
     from tqdm import tqdm
 
-    with WorkerPool(workers) as pool, tqdm(total=sum(len(job[3]) for job in jobs), desc="validation episodes",
-                                           unit="ep") as bar:
-        for records in results_of([pool.submit(evaluate_job, *job, env) for job in jobs]):
+    with job_pool(backend, workers, address) as pool, tqdm(total=sum(len(job[3]) for job in jobs),
+                                                           desc="validation episodes", unit="ep") as bar:
+        models = {path: pool.share(ModelFiles.read(path))
+                  for path in dict.fromkeys(str(job[1][2]) for job in jobs if job[1] is not None)}
+        futures = [pool.submit(evaluate_job, *job, env, None if job[1] is None else models[str(job[1][2])])
+                   for job in jobs]
+        for records in results_of(futures):
             for record in records:
                 journal.append(record)
                 bar.update(1)
@@ -212,6 +224,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if min(args.checkpoints, args.episodes, args.workers) < 1 or args.first_episode < 0:
         parser.error("--checkpoints, --episodes and --workers must be positive integers, --first-episode at least 0")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
     run = Path(args.run)
     try:
         spread = spread_checkpoints(run / "checkpoints", args.checkpoints)
@@ -227,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
         with open_journal(out) as journal:
             env, jobs = checked_jobs(parser, argv, args, run, out, journal, checkpoints, episodes)
             if jobs:
-                run_jobs(jobs, env, min(args.workers, len(jobs)), journal)
+                run_jobs(jobs, env, min(args.workers, len(jobs)), journal, args.backend, args.address)
             rows = curve_rows([r for r in journal.records if validation_key(r) in wanted])
             write_outputs(run, out, rows, args)
             return rows

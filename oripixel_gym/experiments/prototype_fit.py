@@ -1,7 +1,7 @@
 """The servo model fitted to the prototype's published figures, where no recorded episodes exist.
 
     python -m oripixel_gym.experiments.prototype_fit [--out runs/prototype-fit] [--fit NAME ...]
-        [--iterations 10] [--popsize 8] [--seed 0] [--workers N] [--no-progress]
+        [--iterations 10] [--popsize 8] [--seed 0] [--workers N] [--backend ray --address auto] [--no-progress]
 
 ``oripixel-calibrate`` fits the simulation to recorded episodes; of the paper's prototype there are
 only its figures for object i (Sec. IV; ``oripixel-report``'s prototype rows): the speed along Y and
@@ -25,6 +25,9 @@ start and at the best candidate and, under ``settings``, the fitted simulation i
 ``gym.make("OriPixel-v0", **fitted_settings("OUT/prototype_fit.json"))``. The package ships one such
 file (:data:`~oripixel_gym.experiments.report.SHIPPED_FIT`); ``oripixel-report`` puts its rows beside the
 default simulation's.
+
+The trials of a generation run on ``--workers`` local processes, or with ``--backend ray --address ...`` as Ray
+tasks on a cluster (:mod:`oripixel_gym.run_folder.cluster`); this process writes every file.
 """
 
 from __future__ import annotations
@@ -41,6 +44,7 @@ import numpy as np
 
 from ..calibration.fit import FIT_PARAMETERS
 from ..core.config import TRIAL_PARTS, EnvConfig
+from ..run_folder.cluster import DEFAULT_BACKEND, RayPool, add_backend_options, check_backend, job_pool
 from ..run_folder.files import read_json, write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
@@ -114,7 +118,7 @@ class TrialCache:
     """The trials of the fit by :func:`~oripixel_gym.experiments.report.trial_key`: read from the journal
     ``trials.jsonl``, or run (on ``pool``, or here when it is None) and appended as each ends."""
 
-    def __init__(self, journal: Journal, pool: WorkerPool | None):
+    def __init__(self, journal: Journal, pool: WorkerPool | RayPool | None):
         self.journal, self.pool = journal, pool
         self.done = {r["key"]: r["figures"] for r in journal.records}
 
@@ -142,8 +146,11 @@ def evaluate(cache: TrialCache, fit: tuple[str, ...], points: list[np.ndarray]) 
 
 
 def prototype_fit(out: Path, fit: tuple[str, ...] = DEFAULT_FIT, iterations: int = 10, popsize: int = 8,
-                  seed: int = 0, workers: int = 1, progress: Callable[[int, int], Any] | None = None) -> dict:
-    """Run (or resume) the fit in ``out`` (the caller holds its lock); returns what ``prototype_fit.json`` holds."""
+                  seed: int = 0, workers: int = 1, progress: Callable[[int, int], Any] | None = None,
+                  backend: str = DEFAULT_BACKEND, address: str | None = None) -> dict:
+    """Run (or resume) the fit in ``out`` (the caller holds its lock; trials on ``backend``'s job pool:
+    ``workers`` local processes, here when 1, or Ray tasks on the cluster at ``address``); returns what
+    ``prototype_fit.json`` holds."""
     import cma
 
     run = {"fit": list(fit), "iterations": iterations, "popsize": popsize, "seed": seed, "base": BASE_SETTINGS}
@@ -154,7 +161,8 @@ def prototype_fit(out: Path, fit: tuple[str, ...] = DEFAULT_FIT, iterations: int
     write_json_atomic(run_file, run)
     total = 1 + iterations * popsize
     with Journal(out / "trials.jsonl", key=lambda r: str(r["key"]), what="trial") as journal, \
-            (WorkerPool(workers, "forkserver") if workers > 1 else nullcontext()) as pool:
+            (job_pool(backend, workers, address, "forkserver") if workers > 1 or backend != "local"
+             else nullcontext()) as pool:
         cache = TrialCache(journal, pool)
         start = evaluate(cache, fit, [start_point(fit)])[0]
         history = [start]
@@ -199,12 +207,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--popsize", type=int, default=8, help="candidates per generation (default 8)")
     parser.add_argument("--seed", type=int, default=0, help="CMA-ES seed (default 0)")
     parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    add_backend_options(parser)
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     for name, value, low in (("--iterations", args.iterations, 1), ("--popsize", args.popsize, 2),
                              ("--seed", args.seed, 0)):
         if value < low:
             parser.error(f"{name} must be at least {low}, got {value}")
+    if len(set(args.fit)) < 2:
+        parser.error(f"--fit must name at least 2 different settings (CMA-ES searches 2 or more dimensions), got "
+                     f"{' '.join(args.fit)}")
+    if args.workers is not None and args.workers < 1:
+        parser.error(f"--workers must be at least 1, got {args.workers}")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
     from tqdm import tqdm
 
     args.out.mkdir(parents=True, exist_ok=True)
@@ -215,8 +233,8 @@ def main(argv: list[str] | None = None) -> int:
         bar.update(done - bar.n)
 
     code, result = run_locked("prototype_fit", args.out, lambda: prototype_fit(
-        args.out, tuple(args.fit), args.iterations, args.popsize, args.seed, args.workers or os.cpu_count() or 1,
-        progress), "trial", args.out / "trials.jsonl")
+        args.out, tuple(dict.fromkeys(args.fit)), args.iterations, args.popsize, args.seed, args.workers or os.cpu_count() or 1,
+        progress, args.backend, args.address), "trial", args.out / "trials.jsonl")
     bar.close()
     if result is not None:
         print(table(result))

@@ -1,6 +1,7 @@
 """Fidelity gate of the reduced model: ``physics="reduced"`` against the full model's ``physics="fast"``.
 
     python -m oripixel_gym.experiments.reduced_gate --out runs/reduced-gate [--workers 2]
+                                                    [--backend ray --address auto]
 
 The gate, stated before it was first run and not changed after:
 
@@ -29,7 +30,9 @@ hold is not run again, a line a kill cut short is cut off and run again, a damag
 naming the file and the line (exit status 2, nothing run); options left out take the run's values,
 given ones must equal them (exit status 2 naming each that differs). One process at a time writes
 ``--out`` (``run.lock``); Ctrl-C ends the running jobs at once and exits with status 130, every
-finished one kept. Options other than the gate's defaults (``--random``, ``--episodes``,
+finished one kept. The jobs run on ``--workers`` local processes, or with ``--backend ray --address ...``
+as Ray tasks on a cluster (:mod:`oripixel_gym.run_folder.cluster`); either way this process writes the journals.
+Options other than the gate's defaults (``--random``, ``--episodes``,
 ``--duration``, ``--grid``, ``--objects``) run a smaller check, not the gate: the table says so.
 """
 
@@ -49,11 +52,12 @@ from tqdm import tqdm
 from ..core.config import EnvConfig
 from ..core.objects import OBJECTS
 from ..core.trial import TrialSettings
+from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
 from ..run_folder.files import write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
-from ..run_folder.workers import WorkerPool, results_of
+from ..run_folder.workers import results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
 from .fidelity import FIGURES, cases, check_trial
@@ -190,9 +194,11 @@ def check_episode(row: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
-def run_jobs(out: Path, settings: dict[str, Any], workers: int) -> tuple[list[dict], list[dict]]:
-    """Every trial and episode of the run that the journals lack, on ``workers`` processes, each appended as
-    it ends; returns the run's trials (cases, then variants) and episodes."""
+def run_jobs(out: Path, settings: dict[str, Any], workers: int, backend: str = DEFAULT_BACKEND,
+             address: str | None = None) -> tuple[list[dict], list[dict]]:
+    """Every trial and episode of the run that the journals lack, on ``backend``'s job pool (``workers`` local
+    processes, or Ray tasks on the cluster at ``address``), each appended as it ends; returns the run's trials
+    (cases, then variants) and episodes."""
     trial_jobs = [(c, v) for c in cases(settings["random"], settings["objects"], settings["seed"]) for v in VARIANTS]
     episode_jobs = [(e, v) for e in range(settings["episodes"]) for v in VARIANTS]
     with Journal(out / TRIALS_FILE, trial_key, validate=check_trial, what="trial") as trials, \
@@ -200,7 +206,7 @@ def run_jobs(out: Path, settings: dict[str, Any], workers: int) -> tuple[list[di
         todo_trials = [(c, v) for c, v in trial_jobs if (c["case"], v) not in trials]
         todo_episodes = [(e, v) for e, v in episode_jobs if (e, v) not in episodes]
         if todo_trials or todo_episodes:
-            with WorkerPool(min(workers, len(todo_trials) + len(todo_episodes))) as pool:
+            with job_pool(backend, min(workers, len(todo_trials) + len(todo_episodes)), address) as pool:
                 futures = [pool.submit(run_episode, e, v, settings["grid"]) for e, v in todo_episodes]
                 futures += [pool.submit(run_trial, c, v, settings["duration"], settings["grid"])
                             for c, v in todo_trials]
@@ -266,6 +272,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--objects", nargs="+", choices=list(OBJECTS), default=GATE["objects"],
                    help="Table II objects (default: the gate's i ii iv)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default: all CPUs)")
+    add_backend_options(p)
     return p
 
 
@@ -276,6 +283,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.random < 0 or args.episodes < 0 or args.workers < 1 or args.grid < 2 \
             or not (math.isfinite(args.duration) and args.duration > 0):
         p.error("--random and --episodes must be >= 0, --workers >= 1, --grid >= 2, --duration > 0")
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        p.error(str(exc))
     args.out.mkdir(parents=True, exist_ok=True)
     new = {name: getattr(args, name) for name in GATE}
     new["objects"] = list(dict.fromkeys(new["objects"]))
@@ -285,7 +296,7 @@ def main(argv: list[str] | None = None) -> int:
             settings = run_settings(args.out / RUN_FILE, new, given_options(p, argv))
         except ValueError as exc:
             p.error(str(exc))
-        table = evaluate(*run_jobs(args.out, settings, args.workers), settings)
+        table = evaluate(*run_jobs(args.out, settings, args.workers, args.backend, args.address), settings)
         write_json_atomic(args.out / GATE_FILE, table)
         return table
 
