@@ -27,7 +27,7 @@ import numpy as np
 
 from ..env_api import check_normalized
 from ..trial import Context, context_info, object_left_surface
-from .commands import CommandSchedule
+from .commands import CommandFit, CommandSchedule, CPGCommand
 from .task import GoalTask, PeriodMotion
 
 
@@ -45,6 +45,30 @@ class PeriodResult:
     health: dict[str, float] = field(default_factory=dict)  # the health check's figures (info["health"])
     trajectory: dict[str, np.ndarray] | None = None  # info["trajectory"], when recorded
     info: dict[str, Any] = field(default_factory=dict)  # info keys of the runner's own
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What a step decided before its period ran (:meth:`GoalEpisode.decide`)."""
+
+    start_pos: np.ndarray  # (3,) m, the object's centre the policy saw
+    start_yaw: float  # rad
+    before: tuple[float, float]  # the goal errors then: distance [m], yaw error [rad]
+    command: CPGCommand  # as fitted into the workspace and set on the schedule
+    fit: CommandFit
+    direction: float  # rad, the world direction of travel asked for
+    rotation: float  # the rotation command
+    n_ticks: int  # control ticks of the period
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a period did to the object (:meth:`GoalEpisode.conclude`)."""
+
+    success: bool
+    left: bool  # the object left the surface
+    terms: dict[str, float]  # the reward terms
+    info: dict[str, Any]  # the step's info
 
 
 class PeriodRunner(Protocol):
@@ -107,25 +131,52 @@ class GoalEpisode:
         ``amplitude_action``): Gymnasium's
         ``(observation, reward, terminated, truncated, info)``."""
         a = check_normalized(action, self.task.action_names)
+        with self.runner.safety():
+            decision = self.decide(a)
+            period = self.runner.run_period(decision.n_ticks)
+        outcome = self.conclude(decision, period)
+        task, problem = self.task, period.problem
+        goal_conditioned = task.config.goal_conditioned
+        terminated = bool((outcome.success and not goal_conditioned) or outcome.left or problem is not None)
+        truncated = bool(not terminated and self.runner.schedule.time >= task.config.max_time - 1e-9)
+        self.running = not (terminated or truncated)
+        observation = self.observation()
+        if goal_conditioned:
+            reward = float(task.compute_reward(observation["achieved_goal"], observation["desired_goal"], outcome.info))
+        else:
+            reward = float(sum(outcome.terms.values()))
+        return observation, reward, terminated, truncated, outcome.info
+
+    def decide(self, a: np.ndarray) -> Decision:
+        """The command of the checked normalised action ``a`` from the pose now, fitted into the workspace over
+        the period's whole control ticks and set on the schedule (the caller runs the period, in the runner's
+        :meth:`~PeriodRunner.safety`)."""
         if not self.running:
             raise RuntimeError("call reset() before step(): every episode starts from a reset, also after the last "
                                "one ended (terminated, truncated or stopped by an error)")
         task: GoalTask = self.task
         runner: PeriodRunner = self.runner
         schedule: CommandSchedule = runner.schedule
-        with runner.safety():
-            start_pos, start_yaw = runner.pose()
-            before = task.errors(start_pos, start_yaw)
-            plan, direction, rotation = task.plan(a, schedule.layout, start_pos[:2])
-            proposed = task.proposed_params(a)
-            n_ticks = runner.ticks_for(task.period(proposed))
-            command, fit = schedule.fit_command(task.base_params, proposed, plan, n_ticks * runner.steps_per_tick,
-                                                task.amplitude(a))
-            schedule.set_command(command)
-            period = runner.run_period(n_ticks)
-        pos, yaw = runner.pose()
-        motion = PeriodMotion(start_pos[:2], start_yaw, period.tick_xy, period.tick_yaw, period.pos, period.quat,
-                              period.duration)
+        start_pos, start_yaw = runner.pose()
+        before = task.errors(start_pos, start_yaw)
+        plan, direction, rotation = task.plan(a, schedule.layout, start_pos[:2])
+        proposed = task.proposed_params(a)
+        n_ticks = runner.ticks_for(task.period(proposed))
+        command, fit = schedule.fit_command(task.base_params, proposed, plan, n_ticks * runner.steps_per_tick,
+                                            task.amplitude(a))
+        schedule.set_command(command)
+        return Decision(start_pos, start_yaw, before, command, fit, direction, rotation, n_ticks)
+
+    def conclude(self, decision: Decision, period: PeriodResult, success_reward: bool = True) -> Outcome:
+        """What the period of ``decision`` did to the object: success, whether it left the surface, the reward
+        terms (with ``success_reward`` the task's reward for a success among them) and the step's ``info``;
+        the velocity, hold time and tracking that the next step sees are updated."""
+        task: GoalTask = self.task
+        schedule: CommandSchedule = self.runner.schedule
+        command, fit = decision.command, decision.fit
+        pos, yaw = self.runner.pose()
+        motion = PeriodMotion(decision.start_pos[:2], decision.start_yaw, period.tick_xy, period.tick_yaw,
+                              period.pos, period.quat, period.duration)
         problem = period.problem
         left = problem is None and object_left_surface(task.surface, period.pos)
         hold = task.config.success_hold
@@ -134,23 +185,19 @@ class GoalEpisode:
         else:
             self.held = task.held(motion, self.held)
             success = problem is None and not left and task.final_waypoint and self.held >= hold - 1e-9
-        terms = task.reward_terms(before, task.errors(pos, yaw), motion, self.start_z, success,
-                                  left or problem is not None, problem is not None)
+        terms = task.reward_terms(decision.before, task.errors(pos, yaw), motion, self.start_z,
+                                  success and success_reward, left or problem is not None, problem is not None)
         if task.path is not None:
             self.tracking.append(task.tracking_errors(motion))
             if problem is None and not left and task.pass_waypoint(motion):
                 self.held = 0.0
         self.velocity = motion.velocity()
-        goal_conditioned = task.config.goal_conditioned
-        terminated = bool((success and not goal_conditioned) or left or problem is not None)
-        truncated = bool(not terminated and schedule.time >= task.config.max_time - 1e-9)
-        self.running = not (terminated or truncated)
         info = {**task.goal_info(pos, yaw), "is_success": bool(success), "object_left_surface": bool(left),
                 "healthy": problem is None, "unhealthy_reason": problem, "health": period.health,
                 "time": schedule.time, "period": period.duration,
                 "params": [float(v) for v in command.params], "residual_fraction": fit.residual_fraction,
                 "inclination_scale": fit.inclination_scale, "clipped": fit.clipped, "fallback": fit.fallback,
-                "direction": direction, "rotation": rotation, "reward_terms": terms,
+                "direction": decision.direction, "rotation": decision.rotation, "reward_terms": terms,
                 "mean_active_modules": float(period.active.sum(axis=1).mean()),
                 "context": context_info(self.context), **period.info}
         if task.config.amplitude_action:
@@ -164,9 +211,4 @@ class GoalEpisode:
                         tracking_error=float(np.concatenate(self.tracking).mean()))
         if period.trajectory is not None:
             info["trajectory"] = period.trajectory
-        observation = self.observation()
-        if goal_conditioned:
-            reward = float(task.compute_reward(observation["achieved_goal"], observation["desired_goal"], info))
-        else:
-            reward = float(sum(terms.values()))
-        return observation, reward, terminated, truncated, info
+        return Outcome(bool(success), bool(left), terms, info)
