@@ -178,3 +178,23 @@ def calibrate_open_loop(make_env: Callable[[], gym.Env], seconds: float = 4.0, s
         return rates
     finally:
         env.close()
+
+
+@dataclass
+class PairController:
+    """Two controllers of one object each on ``OriPixelTwoObjects-v0``: ``first`` acts on the first object's
+    half of the observation, ``second`` on the second's; the action is their two actions, first first."""
+
+    first: GoalController
+    second: GoalController
+
+    def reset(self) -> None:
+        self.first.reset()
+        self.second.reset()
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        half = len(obs) // 2
+        first, second = self.first.act(obs[:half]), self.second.act(obs[half:])
+        if first is None or second is None:
+            return None
+        return np.concatenate([first, second])

@@ -1,0 +1,35 @@
+"""Two objects at once (``OriPixelTwoObjects-v0``): an acrylic plate i and a wood plate ii side by side on a 5 x 8
+surface, each to its own goal pose (drawn as reach draws one, around each object's start), in 20 s.
+
+The setting is reach's where one object has it (fast physics, 0.25 s decisions, 10 mm / 3 deg over a whole
+decision, the start offset and yaw draws, the goal yaw draw) for each object, on a surface of 5 rows and 8
+columns (840 x 480 mm of module centres) whose left and right quarters hold the objects' starts. The action
+is two commands, one per object (:class:`~oripixel_gym.envs.oripixel_two_objects_v0.OriPixelTwoObjectsEnv`):
+every module follows the command of the object lying on it.
+
+Why it is hard: the paper's global CPG cannot do it at all (one command moves both objects the same way),
+the modules between the objects switch from one command to the other as the footprints move, an object
+pushed towards the other one can shove it off its path, and success needs both objects within their
+tolerances in the same decision period, so one object has to wait for the other without drifting off.
+
+Not on the hardware path: the prototype is 5 x 5 with one object's pose stream.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import reach
+
+ENV_ID = "OriPixelTwoObjects-v0"
+DICT_ENV_ID = "OriPixelTwoObjectsDict-v0"
+ENTRY_POINT = "oripixel_gym.envs.oripixel_two_objects_v0:OriPixelTwoObjectsEnv"
+MAX_TIME = reach.MAX_TIME  # s
+MAX_EPISODE_STEPS = round(MAX_TIME / reach.DECISION_PERIOD)  # 80
+
+
+def default_config() -> dict[str, Any]:
+    """The ``OriPixelTwoObjects-v0`` keyword arguments of the rung (a fresh dict)."""
+    return {"physics": "fast", "objects": ("i", "ii"), "rows": 5, "cols": 8, "decision_period": reach.DECISION_PERIOD,
+            "max_time": MAX_TIME, "start_offset_range": (-0.03, 0.03), "start_yaw_range": (-0.5, 0.5),
+            "goal_yaw_range": (-0.5, 0.5)}
