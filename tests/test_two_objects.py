@@ -39,8 +39,9 @@ def test_each_object_follows_its_own_command_and_no_module_serves_both():
     action[21] = -1.0  # second object: amplitude 0, stand still
     for _ in range(6):
         *_, info = env.step(action)
-        first, second = (o["trajectory"]["active"] for o in info["objects"])
+        first, second = info["trajectory"]["active"]
         assert first.any() and second.any() and not (first & second).any()
+        assert info["trajectory"]["pos"].shape == (len(info["trajectory"]["t"]), 2, 3)
     moved = [np.subtract(o["object_xy"], s) for o, s in zip(info["objects"], start)]
     assert moved[0][1] > 0.005 and abs(moved[0][0]) < 0.003  # 1.5 s along +y
     assert np.hypot(*moved[1]) < 0.001  # the second plate stood still

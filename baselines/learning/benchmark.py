@@ -165,6 +165,9 @@ def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tu
                      f"{HELD_OUT_SEED}")
     if args.seed is not None or args.object:
         parser.error("--seed and --object go with --minari")
+    if r.two_objects and args.baseline not in CONTROLLER_BASELINES:
+        parser.error(f"--rung {r.name}: its baselines are {', '.join(CONTROLLER_BASELINES)} (no learned agent acts "
+                     f"on two objects yet)")
     spaces = check_env_settings(list(r.held_out.objects), rung_env(r), 0)
     return r, checked_model(parser, args.baseline, spaces)
 
@@ -202,6 +205,9 @@ def checked_export(parser: argparse.ArgumentParser,
         minari_export.import_minari()
         minari_export.check_dataset_id(args.minari, datasets)
         r = rung(args.rung)
+        if r.two_objects:
+            raise ValueError(f"--rung {r.name}: its episodes are not recorded as a Minari dataset (one object's "
+                             f"controllers record there)")
         episodes = args.episodes or (r.held_out.episodes if args.object else None)
         if episodes is None:
             raise ValueError("--minari needs --episodes N (the rung's own setting) or --object OBJ (its held-out "

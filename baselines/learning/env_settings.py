@@ -16,7 +16,7 @@ from oripixel_gym.benchmark import RUNGS, reach
 TRAINING_BOX = reach.TRAINING_BOX
 TRAINING_ENV: dict[str, Any] = reach.default_config()
 DEFAULT_RUNG = reach.RUNG.name
-RUNG_NAMES = tuple(r.name for r in RUNGS)
+RUNG_NAMES = tuple(r.name for r in RUNGS if not r.two_objects)  # the rungs the hybrid agent trains on (one object)
 
 
 def training_env(rung_name: str = DEFAULT_RUNG) -> dict[str, Any]:
@@ -24,9 +24,9 @@ def training_env(rung_name: str = DEFAULT_RUNG) -> dict[str, Any]:
     benchmark setting, ``default_config()`` (a fresh dict; ``reach``'s is :data:`TRAINING_ENV`);
     ``ValueError`` naming the rungs otherwise."""
     for r in RUNGS:
-        if r.name == rung_name:
+        if r.name == rung_name and r.name in RUNG_NAMES:
             return r.default_config()
-    raise ValueError(f"--rung {rung_name!r} is not a rung; the rungs are {', '.join(RUNG_NAMES)}")
+    raise ValueError(f"--rung {rung_name!r} is not a rung of one object; the rungs are {', '.join(RUNG_NAMES)}")
 
 
 def parse_assignment(text: str, option: str) -> tuple[str, Any]:

@@ -42,7 +42,7 @@ from oripixel_gym.run_folder.journal import Journal, JournalError, read_journal
 from oripixel_gym.run_folder.cluster import DEFAULT_BACKEND, job_pool
 from oripixel_gym.run_folder.workers import results_of
 
-from .controllers import GoalController, OpenLoopController, ScriptedController, calibrate_open_loop
+from .controllers import GoalController, OpenLoopController, PairController, ScriptedController, calibrate_open_loop
 from .env_settings import TRAINING_ENV
 from .hybrid import ALGORITHMS, HybridConfig, HybridPolicy, load_agent
 
@@ -66,15 +66,24 @@ def episode_seed(obj: str, episode: int) -> int:
 
 
 def held_out_env_kwargs(obj: str, env_overrides: dict[str, Any], **extra: Any) -> dict[str, Any]:
-    """The ``OriPixelGoal-v0`` arguments of object ``obj``'s held-out episodes (``extra`` laid over them)."""
-    return {**HELD_OUT_ENV, **env_overrides, "obj": obj, **extra}
+    """The ``OriPixelGoal-v0`` arguments of object ``obj``'s held-out episodes (``extra`` laid over them); where
+    ``env_overrides`` name two objects (``objects``: the two-object rung), the ``OriPixelTwoObjects-v0``
+    arguments with ``obj`` as both objects."""
+    objects = {"objects": (obj, obj)} if "objects" in env_overrides else {"obj": obj}
+    return {**HELD_OUT_ENV, **env_overrides, **objects, **extra}
+
+
+def held_out_env_id(kwargs: dict[str, Any]) -> str:
+    """The env of held-out episodes with the arguments ``kwargs``: ``OriPixelTwoObjects-v0`` where they name two
+    objects, else ``OriPixelGoal-v0``."""
+    return "OriPixelTwoObjects-v0" if "objects" in kwargs else "OriPixelGoal-v0"
 
 
 def smoothness(trajectory: list[dict[str, np.ndarray]]) -> dict[str, float]:
     """The paper's smoothness terms over a whole episode: std of the object's height [mm] and the
     mean of the std of roll and of pitch [rad]; and Eq. 4's tilt term max|roll| + max|pitch| [rad]."""
-    pos = np.concatenate([t["pos"] for t in trajectory])
-    rpy = quat_to_rpy(np.concatenate([t["quat"] for t in trajectory]))
+    pos = np.concatenate([t["pos"].reshape(-1, 3) for t in trajectory])  # two objects: both objects' samples
+    rpy = quat_to_rpy(np.concatenate([t["quat"].reshape(-1, 4) for t in trajectory]))
     return {"z_std_mm": float(pos[:, 2].std() * 1e3), "tilt_std_rad": float((rpy[:, 0].std() + rpy[:, 1].std()) / 2.0),
             "max_tilt_rad": float(np.abs(rpy[:, 0]).max() + np.abs(rpy[:, 1]).max())}
 
@@ -146,6 +155,8 @@ def open_loop_calibrations(objects: list[str], env_overrides: dict[str, Any]) ->
     calibrations = {}
     for obj in objects:
         nominal = held_out_env_kwargs(obj, env_overrides, **dict.fromkeys(CONTEXT_RANGES))
+        if "objects" in nominal:  # two objects: each one's rates alone on the same surface
+            nominal = {**{k: v for k, v in nominal.items() if k not in ("objects", "starts")}, "obj": obj}
         calibrations[obj] = calibrate_open_loop(functools.partial(gym.make, "OriPixelGoal-v0", **nominal))
         print(f"open loop, object {obj}: {calibrations[obj]['speed'] * 1e3:.1f} mm/s heading straight, "
               f"{calibrations[obj]['yaw_rate']:.3f} rad/s turning (nominal friction)", flush=True)
@@ -154,11 +165,19 @@ def open_loop_calibrations(objects: list[str], env_overrides: dict[str, Any]) ->
 
 def evaluate_object(controller: str, obj: str, episodes: list[int], env_overrides: dict[str, Any],
                     model_path: str | None, calibration: dict[str, float] | None) -> list[dict[str, Any]]:
-    """The given episodes of one controller on one object (one process)."""
-    env = TrajectoryLog(gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, record_trajectory=True)))
+    """The given episodes of one controller on one object (one process; on the two-object rung, one controller
+    per object, :class:`~baselines.learning.controllers.PairController`)."""
+    kwargs = held_out_env_kwargs(obj, env_overrides, record_trajectory=True)
+    env = TrajectoryLog(gym.make(held_out_env_id(kwargs), **kwargs))
     goal = env.unwrapped.goal_config
     period = goal.decision_period if goal.decision_period is not None else 1.0 / float(goal.params[2])
-    policy = make_controller(controller, model_path, calibration, period, goal.max_time, goal)
+    if "objects" in kwargs:
+        if controller == "hybrid":
+            raise ValueError("the two-object rung has no hybrid agent (its prior acts on one object)")
+        policy = PairController(*(make_controller(controller, None, calibration, period, goal.max_time, goal)
+                                  for _ in range(2)))
+    else:
+        policy = make_controller(controller, model_path, calibration, period, goal.max_time, goal)
     act = policy.act if hasattr(policy, "act") else policy
     records = []
     for episode in episodes:
@@ -312,7 +331,8 @@ def check_env_settings(objects: list[str], env_overrides: dict[str, Any],
     """Build each object's held-out env as a worker does and reset it to its first episode: the env's
     ``TypeError`` / ``ValueError`` names an argument it refuses. Returns the observation and action spaces."""
     for obj in objects:
-        env = gym.make("OriPixelGoal-v0", **held_out_env_kwargs(obj, env_overrides, record_trajectory=True))
+        kwargs = held_out_env_kwargs(obj, env_overrides, record_trajectory=True)
+        env = gym.make(held_out_env_id(kwargs), **kwargs)
         try:
             env.reset(seed=episode_seed(obj, first_episode))
             spaces = env.observation_space, env.action_space

@@ -18,8 +18,8 @@ from gymnasium.envs.registration import register, registry
 from . import faulty_modules, precision, prototype, reach, two_objects, waypoints
 from .rung import HELD_OUT_SEED, HeldOutSet, Rung
 
-RUNGS: tuple[Rung, ...] = (reach.RUNG, precision.RUNG, waypoints.RUNG, faulty_modules.RUNG, faulty_modules.HIDDEN_RUNG,
-                           prototype.REACH_RUNG, prototype.PRECISION_RUNG)
+RUNGS: tuple[Rung, ...] = (reach.RUNG, precision.RUNG, waypoints.RUNG, two_objects.RUNG, faulty_modules.RUNG,
+                           faulty_modules.HIDDEN_RUNG, prototype.REACH_RUNG, prototype.PRECISION_RUNG)
 
 __all__ = ["HELD_OUT_SEED", "HeldOutSet", "RUNGS", "Rung", "register_rungs", "rung"]
 
@@ -33,14 +33,9 @@ def rung(name: str) -> Rung:
 
 
 def register_rungs() -> None:
-    """Register every rung's env id with Gymnasium (the entry point is imported on ``gym.make`` only), and the
-    two-object task's (:mod:`.two_objects`)."""
+    """Register every rung's env id with Gymnasium (the entry point is imported on ``gym.make`` only)."""
     for r in RUNGS:
         for env_id in r.env_ids + r.real_env_ids:
             if env_id not in registry:
                 register(id=env_id, entry_point=r.entry_point_of(env_id), kwargs=r.config_of(env_id),
                          max_episode_steps=r.max_episode_steps, reward_threshold=r.reward_threshold)
-    for env_id, extra in ((two_objects.ENV_ID, {}), (two_objects.DICT_ENV_ID, {"goal_conditioned": True})):
-        if env_id not in registry:
-            register(id=env_id, entry_point=two_objects.ENTRY_POINT, kwargs={**two_objects.default_config(), **extra},
-                     max_episode_steps=two_objects.MAX_EPISODE_STEPS)

@@ -11,6 +11,7 @@ from ..core.config import GOAL_SETTINGS
 from ..core.objects import OBJECTS
 
 GOAL_ENTRY_POINT = "oripixel_gym.envs.oripixel_goal_v0:OriPixelGoalEnv"
+TWO_OBJECTS_ENTRY_POINT = "oripixel_gym.envs.oripixel_two_objects_v0:OriPixelTwoObjectsEnv"
 REAL_GOAL_ENTRY_POINT = "oripixel_gym.real.goal_env:OriPixelRealGoalEnv"
 HELD_OUT_SEED = 10_000  # training resets are seeded from small numbers; none reaches this range
 
@@ -62,6 +63,10 @@ class Rung:
     length, goal draw, tolerances, action entries, waypoints): the physics, the object's draws and the
     start are the prototype's, the object on it is the ``obj`` argument, ``port`` and ``pose_source``
     are the user's.
+
+    ``two_objects``: the rung's env is ``OriPixelTwoObjects-v0``'s (:data:`TWO_OBJECTS_ENTRY_POINT`), whose
+    held-out episodes put the held-out Table II object in both places; the hybrid agent (one object's
+    prior) does not train on it.
     """
 
     name: str
@@ -71,8 +76,13 @@ class Rung:
     max_episode_steps: int
     reward_threshold: float | None
     held_out: HeldOutSet
-    entry_point: str = GOAL_ENTRY_POINT
     on_hardware: bool = False
+    two_objects: bool = False
+
+    @property
+    def entry_point(self) -> str:
+        """The simulated env's entry point."""
+        return TWO_OBJECTS_ENTRY_POINT if self.two_objects else GOAL_ENTRY_POINT
 
     @property
     def dict_env_id(self) -> str:
@@ -114,8 +124,10 @@ class Rung:
         return {**config, **({"goal_conditioned": True} if goal_conditioned else {})}
 
     def held_out_env(self, obj: str) -> dict[str, Any]:
-        """The keyword arguments of object ``obj``'s held-out episodes (over the rung's)."""
-        return {**self.default_config(), **self.held_out.env, "obj": obj}
+        """The keyword arguments of object ``obj``'s held-out episodes (over the rung's; with ``two_objects``,
+        ``obj`` as both objects)."""
+        return {**self.default_config(), **self.held_out.env, **({"objects": (obj, obj)} if self.two_objects
+                                                                 else {"obj": obj})}
 
 
 def summary_of(docstring: str | None) -> str:

@@ -19,13 +19,14 @@ from ..core.objects.base import RigidObject
 from ..core.trial import Context
 from ..sim.pair import PairClosedLoop, PairSimulator
 from .common import SimulatedEnv
-from .oripixel_goal_v0 import NOT_GOAL_ARGUMENTS
+from .oripixel_goal_v0 import NOT_GOAL_ARGUMENTS, goal_default_config
 
-# Settings of OriPixelGoal-v0 that one draw per episode cannot give two objects (or the paper's global CPG
-# gives instead of each object's command), refused by name.
-NOT_PAIR_ARGUMENTS = ("obj", "start_xy", "fixed_task", "fault_count_range", "fault_kind", "faults_observed",
-                      "object_scale_range", "object_mass_range", "friction_range", "servo_kp_scale_range",
-                      "servo_force_limit_range", "servo_delay_range", "servo_delay_spread_range", "servo_kp_spread_range")
+# Settings of OriPixelGoal-v0 that name one object (objects and starts name both), or that one draw per episode
+# cannot give two objects: refused by name unless left at their defaults.
+ONE_OBJECT_ARGUMENTS = ("obj", "start_xy")
+NOT_PAIR_ARGUMENTS = ("fixed_task", "fault_count_range", "fault_kind", "faults_observed", "object_scale_range",
+                      "object_mass_range", "servo_kp_scale_range", "servo_force_limit_range", "servo_delay_range",
+                      "servo_delay_spread_range", "servo_kp_spread_range")
 PAIR_ARGUMENTS = {"objects": ("ii", "ii"), "starts": None}
 RESET_OPTIONS = ("starts", "start_yaw", "goal_xy", "goal_yaw")
 
@@ -33,7 +34,7 @@ RESET_OPTIONS = ("starts", "start_yaw", "goal_xy", "goal_yaw")
 def two_objects_default_config() -> dict[str, Any]:
     """Keyword arguments of ``OriPixelTwoObjects-v0`` and their defaults."""
     shared = {name: default for name, default, _ in iter_settings()
-              if name not in NOT_GOAL_ARGUMENTS + NOT_PAIR_ARGUMENTS}
+              if name not in NOT_GOAL_ARGUMENTS + ONE_OBJECT_ARGUMENTS + NOT_PAIR_ARGUMENTS}
     goal = {f.name: f.default for f in fields(GoalConfig) if f.name not in NOT_PAIR_ARGUMENTS}
     return {**PAIR_ARGUMENTS, **goal, "decision_period": 0.25, **shared}
 
@@ -77,7 +78,8 @@ class OriPixelTwoObjectsEnv(SimulatedEnv):
     ## Starting state
     Each object settled at its start (``starts``: two (x, y) [m]; default the centres of the surface's left
     and right quarters at half its depth) with yaw ``start_yaw``; per object and episode
-    ``start_noise`` and ``start_offset_range`` / ``start_yaw_range`` draw its own offset and yaw. Each
+    ``start_noise`` and ``start_offset_range`` / ``start_yaw_range`` draw its own offset and yaw, after one
+    ``friction_range`` draw for both (every contact's sliding friction). Each
     goal is drawn around its object's start as ``OriPixelGoal-v0`` draws one (the first object's first).
     Reset options: ``starts``, ``start_yaw``, ``goal_xy`` and ``goal_yaw`` (pairs, first object first).
 
@@ -89,14 +91,18 @@ class OriPixelTwoObjectsEnv(SimulatedEnv):
     ## Arguments
     ``objects`` [("ii", "ii"); two rigid Table II objects, names or objects], ``starts`` [None],
     ``decision_period`` [0.25 s; a number: both objects decide together], every other argument of
-    ``OriPixelGoal-v0`` but ``obj``, ``start_xy``, ``fixed_task``, the faults and the context ranges
-    other than ``start_offset_range`` and ``start_yaw_range`` (each refused by name). ``rows`` / ``cols``
+    ``OriPixelGoal-v0`` but ``obj`` and ``start_xy`` (``objects`` and ``starts`` name both objects);
+    ``fixed_task``, the faults and the object and servo ranges are refused by name unless left at their
+    defaults. ``rows`` / ``cols``
     must leave room for both footprints side by side.
 
     ## Info
     ``is_success``, ``object_left_surface`` (either), ``healthy``, ``unhealthy_reason`` (naming the object),
     ``time`` [s], ``period`` [s], ``distance`` [m] (the larger of the two), ``yaw_error`` [rad] (the larger in
-    size), and ``objects``: each object's ``OriPixelGoal-v0`` info of the step.
+    size), ``object_xy``, ``object_yaw``, ``goal_xy``, ``goal_yaw`` (pairs), ``context`` (both starts, both
+    objects, the friction), and ``objects``: each object's ``OriPixelGoal-v0`` info of the step. With
+    ``record_trajectory``, ``trajectory``: ``pos`` (n, 2, 3), ``quat`` (n, 2, 4), ``active`` (2, ticks, M),
+    ``t`` and ``controls`` (one for both) of the period's physics steps.
 
     ## Version History
     * v0: initial version.
@@ -105,10 +111,13 @@ class OriPixelTwoObjectsEnv(SimulatedEnv):
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 30}
 
     def __init__(self, **kwargs):
-        refused = sorted(set(kwargs) & set(NOT_PAIR_ARGUMENTS))
+        defaults = {**goal_default_config(), **{f.name: f.default for f in fields(GoalConfig)}}
+        refused = sorted(name for name in kwargs if name in ONE_OBJECT_ARGUMENTS
+                         or (name in NOT_PAIR_ARGUMENTS and kwargs[name] != defaults[name]))
         if refused:
-            raise TypeError(f"OriPixelTwoObjects-v0 does not take {refused}: one draw per episode cannot give two "
-                            f"objects these (objects and starts name both objects)")
+            raise TypeError(f"OriPixelTwoObjects-v0 does not take {refused}: objects and starts name both objects, "
+                            f"and one draw per episode cannot give two objects the others (leave them at their "
+                            f"defaults)")
         pair = {name: kwargs.pop(name, default) for name, default in PAIR_ARGUMENTS.items()}
         kwargs.setdefault("decision_period", 0.25)
         self.goal_config, kwargs = goal_arguments(kwargs, "OriPixelTwoObjects-v0", tuple(PARTS), NOT_GOAL_ARGUMENTS)
@@ -163,6 +172,11 @@ class OriPixelTwoObjectsEnv(SimulatedEnv):
         """The goal-conditioned form's sparse reward (:meth:`~oripixel_gym.core.goal.pair.PairEpisode.compute_reward`)."""
         return self.episode.compute_reward
 
+    def _draw_friction(self) -> float:
+        """This episode's sliding friction (``friction_range``, drawn first; else the surface's)."""
+        low_high = self.env_config.context.friction_range
+        return self.config.friction if low_high is None else float(self.np_random.uniform(*low_high))
+
     def _draw_starts(self, options: dict[str, Any]) -> tuple[tuple[float, float, float], ...]:
         """Each object's start x, y [m] and yaw [rad] this episode: its nominal start (or the ``starts``
         option), the start noise and offset range, then its yaw (drawn, or ``start_yaw``)."""
@@ -187,9 +201,10 @@ class OriPixelTwoObjectsEnv(SimulatedEnv):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         gym.Env.reset(self, seed=seed)
         options = checked_reset_options(options, RESET_OPTIONS)
+        friction = self._draw_friction()
         starts = self._draw_starts(options)
-        self.loop.begin(self.simulator.reset_pair_to_settled(starts, self.env_config.trial.settle))
-        contexts = tuple(Context(obj, self.config.friction, s[:2], s[2]) for obj, s in zip(self.objects, starts))
+        self.loop.begin(self.simulator.reset_pair_to_settled(starts, self.env_config.trial.settle, friction))
+        contexts = tuple(Context(obj, friction, s[:2], s[2]) for obj, s in zip(self.objects, starts))
         return self.episode.begin(contexts, self.np_random, options)
 
     def step(self, action):

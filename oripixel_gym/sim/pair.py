@@ -17,6 +17,7 @@ from contextlib import nullcontext
 import mujoco
 import numpy as np
 
+from ..core import constants as C
 from ..core.config import SurfaceConfig
 from ..core.controller import REST
 from ..core.geometry import LEGS_PER_MODULE, yaw_of, yaw_quat
@@ -25,6 +26,7 @@ from ..core.goal.step import PeriodResult
 from ..core.objects.base import OBJECT_BITS, RigidObject
 from .health import ConstraintMonitor, TrialHealth, settle_problem, warning_counts, warning_problem
 from .model import surface_spec
+from .randomization import colliding_geoms
 from .simulation import STATE_SPEC, SettledState, SurfaceSimulator, steps_per_tick
 
 SECOND_PREFIX = "second_"
@@ -83,12 +85,15 @@ class PairSimulator(SurfaceSimulator):
     def reset_to_settled(self, start_xy, start_yaw: float, settle_duration: float) -> str | None:
         raise TypeError("a PairSimulator starts from two poses: reset_pair_to_settled((first, second), settle)")
 
-    def reset_pair_to_settled(self, starts: tuple[Start, Start], settle_duration: float) -> str | None:
+    def reset_pair_to_settled(self, starts: tuple[Start, Start], settle_duration: float,
+                              friction: float | None = None) -> str | None:
         """Put the simulator in the settled state of the two objects released at ``starts`` (x, y [m], yaw
-        [rad] each; computed on first use); returns why the settle is not healthy (naming the object), or
-        None."""
+        [rad] each; computed on first use) with the sliding ``friction`` of every contact (None: the
+        surface's ``friction``); returns why the settle is not healthy (naming the object), or None."""
+        friction = self.config.friction if friction is None else float(friction)
+        self.model.geom_friction[colliding_geoms(self.model)] = [friction, C.TORSIONAL_FRICTION, C.ROLLING_FRICTION]
         first, second = (tuple(float(v) for v in s) for s in starts)
-        key = (*first, *second, float(settle_duration))
+        key = (*first, *second, float(settle_duration), friction)
         settled = self.settle_cache.get_or_compute(key, lambda: self._settle_pair(first, second, settle_duration))
         mujoco.mj_setState(self.model, self.data, settled.state, STATE_SPEC)
         mujoco.mj_forward(self.model, self.data)

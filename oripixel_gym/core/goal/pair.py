@@ -24,6 +24,16 @@ from .step import GoalEpisode, PeriodResult
 PREFIXES = ("first_", "second_")  # of the action and observation names of each object
 
 
+def pair_summary(infos: list[dict[str, Any]]) -> dict[str, Any]:
+    """The pair's info entries that name a one-object info's entries (both objects' values, first object first;
+    ``distance`` the larger, ``yaw_error`` the larger in size): what a rollout of a goal env reads."""
+    contexts = [i["context"] for i in infos]
+    return {"distance": max(i["distance"] for i in infos), "yaw_error": max((i["yaw_error"] for i in infos), key=abs),
+            **{key: [i[key] for i in infos] for key in ("object_xy", "object_yaw", "goal_xy", "goal_yaw")},
+            "context": {"start_xy": [c["start_xy"] for c in contexts], "start_yaw": [c["start_yaw"] for c in contexts],
+                        "objects": [c["object"] for c in contexts], "friction": contexts[0]["friction"]}}
+
+
 class PairEpisode:
     """Two goal episodes (``episodes``: first object, second object; their tasks share one goal config) whose
     periods ``run_period(n_ticks)`` runs at once, returning one period result per object."""
@@ -43,7 +53,7 @@ class PairEpisode:
         for i, (episode, context) in enumerate(zip(self.episodes, contexts)):
             own = {name: options[name][i] for name in ("goal_xy", "goal_yaw") if name in options}
             infos.append(episode.begin(context, rng, own)[1])
-        return self.observation(), {"objects": infos, "time": 0.0}
+        return self.observation(), {**pair_summary(infos), "time": 0.0, "objects": infos}
 
     def end(self) -> None:
         for episode in self.episodes:
@@ -82,11 +92,15 @@ class PairEpisode:
         truncated = bool(not terminated and time >= self.config.max_time - 1e-9)
         for episode in self.episodes:
             episode.running = not (terminated or truncated)
-        info = {"is_success": bool(success), "object_left_surface": left, "healthy": problem is None,
-                "unhealthy_reason": problem, "time": time, "period": periods[0].duration,
-                "distance": max(o.info["distance"] for o in outcomes),
-                "yaw_error": max((o.info["yaw_error"] for o in outcomes), key=abs),
-                "objects": [o.info for o in outcomes]}
+        infos = [o.info for o in outcomes]
+        info = {**pair_summary(infos), "is_success": bool(success), "object_left_surface": left,
+                "healthy": problem is None, "unhealthy_reason": problem, "time": time, "period": periods[0].duration,
+                "objects": infos}
+        trajectories = [i.pop("trajectory") for i in infos if "trajectory" in i]
+        if trajectories:
+            info["trajectory"] = {key: (trajectories[0][key] if key in ("t", "controls") else
+                                        np.stack([t[key] for t in trajectories], axis=1 if key != "active" else 0))
+                                  for key in trajectories[0]}
         observation = self.observation()
         if self.config.goal_conditioned:
             reward = float(self.compute_reward(observation["achieved_goal"], observation["desired_goal"], info))

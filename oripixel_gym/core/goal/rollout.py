@@ -10,9 +10,15 @@ import numpy as np
 Policy = Callable[[np.ndarray], "np.ndarray | None"]  # None: stop the episode here (a controller that is done)
 
 
+def _angles(value: Any) -> float | np.ndarray:
+    """One yaw [rad] as a float, or the two objects' of ``OriPixelTwoObjects-v0`` as an array."""
+    return float(value) if np.ndim(value) == 0 else np.asarray(value, float)
+
+
 def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, options: dict[str, Any] | None = None,
                      max_steps: int | None = None) -> dict[str, Any]:
-    """One episode of ``policy(obs) -> action`` on a goal env (``OriPixelGoal-v0`` or ``OriPixelRealGoal-v0``).
+    """One episode of ``policy(obs) -> action`` on a goal env (``OriPixelGoal-v0`` or ``OriPixelRealGoal-v0``; on
+    ``OriPixelTwoObjects-v0`` every pose entry holds both objects', first object first).
 
     Returns arrays over the decisions: ``obs`` (n + 1, 16; a dict of such arrays for a Dict observation),
     ``action`` (n, 10), ``reward`` (n,),
@@ -47,8 +53,8 @@ def run_goal_episode(env: gym.Env, policy: Policy, seed: int | None = None, opti
         "reward": np.array(rewards, float), "object_xy": np.array([i["object_xy"] for i in poses]),
         "object_yaw": np.array([i["object_yaw"] for i in poses]), "distance": np.array([i["distance"] for i in poses]),
         "time": np.array([i["time"] for i in poses]), "goal_xy": np.array(reset_info["goal_xy"]),
-        "goal_yaw": float(reset_info["goal_yaw"]), "start_xy": np.array(context["start_xy"]),
-        "start_yaw": float(context["start_yaw"]), "terminated": bool(terminated), "truncated": bool(truncated),
+        "goal_yaw": _angles(reset_info["goal_yaw"]), "start_xy": np.array(context["start_xy"]),
+        "start_yaw": _angles(context["start_yaw"]), "terminated": bool(terminated), "truncated": bool(truncated),
         "stopped": stopped, "is_success": bool(infos and infos[-1]["is_success"]), "infos": infos,
         "reset_info": reset_info,
     }
