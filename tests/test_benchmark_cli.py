@@ -36,7 +36,9 @@ def test_a_row_is_the_rungs_held_out_episodes_and_a_rerun_runs_none(tmp_path, ca
                                          (["--rung", "reach", "--baseline", "scripted", "--backend", "local",
                                            "--address", "auto"], "--address is only used by the ray backend"),
                                          (["--rung", "reach", "--baseline", "scripted", "--backend", "dask"],
-                                          "invalid choice: 'dask'")])
+                                          "invalid choice: 'dask'"),
+                                         (["--rung", "two-objects", "--baseline", "reach-ppo"],
+                                          "no learned agent acts on two objects")])
 def test_bad_inputs_are_refused_by_name(tmp_path, capsys, argv, named):
     with pytest.raises(SystemExit) as exit_:
         run(*argv, *(["--out", str(tmp_path / "x")] if "--baseline" in argv else []))

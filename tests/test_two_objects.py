@@ -84,7 +84,7 @@ def test_the_goal_conditioned_form_rewards_both_goals_or_neither():
 def test_the_registered_task_is_the_rungs_setting():
     env = gym.make("OriPixelTwoObjects-v0")
     assert env.spec.max_episode_steps == 80
-    assert env.action_space.shape == (20,) and env.observation_space.shape == (32,)
+    assert env.action_space.shape == (22,) and env.observation_space.shape == (32,)  # with the amplitude entries
     assert [o.name for o in env.unwrapped.objects] == [OBJECTS["i"].name, OBJECTS["ii"].name]
     assert (env.unwrapped.config.rows, env.unwrapped.config.cols) == (5, 8)
     env.close()
@@ -109,3 +109,25 @@ def test_the_pair_simulator_takes_rigid_objects_only():
 
     with pytest.raises(ValueError, match="objects must be two rigid objects"):
         PairSimulator(EnvConfig.from_kwargs(physics="fast", rows=3, cols=3).surface, (OBJECTS["i"], OBJECTS["v"]))
+
+
+def test_the_default_config_builds_the_env_it_describes():
+    from oripixel_gym.envs import two_objects_default_config
+
+    config = two_objects_default_config()
+    assert config["objects"] == ("ii", "ii") and config["decision_period"] == 0.25 and "obj" not in config
+    env = OriPixelTwoObjectsEnv(**{**config, "rows": 4, "cols": 7, "settle": 0.2})
+    obs, info = env.reset(seed=0)
+    assert obs.shape == (32,) and len(info["objects"]) == 2 and info["context"]["friction"] == config["friction"]
+
+
+def test_a_held_out_episode_of_the_two_object_rung_records_both_objects():
+    from baselines.learning import rollouts
+    from oripixel_gym.benchmark import rung
+
+    env = {**rung("two-objects").held_out_env("ii"), "rows": 4, "cols": 7, "max_time": 1.0, "settle": 0.2}
+    assert env["objects"] == ("ii", "ii") and "obj" not in env
+    record, = rollouts.evaluate_object("scripted", "ii", [0], env, None, None)
+    assert rollouts.check_record(record) is record and record["seed"] == rollouts.episode_seed("ii", 0)
+    assert len(record["goal_xy"]) == 2 and np.shape(record["path_xy"]) == (record["decisions"] + 1, 2, 2)
+    assert record["decisions"] == 4 and record["z_std_mm"] > 0  # 1 s of 0.25 s decisions

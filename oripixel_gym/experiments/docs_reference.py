@@ -201,9 +201,12 @@ def rung_section(env_id: str, rung: Rung) -> str:
              f"Entry point: `{spec.entry_point}` with the arguments below; `max_episode_steps` "
              f"{spec.max_episode_steps}, `reward_threshold` {spec.reward_threshold}. Held-out set: objects "
              f"{', '.join(held.objects)}, {held.episodes} episodes each, seeds {held.seed} + 1000 k + e. The rung: "
-             f"`oripixel_gym.benchmark.{rung.name}`; its baselines: [benchmark.md](benchmark.md).", "",
+             f"`{rung.default_config.__module__}`; its baselines: [benchmark.md](benchmark.md).", "",
              "| argument | value |", "|---|---|"]
     lines += [f"| `{name}` | `{cell(literal(value))}` |" for name, value in spec.kwargs.items()]
+    if rung.two_objects and env_id == rung.env_id:  # an env of its own, not an OriPixelGoal-v0 preset: its spec
+        body = rst_to_markdown(inspect.getdoc(env_class(env_id)) or "").partition("\n")[2]
+        lines += ["", re.sub(r"^## ", "#### ", body.strip(), flags=re.M)]
     return "\n".join(lines) + "\n"
 
 

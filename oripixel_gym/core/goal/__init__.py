@@ -6,5 +6,7 @@
   segments, the transition blend, the fit into the IK workspace);
 * :mod:`.step`: one decision step, written once (:class:`~.step.GoalEpisode`); each env supplies how
   a period runs and how the object is seen (:class:`~.step.PeriodRunner`);
+* :mod:`.pair`: the step of two objects, each with its own goal and command (:class:`~.pair.PairEpisode`: two
+  :class:`~.step.GoalEpisode` on one period, ``OriPixelTwoObjects-v0``);
 * :mod:`.rollout`: one episode of a policy on either env (:func:`~.rollout.run_goal_episode`).
 """
