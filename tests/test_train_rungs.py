@@ -44,8 +44,10 @@ def small_rung(name: str):
 def test_reach_is_the_default_training_setting_and_a_rung_name_is_checked():
     assert training_env() == TRAINING_ENV and training_env("reach") is not training_env("reach")
     assert training_env("precision")["amplitude_action"] is True
-    with pytest.raises(ValueError, match="'flying' is not a rung; the rungs are reach, precision"):
+    with pytest.raises(ValueError, match="'flying' is not a rung of one object; the rungs are reach, precision"):
         training_env("flying")
+    with pytest.raises(ValueError, match="'two-objects' is not a rung of one object"):
+        training_env("two-objects")
     with pytest.raises(SystemExit):
         train.build_parser().parse_args(["--out", "x", "--rung", "OriPixelReachDict-v0"])
 
