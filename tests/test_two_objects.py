@@ -86,7 +86,7 @@ def test_the_registered_task_is_the_rungs_setting():
     assert env.spec.max_episode_steps == 80
     assert env.action_space.shape == (22,) and env.observation_space.shape == (32,)  # with the amplitude entries
     assert [o.name for o in env.unwrapped.objects] == [OBJECTS["i"].name, OBJECTS["ii"].name]
-    assert (env.unwrapped.config.rows, env.unwrapped.config.cols) == (5, 8)
+    assert (env.unwrapped.config.rows, env.unwrapped.config.cols) == (5, 9)
     env.close()
 
 
