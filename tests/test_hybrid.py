@@ -38,6 +38,22 @@ def test_scripted_controller_heads_for_the_goal_and_turns_with_the_yaw_error():
     assert goal_errors(goal_obs(0.03, 0.04, 0.1)) == pytest.approx((0.05, math.atan2(0.04, 0.03), 0.1), abs=1e-6)
 
 
+def test_far_from_the_goal_the_turn_stays_within_the_share_but_the_prior_keeps_the_rule_it_was_trained_on():
+    from baselines.learning.hybrid import scripted_prior
+
+    far = goal_obs(0.09, 0.0, 0.5)  # 90 mm away, 0.5 rad to turn: the turn share is min_turn_share
+    scripted = ScriptedController().act(far)
+    assert scripted[ROTATION] == pytest.approx(ScriptedController.min_turn_share)  # most of the push translates
+    prior = scripted_prior(None)
+    assert prior.act(far)[ROTATION] == 1.0  # clip(0.3 * 0.5 / 0.1): a turn on the spot
+    env = ResidualPrior(LastAction(far), HybridConfig())
+    env.reset()
+    env.step(np.zeros(10, np.float32))
+    assert env.unwrapped.action[ROTATION] == 1.0  # the agents' prior
+    near = goal_obs(0.0, -0.005, -0.2)
+    np.testing.assert_array_equal(prior.act(near), ScriptedController().act(near))  # the rules agree within w * 0.1
+
+
 def test_open_loop_turns_then_moves_for_the_expected_times_then_stops():
     c = OpenLoopController(speed=0.02, yaw_rate=0.1, decision_period=0.25)
     c.reset()

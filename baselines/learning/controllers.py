@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Protocol
+from typing import Any, Callable, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -68,6 +68,12 @@ class ScriptedController:
     ``turn_distance`` [m] of the goal, falling linearly to ``min_turn_share`` at ``3 turn_distance``:
     far from the goal most of the push goes into translation.
 
+    ``rotation_within_share=False`` is the rule of the hybrid agent's prior instead (the shipped agents were
+    trained on it, :func:`baselines.learning.hybrid.prior_for`): ``clip(w * yaw_error / yaw_full_turn, -1, 1)``,
+    so a yaw error over ``yaw_full_turn / w`` (0.33 rad far from the goal) commands a turn on the spot with no
+    translation, which a plate over three or four modules (Table II's ii) may not follow: it can stay where it
+    is, turning back and forth, for the whole episode.
+
     With ``stop_distance`` [m] and ``stop_yaw`` [rad] set (an env with the amplitude entry), the action
     has it too: the CPG's amplitude is ``max(distance / slow_distance, |yaw error| / slow_yaw)``, clipped
     into [``min_amplitude``, 1] (the object slows down in proportion to the error: at full amplitude it
@@ -83,6 +89,7 @@ class ScriptedController:
     slow_distance: float = 0.012  # m of distance error below which the amplitude falls
     slow_yaw: float = 0.05  # rad of yaw error below which the amplitude falls
     min_amplitude: float = 0.05
+    rotation_within_share: bool = True  # False: the hybrid agent's prior's rule (the class docstring)
 
     STOP_INSIDE = 0.5  # stand still within this fraction of the success tolerances (for_goal)
 
@@ -92,12 +99,14 @@ class ScriptedController:
                              f"not at all, got {self.stop_distance!r} and {self.stop_yaw!r}")
 
     @classmethod
-    def for_goal(cls, goal: GoalConfig) -> "ScriptedController":
-        """The controller for a goal env of these settings: with ``amplitude_action``, one that stands still
-        within :data:`STOP_INSIDE` of ``success_distance`` and ``success_yaw``."""
+    def for_goal(cls, goal: GoalConfig, **settings: Any) -> "ScriptedController":
+        """The controller for a goal env of these settings (and ``settings`` of its own): with
+        ``amplitude_action``, one that stands still within :data:`STOP_INSIDE` of ``success_distance`` and
+        ``success_yaw``."""
         if not goal.amplitude_action:
-            return cls()
-        return cls(stop_distance=cls.STOP_INSIDE * goal.success_distance, stop_yaw=cls.STOP_INSIDE * goal.success_yaw)
+            return cls(**settings)
+        return cls(stop_distance=cls.STOP_INSIDE * goal.success_distance, stop_yaw=cls.STOP_INSIDE * goal.success_yaw,
+                   **settings)
 
     def reset(self) -> None:
         pass
@@ -105,7 +114,8 @@ class ScriptedController:
     def act(self, obs: np.ndarray) -> np.ndarray:
         distance, bearing, yaw_error = goal_errors(obs)
         share = float(np.clip(1.0 - (distance - self.turn_distance) / (2.0 * self.turn_distance), self.min_turn_share, 1.0))
-        rotation = share * yaw_error / self.yaw_full_turn
+        turn = yaw_error / self.yaw_full_turn
+        rotation = share * (float(np.clip(turn, -1.0, 1.0)) if self.rotation_within_share else turn)
         if self.stop_distance is None:
             return twist_action(bearing, rotation)
         if distance <= self.stop_distance and abs(yaw_error) <= self.stop_yaw:

@@ -7,7 +7,8 @@ learning half:
 
 * :class:`ResidualPrior` (residual RL): the policy's action corrects a hand-written controller
   (:class:`baselines.learning.controllers.ScriptedController`, made for the env's goal settings by
-  :meth:`~baselines.learning.controllers.ScriptedController.for_goal`): ``direction = prior +
+  :func:`scripted_prior`, under the rotation rule the shipped agents were trained on,
+  :data:`PRIOR_SETTINGS`): ``direction = prior +
   direction_gain * a`` (wrapped onto [-1, 1]), ``rotation = clip(prior + rotation_gain * a)``, with
   ``amplitude_action`` also ``amplitude = clip(prior + amplitude_gain * a)``; the CPG residuals are the
   policy's own. With ``prior="none"`` the policy drives the env's action directly.
@@ -105,11 +106,20 @@ def scale_observation(obs: np.ndarray) -> np.ndarray:
     return (obs / observation_scale(obs.shape[-1])).astype(np.float32)
 
 
+PRIOR_SETTINGS = {"rotation_within_share": False}  # the scripted controller's rule the shipped agents trained on
+
+
+def scripted_prior(goal: GoalConfig | None) -> ScriptedController:
+    """The hybrid agent's prior for goal settings ``goal`` (None: an env without them):
+    :meth:`ScriptedController.for_goal` under :data:`PRIOR_SETTINGS`."""
+    if goal is None:
+        return ScriptedController(**PRIOR_SETTINGS)
+    return ScriptedController.for_goal(goal, **PRIOR_SETTINGS)
+
+
 def prior_for(env: gym.Env) -> ScriptedController:
-    """The prior of ``env``: :meth:`ScriptedController.for_goal` of its goal settings (``goal_config``; an env
-    without them gets the plain controller)."""
-    goal = getattr(env.unwrapped, "goal_config", None)
-    return ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
+    """The prior of ``env``: :func:`scripted_prior` of its goal settings (``goal_config``)."""
+    return scripted_prior(getattr(env.unwrapped, "goal_config", None))
 
 
 class ScaledObservation(gym.ObservationWrapper):
@@ -162,11 +172,11 @@ class HybridPolicy:
     """A trained agent as ``policy(obs) -> action`` on the raw observation and action of
     ``OriPixelGoal-v0`` / ``OriPixelRealGoal-v0`` (what :func:`wrap_hybrid` does around the env,
     done around the model instead); deterministic. ``goal``: the env's goal settings, which make the
-    prior (:meth:`ScriptedController.for_goal`; None: the plain controller, an env without the amplitude entry)."""
+    prior (:func:`scripted_prior`; None: an env without the amplitude entry)."""
 
     def __init__(self, model, config: HybridConfig, goal: GoalConfig | None = None):
         self.model, self.config = model, config
-        self.prior = ScriptedController.for_goal(goal) if goal is not None else ScriptedController()
+        self.prior = scripted_prior(goal)
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         action, _ = self.model.predict(scale_observation(obs), deterministic=True)
