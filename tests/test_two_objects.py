@@ -131,3 +131,14 @@ def test_a_held_out_episode_of_the_two_object_rung_records_both_objects():
     assert rollouts.check_record(record) is record and record["seed"] == rollouts.episode_seed("ii", 0)
     assert len(record["goal_xy"]) == 2 and np.shape(record["path_xy"]) == (record["decisions"] + 1, 2, 2)
     assert record["decisions"] == 4 and record["z_std_mm"] > 0  # 1 s of 0.25 s decisions
+
+
+@pytest.mark.parametrize("env_id", ["OriPixelTwoObjects-v0", "OriPixelTwoObjectsDict-v0"])
+def test_gymnasium_env_checker_passes(env_id):
+    from gymnasium.utils.env_checker import check_env
+
+    env = gym.make(env_id, rows=4, cols=7, objects=("ii", "ii"), settle=0.2, max_time=1.0)
+    try:
+        check_env(env.unwrapped, skip_render_check=True)
+    finally:
+        env.close()
