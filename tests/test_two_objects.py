@@ -2,10 +2,9 @@
 object moved by its own command and only by the modules under it; the one-object step's pieces give the same
 motion as OriPixelGoal-v0 where the other object is far; the goal-conditioned form; refusals by name."""
 
+import gymnasium as gym
 import numpy as np
 import pytest
-
-import gymnasium as gym
 
 import oripixel_gym  # noqa: F401
 from oripixel_gym.core.objects import OBJECTS
@@ -23,6 +22,7 @@ def test_the_second_object_is_a_body_of_its_own_that_the_first_one_holds_up():
     apart = sim.reset_pair_to_settled(((1.0 * pitch, 1.5 * pitch, 0.0), (5.0 * pitch, 1.5 * pitch, 0.3)), 0.2)
     pos, quat = sim.object_poses()
     assert apart is None and np.allclose(pos[:, :2], [[pitch, 1.5 * pitch], [5 * pitch, 1.5 * pitch]], atol=1e-3)
+    assert np.allclose(quat[0], [1, 0, 0, 0], atol=1e-3) and quat[1][3] == pytest.approx(np.sin(0.15), abs=1e-3)
     stacked = sim.reset_pair_to_settled(((2.0 * pitch, 1.5 * pitch, 0.0), (2.0 * pitch, 1.5 * pitch, 0.0)), 0.2)
     pos, _ = sim.object_poses()
     assert stacked.startswith("second object: the settled object is +") and pos[1, 2] - pos[0, 2] > 0.009  # on top
@@ -69,7 +69,7 @@ def test_mirrored_commands_move_mirrored_objects_and_either_half_as_one_object_e
 
 def test_the_goal_conditioned_form_rewards_both_goals_or_neither():
     env = gym.make("OriPixelTwoObjectsDict-v0", rows=4, cols=7, objects=("ii", "ii"), max_time=0.5, settle=0.2)
-    obs, info = env.reset(seed=1)
+    obs, _ = env.reset(seed=1)
     assert {k: v.shape for k, v in obs.items()} == {"observation": (24,), "achieved_goal": (8,), "desired_goal": (8,)}
     obs, reward, *_ = env.step(env.action_space.sample() * 0)
     assert reward == env.unwrapped.compute_reward(obs["achieved_goal"], obs["desired_goal"], {}) == -1.0
