@@ -24,6 +24,7 @@ from baselines.learning.hybrid import (  # noqa: E402
     combine_actions,
     make_hybrid_env,
     observation_scale,
+    scripted_prior,
 )
 from oripixel_gym.benchmark import HeldOutSet, rung  # noqa: E402
 
@@ -78,7 +79,8 @@ def test_the_hybrid_env_has_the_rungs_sizes_and_prior(name, n_actions, n_obs):
     scaled, _ = hybrid.reset(seed=4)
     assert hybrid.observation_space.shape == (n_obs,) and hybrid.action_space.shape == (n_actions,)
     np.testing.assert_allclose(scaled, raw / observation_scale(n_obs), rtol=1e-5)
-    prior = ScriptedController.for_goal(raw_env.unwrapped.goal_config)
+    prior = scripted_prior(raw_env.unwrapped.goal_config)  # for_goal under the shipped agents' turn rule
+    assert prior == ScriptedController.for_goal(raw_env.unwrapped.goal_config, rotation_within_share=False)
     _, _, _, _, info = hybrid.step(np.zeros(n_actions, np.float32))  # the untrained policy's mean: the prior
     np.testing.assert_allclose(info["env_action"], prior.act(raw), atol=1e-6)
     raw_env.close()
