@@ -57,7 +57,7 @@ from baselines.agents import resolve_model, shipped_agents
 from oripixel_gym.benchmark import HELD_OUT_SEED, RUNGS, Rung, rung
 from oripixel_gym.core.config import SERVO_RANGES
 from oripixel_gym.core.jsonable import jsonable
-from oripixel_gym.run_folder.cluster import add_backend_options, check_backend
+from oripixel_gym.run_folder.cluster import add_backend_options, check_backend_options
 from oripixel_gym.run_folder.files import RunFolderError, read_json, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.lock import run_locked
 from oripixel_gym.run_folder.options import run_settings
@@ -152,10 +152,7 @@ def checked_run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> tu
         parser.error("a run needs --rung, --baseline and --out (--write goes with --table)")
     if args.workers < 1 or (args.episodes is not None and args.episodes < 1):
         parser.error("--workers and --episodes must be positive integers")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        parser.error(str(exc))
+    check_backend_options(parser, args)
     try:
         r = rung(args.rung)
     except KeyError as exc:

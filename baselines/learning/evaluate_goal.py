@@ -45,7 +45,7 @@ from typing import Any
 
 from baselines.agents import resolve_model
 from oripixel_gym.core.objects import OBJECTS
-from oripixel_gym.run_folder.cluster import add_backend_options, check_backend
+from oripixel_gym.run_folder.cluster import add_backend_options, check_backend_options
 from oripixel_gym.run_folder.files import RunFolderError, write_json_atomic, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal
 from oripixel_gym.run_folder.lock import run_locked
@@ -98,10 +98,7 @@ def checked_inputs(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
     status 2) naming the option or file otherwise. Returns the absolute path of ``--model`` (None without one)."""
     if args.episodes < 1 or args.workers < 1 or args.first_episode < 0 or (args.virtual or 0) < 0:
         parser.error("--episodes and --workers must be positive integers, --first-episode and --virtual at least 0")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        parser.error(str(exc))
+    check_backend_options(parser, args)
     if "hybrid" in args.controllers and not args.model:
         parser.error("the hybrid controller needs --model (or leave it out of --controllers)")
     try:

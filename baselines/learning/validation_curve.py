@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from oripixel_gym.core.objects import OBJECTS
-from oripixel_gym.run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
+from oripixel_gym.run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend_options, job_pool
 from oripixel_gym.run_folder.files import atomic_write, write_text_atomic
 from oripixel_gym.run_folder.journal import Journal, JournalError
 from oripixel_gym.run_folder.lock import run_locked
@@ -224,10 +224,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if min(args.checkpoints, args.episodes, args.workers) < 1 or args.first_episode < 0:
         parser.error("--checkpoints, --episodes and --workers must be positive integers, --first-episode at least 0")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        parser.error(str(exc))
+    check_backend_options(parser, args)
     run = Path(args.run)
     try:
         spread = spread_checkpoints(run / "checkpoints", args.checkpoints)

@@ -49,7 +49,7 @@ from ..run_folder.files import write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
-from ..run_folder.cluster import add_backend_options, check_backend, job_pool
+from ..run_folder.cluster import add_backend_options, check_backend_options, job_pool
 from ..run_folder.workers import results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
@@ -253,10 +253,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.random < 0 or args.workers < 1 or not (math.isfinite(args.duration) and args.duration > 0):
         p.error("--random must be >= 0, --workers >= 1, --duration > 0")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        p.error(str(exc))
+    check_backend_options(p, args)
     args.objects, args.variants = list(dict.fromkeys(args.objects)), list(dict.fromkeys(args.variants))
     args.out.mkdir(parents=True, exist_ok=True)
     def body() -> dict:

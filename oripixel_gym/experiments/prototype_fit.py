@@ -44,7 +44,7 @@ import numpy as np
 
 from ..calibration.fit import FIT_PARAMETERS
 from ..core.config import TRIAL_PARTS, EnvConfig
-from ..run_folder.cluster import DEFAULT_BACKEND, RayPool, add_backend_options, check_backend, job_pool
+from ..run_folder.cluster import DEFAULT_BACKEND, RayPool, add_backend_options, check_backend_options, job_pool
 from ..run_folder.files import read_json, write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
@@ -219,10 +219,7 @@ def main(argv: list[str] | None = None) -> int:
                      f"{' '.join(args.fit)}")
     if args.workers is not None and args.workers < 1:
         parser.error(f"--workers must be at least 1, got {args.workers}")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        parser.error(str(exc))
+    check_backend_options(parser, args)
     from tqdm import tqdm
 
     args.out.mkdir(parents=True, exist_ok=True)

@@ -52,7 +52,7 @@ from tqdm import tqdm
 from ..core.config import EnvConfig
 from ..core.objects import OBJECTS
 from ..core.trial import TrialSettings
-from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
+from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend_options, job_pool
 from ..run_folder.files import write_json_atomic
 from ..run_folder.journal import Journal
 from ..run_folder.lock import run_locked
@@ -283,10 +283,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.random < 0 or args.episodes < 0 or args.workers < 1 or args.grid < 2 \
             or not (math.isfinite(args.duration) and args.duration > 0):
         p.error("--random and --episodes must be >= 0, --workers >= 1, --grid >= 2, --duration > 0")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        p.error(str(exc))
+    check_backend_options(p, args)
     args.out.mkdir(parents=True, exist_ok=True)
     new = {name: getattr(args, name) for name in GATE}
     new["objects"] = list(dict.fromkeys(new["objects"]))

@@ -58,7 +58,7 @@ from ..run_folder.files import RunFolderError, atomic_write, write_json_atomic, 
 from ..run_folder.journal import Journal, read_journal
 from ..run_folder.lock import run_locked
 from ..run_folder.options import argument_parser, given_options, run_settings
-from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend, job_pool
+from ..run_folder.cluster import DEFAULT_BACKEND, add_backend_options, check_backend_options, job_pool
 from ..run_folder.workers import results_of
 from ..sim.evaluation import evaluate_trial
 from ..sim.simulation import SurfaceSimulator
@@ -413,10 +413,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--workers must be >= 1, got {args.workers}")
     if args.duration is not None and not (0.001 <= args.duration <= 600):
         parser.error(f"--duration must be in [0.001, 600] s, got {args.duration}")
-    try:
-        check_backend(args.backend, args.address, options=True)
-    except ValueError as exc:
-        parser.error(str(exc))
+    check_backend_options(parser, args)
     out = args.out or Path("runs") / (f"sweep-{args.sweep}" + ("-quick" if args.quick else ""))
     out.mkdir(parents=True, exist_ok=True)
     def body() -> tuple[dict, list, dict]:

@@ -82,6 +82,15 @@ def add_backend_options(parser: argparse.ArgumentParser | argparse._ArgumentGrou
                                           "a private instance")
 
 
+def check_backend_options(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """:func:`check_backend` of a command line's ``--backend`` and ``--address``: a parser error (exit 2) naming
+    them otherwise."""
+    try:
+        check_backend(args.backend, args.address, options=True)
+    except ValueError as exc:
+        parser.error(str(exc))
+
+
 def import_ray():
     """The ``ray`` module; ``RuntimeError`` saying how to install it if it is missing."""
     try:

@@ -177,8 +177,11 @@ class PairClosedLoop:
                 moved.append(targets[i].module_targets(first, last, pos[i, :2], tick_yaw[i, tick]))
             (controls, roles_first), (second, roles_second) = moved
             on_first, on_second = roles_first != REST, roles_second != REST
-            nearer_second = (np.hypot(*(module_xy - pos[1, :2]).T) < np.hypot(*(module_xy - pos[0, :2]).T))
-            to_second = on_second & (~on_first | nearer_second)
+            to_second = on_second & ~on_first
+            both = np.flatnonzero(on_first & on_second)
+            if len(both):  # under both: the object whose centre is nearer
+                xy = module_xy[both]
+                to_second[both] = np.hypot(*(xy - pos[1, :2]).T) < np.hypot(*(xy - pos[0, :2]).T)
             controls[:, to_second] = second[:, to_second]
             active[0, tick], active[1, tick] = on_first & ~to_second, to_second
             controls = controls.reshape(last - first, -1)
